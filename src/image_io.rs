@@ -1,7 +1,6 @@
-//! PNG encoding shared by plots and the renderer.
+//! PNG encoding shared by plots and the renderer. Written atomically (`crate::output::atomic`).
 
 use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
 fn write_png(
@@ -11,18 +10,16 @@ fn write_png(
     color: png::ColorType,
     data: &[u8],
 ) -> std::io::Result<()> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)?;
-    }
-    let file = BufWriter::new(File::create(path)?);
-    let mut encoder = png::Encoder::new(file, width, height);
-    encoder.set_color(color);
-    encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder.write_header().map_err(std::io::Error::other)?;
-    writer
-        .write_image_data(data)
-        .map_err(std::io::Error::other)?;
-    writer.finish().map_err(std::io::Error::other)
+    crate::output::write_atomic(path, |file| {
+        let mut encoder = png::Encoder::new(file, width, height);
+        encoder.set_color(color);
+        encoder.set_depth(png::BitDepth::Eight);
+        let mut writer = encoder.write_header().map_err(std::io::Error::other)?;
+        writer
+            .write_image_data(data)
+            .map_err(std::io::Error::other)?;
+        writer.finish().map_err(std::io::Error::other)
+    })
 }
 
 /// Writes tightly packed RGB8 pixels.

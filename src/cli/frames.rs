@@ -67,8 +67,23 @@ pub fn ticks_per_frame(tick_rate_hz: u32, fps: u32) -> anyhow::Result<u64> {
     Ok(u64::from(tick_rate_hz / fps))
 }
 
-/// Encodes `dir/frame_%05d.png` into `out` with ffmpeg (H.264, yuv420p).
+/// Encodes `dir/frame_%05d.png` into `out` with ffmpeg (H.264, yuv420p), under a temporary name that
+/// is renamed to `out` only when ffmpeg succeeds.
 pub fn encode_video(dir: &Path, fps: u32, out: &Path) -> anyhow::Result<()> {
+    let temp = crate::output::atomic::temp_path(out);
+    let encoded = ffmpeg(dir, fps, &temp);
+    match encoded {
+        Ok(()) => std::fs::rename(&temp, out)
+            .with_context(|| format!("--video {}: renaming the encoded file", out.display())),
+        Err(e) => {
+            // Best effort: the encoding error is the one worth reporting.
+            let _ = std::fs::remove_file(&temp);
+            Err(e)
+        }
+    }
+}
+
+fn ffmpeg(dir: &Path, fps: u32, out: &Path) -> anyhow::Result<()> {
     let status = Command::new("ffmpeg")
         .args([
             "-y",

@@ -32,12 +32,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--resolution {}: must be > 0",
         args.resolution
     );
+    super::outputs::min_mass_plan(&args).prepare()?;
     let file = args.scenario.display().to_string();
     let s = scenario::load(&args.scenario)?;
     let steps = ((args.max / args.resolution).log2().ceil() as u64).max(1) + 1;
     let bar = progress_bar(steps, "bisecting the rover mass");
     let answer = min_mass(&s, &file, args.max, args.resolution, || bar.inc(1))?;
     bar.finish_and_clear();
+    if let Some(path) = &args.json {
+        write_json(path, &answer)?;
+    }
     println!("{}", s.name);
     println!(
         "  minimum total mass that cores for {:.1} s: {:.1} kg (±{:.1} kg; the paper's Rocky 8 is 62 kg)",
@@ -45,7 +49,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     );
     println!("  just below it the rover {:?}", answer.failure_below);
     if let Some(path) = &args.json {
-        write_json(path, &answer)?;
         println!("  wrote {}", path.display());
     }
     Ok(())

@@ -5,7 +5,10 @@ use clap::{Parser, Subcommand};
 mod common;
 mod frames;
 pub mod min_mass;
+mod outputs;
+pub mod process;
 pub mod render;
+mod report;
 pub mod run;
 pub mod sweep;
 pub mod tool;
@@ -38,6 +41,8 @@ pub enum Command {
     /// Wheel–soil traction: the paper's Table 2, critical slopes, traction vs slope.
     Traction(traction::Args),
 }
+
+pub use report::error_chain;
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {

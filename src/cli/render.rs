@@ -38,6 +38,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     );
     let camera: Camera = args.camera.parse()?;
     let (w, h) = parse_size(&args.size)?;
+    super::outputs::render_plan(&args).prepare()?;
     let mut renderer = Renderer::new(w, h)?;
     let mut state = State::new(&model);
     let ticks = (args.at * f64::from(model.tick_rate_hz)).round() as u64;

@@ -48,6 +48,9 @@ pub struct Args {
     /// Show the live simulation in a window (paced in real time; needs the `window` cargo feature).
     #[arg(long)]
     pub window: bool,
+    /// Let --frames replace the frames in a folder that is not empty.
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -61,6 +64,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let ticks = (duration * f64::from(model.tick_rate_hz)).round() as u64;
     let camera: Camera = args.camera.parse()?;
     let size = parse_size(&args.size)?;
+    super::outputs::run_plan(&args).prepare()?;
+    let stop = runtime::StopFlag::on_signals()?;
     let mut frames = match &args.frames {
         Some(dir) => Some(FrameWriter::new(dir, &model, camera, size)?),
         None => None,
@@ -87,6 +92,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             tap_every,
             latest: latest.clone(),
             progress: Some(progress.clone()),
+            stop: Some(stop.clone()),
         },
     )?;
     let bar = progress_bar(
@@ -99,6 +105,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     );
     if let (Some(writer), Some(taps)) = (frames.as_mut(), running.taps.take()) {
         for snap in taps {
+            if stop.requested() {
+                break;
+            }
             writer.write(&model, &snap)?;
             bar.set_position(snap.tick);
         }
@@ -111,6 +120,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     bar.finish_and_clear();
     let outcome = running.join()?;
+    // Files first, then stdout: `coresim run ... | head` must not lose the summary.
+    if let Some(path) = &args.summary {
+        super::common::write_json(path, &outcome.summary)?;
+    }
     println!("{}", outcome.summary);
     if let Some(path) = &args.record {
         println!(
@@ -120,7 +133,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
     if let Some(path) = &args.summary {
-        super::common::write_json(path, &outcome.summary)?;
         println!("  summary: {}", path.display());
     }
     if let Some(writer) = &frames {
@@ -130,14 +142,37 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             writer.dir().display(),
             args.fps
         );
-        if let Some(video) = &args.video {
+        if let Some(video) = &args.video
+            && !outcome.summary.interrupted
+        {
             encode_video(writer.dir(), args.fps, video)?;
             println!("  video: {}", video.display());
         }
     }
-    match outcome.divergence {
-        Some(d) => Err(anyhow::anyhow!(d)
-            .context("the run stopped early; everything before the divergence was recorded")),
-        None => Ok(()),
+    if outcome.summary.interrupted {
+        return Err(runtime::Interrupted::new(
+            stop.signal(),
+            outcome.summary.sim_time_s,
+            outcome.summary.ticks,
+        )
+        .into());
     }
+    if let Some(d) = outcome.divergence {
+        return Err(anyhow::anyhow!(d)
+            .context("the run stopped early; everything before the divergence was recorded"));
+    }
+    if let Some(lag) = outcome
+        .summary
+        .realtime_lag_s
+        .filter(|l| *l > runtime::REALTIME_LAG_LIMIT_S)
+    {
+        anyhow::bail!(
+            "--realtime: the physics fell behind the wall clock by up to {lag:.3} s (more than {} s); \
+             the run took {:.3} s for {:.3} s of simulated time",
+            runtime::REALTIME_LAG_LIMIT_S,
+            outcome.summary.wall_s,
+            outcome.summary.sim_time_s
+        );
+    }
+    Ok(())
 }

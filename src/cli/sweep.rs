@@ -68,39 +68,24 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     })?;
     bar.finish_and_clear();
 
-    println!(
-        "Slip boundary: {} — horizontal force at the tool tip along ({:.2}, {:.2})",
-        model.name, direction.x, direction.y
-    );
-    println!("    μ   slip force (sim) N   quasi-static N   diff     μ·m·g N");
-    for p in &points {
-        println!(
-            "  {:.2}   {:>8.2} ± {:<5.2}    {:>10.2}   {:+5.2} %   {:>8.2}",
-            p.mu,
-            p.slip_force_n,
-            p.resolution_n,
-            p.quasi_static_n,
-            100.0 * (p.slip_force_n - p.quasi_static_n) / p.quasi_static_n,
-            p.mu_weight_n
-        );
-    }
-    println!("  below the curve the rover holds; above it, it slips");
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let csv_path = args.out.join("slip_boundary.csv");
-    let mut csv = std::fs::File::create(&csv_path)
-        .with_context(|| format!("writing {}", csv_path.display()))?;
-    writeln!(
-        csv,
-        "mu,slip_force_n,resolution_n,quasi_static_n,mu_weight_n"
-    )?;
-    for p in &points {
+    crate::output::write_atomic(&csv_path, |csv| {
         writeln!(
             csv,
-            "{},{},{},{},{}",
-            p.mu, p.slip_force_n, p.resolution_n, p.quasi_static_n, p.mu_weight_n
+            "mu,slip_force_n,resolution_n,quasi_static_n,mu_weight_n"
         )?;
-    }
+        for p in &points {
+            writeln!(
+                csv,
+                "{},{},{},{},{}",
+                p.mu, p.slip_force_n, p.resolution_n, p.quasi_static_n, p.mu_weight_n
+            )?;
+        }
+        Ok(())
+    })
+    .with_context(|| format!("writing {}", csv_path.display()))?;
     write_json(&args.out.join("slip_boundary.json"), &points)?;
     let series = |f: fn(&crate::experiments::slip_boundary::BoundaryPoint) -> f64| {
         points.iter().map(|p| (p.mu, f(p))).collect()
@@ -121,6 +106,24 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         series(|p| p.mu_weight_n),
     )
     .write_png(&png)?;
+    // The files are written before anything is printed, so `coresim sweep | head` loses none of them.
+    println!(
+        "Slip boundary: {} — horizontal force at the tool tip along ({:.2}, {:.2})",
+        model.name, direction.x, direction.y
+    );
+    println!("    μ   slip force (sim) N   quasi-static N   diff     μ·m·g N");
+    for p in &points {
+        println!(
+            "  {:.2}   {:>8.2} ± {:<5.2}    {:>10.2}   {:+5.2} %   {:>8.2}",
+            p.mu,
+            p.slip_force_n,
+            p.resolution_n,
+            p.quasi_static_n,
+            100.0 * (p.slip_force_n - p.quasi_static_n) / p.quasi_static_n,
+            p.mu_weight_n
+        );
+    }
+    println!("  below the curve the rover holds; above it, it slips");
     println!(
         "wrote {}, slip_boundary.json, {}",
         csv_path.display(),

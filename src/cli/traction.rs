@@ -173,7 +173,8 @@ fn rover_from(args: &Args) -> Rover {
 }
 
 fn write(path: &std::path::Path, text: &str) -> anyhow::Result<()> {
-    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
+    crate::output::write_bytes(path, text.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 fn plot(names: &[&'static str], rover: &Rover, rows: &[RowComparison]) -> anyhow::Result<LinePlot> {

@@ -332,10 +332,7 @@ pub const CSV_HEADER: &str =
 impl Trace {
     /// Writes [`CSV_HEADER`] and one row per sample.
     pub fn write_csv(&self, path: &Path) -> std::io::Result<()> {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)?;
-        }
-        let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
+        let mut out = crate::output::AtomicFile::create(path)?;
         writeln!(out, "{CSV_HEADER}")?;
         for s in &self.samples {
             let l = &s.load;
@@ -352,7 +349,7 @@ impl Trace {
                 s.events
             )?;
         }
-        out.flush()
+        out.commit()
     }
 
     /// End time of the sample in which the last event began, s.

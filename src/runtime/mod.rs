@@ -3,6 +3,7 @@
 
 mod batch;
 mod force_source;
+mod interrupt;
 mod latest;
 mod pacing;
 mod physics_thread;
@@ -12,8 +13,9 @@ mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
 pub use force_source::{ForceSource, ScriptedPush};
+pub use interrupt::{Interrupted, StopFlag};
 pub use latest::LatestSnapshot;
-pub use pacing::Pacing;
+pub use pacing::{Pacing, REALTIME_LAG_LIMIT_S};
 pub use physics_thread::{RunError, RunOptions, RunOutcome, Running, run};
 pub use recorder::{CsvRecorder, csv_header};
 pub use summary::Summary;

@@ -8,6 +8,7 @@ use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
 use super::force_source::ForceSource;
+use super::interrupt::StopFlag;
 use super::latest::LatestSnapshot;
 use super::pacing::{Pacing, wait};
 use super::recorder::CsvRecorder;
@@ -32,6 +33,9 @@ pub struct RunOptions {
     pub latest: Option<LatestSnapshot>,
     /// Ticks done so far, for progress display.
     pub progress: Option<Arc<AtomicU64>>,
+    /// Stop at the next tick boundary once this is raised (SIGINT/SIGTERM); the outcome is then
+    /// marked interrupted.
+    pub stop: Option<StopFlag>,
 }
 
 impl RunOptions {
@@ -44,6 +48,7 @@ impl RunOptions {
             tap_every: None,
             latest: None,
             progress: None,
+            stop: None,
         }
     }
 }
@@ -139,8 +144,12 @@ pub fn run(
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
             let mut input_error = None;
+            let mut late = std::time::Duration::ZERO;
             while state.tick < end_tick {
-                wait(opts.pacing, start, model.tick, state.tick);
+                if opts.stop.as_ref().is_some_and(StopFlag::requested) {
+                    break;
+                }
+                late = late.max(wait(opts.pacing, start, model.tick, state.tick));
                 match tick_once(&model, &mut state, &mut sources) {
                     Ok(()) => {}
                     Err(TickError::Diverged(d)) => {
@@ -179,12 +188,16 @@ pub fn run(
             if let Some(e) = input_error {
                 return Err(e);
             }
-            let summary = Summary::new(
+            let mut summary = Summary::new(
                 &model,
                 &state,
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );
+            summary.interrupted = divergence.is_none()
+                && state.tick < end_tick
+                && opts.stop.as_ref().is_some_and(StopFlag::requested);
+            summary.realtime_lag_s = (opts.pacing == Pacing::Realtime).then(|| late.as_secs_f64());
             Ok(RunOutcome {
                 summary,
                 state,

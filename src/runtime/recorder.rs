@@ -1,9 +1,10 @@
 //! Writes every snapshot to CSV: one row per tick, nothing dropped. Numbers are printed in Rust's
 //! shortest round-trip form, so two identical runs give byte-identical files.
 
-use std::fs::File;
-use std::io::{BufWriter, Write};
-use std::path::{Path, PathBuf};
+use std::io::Write;
+use std::path::Path;
+
+use crate::output::PartialFile;
 
 use crate::sim::snapshot::{ARM_JOINTS, Snapshot, WHEEL_NAMES};
 
@@ -58,28 +59,23 @@ pub fn csv_header() -> String {
     cols.join(",")
 }
 
-/// Appends snapshots to a CSV file.
+/// Appends snapshots to a CSV file, streamed to `PATH.partial` and renamed to `PATH` by
+/// [`CsvRecorder::finish`] (see [`crate::output::partial`]).
 pub struct CsvRecorder {
-    path: PathBuf,
-    out: BufWriter<File>,
+    out: PartialFile,
 }
 
 impl CsvRecorder {
-    /// Creates (or truncates) `path` and writes the header.
+    /// Creates (or truncates) `PATH.partial` and writes the header.
     pub fn create(path: &Path) -> std::io::Result<Self> {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)?;
-        }
-        let mut out = BufWriter::new(File::create(path)?);
+        let mut out = PartialFile::create(path)?;
         writeln!(out, "{}", csv_header())?;
-        Ok(Self {
-            path: path.to_path_buf(),
-            out,
-        })
+        Ok(Self { out })
     }
 
+    /// The final path (the rows are in `PATH.partial` until [`CsvRecorder::finish`]).
     pub fn path(&self) -> &Path {
-        &self.path
+        self.out.target()
     }
 
     /// Writes one row.
@@ -132,8 +128,8 @@ impl CsvRecorder {
         )
     }
 
-    /// Flushes buffered rows to disk.
-    pub fn finish(mut self) -> std::io::Result<()> {
-        self.out.flush()
+    /// Flushes buffered rows to disk and gives the file its final name.
+    pub fn finish(self) -> std::io::Result<()> {
+        self.out.finish()
     }
 }

@@ -47,6 +47,10 @@ pub struct Summary {
     pub realtime_factor: f64,
     /// The diagnosis if the run diverged.
     pub diverged: Option<String>,
+    /// Whether a signal (SIGINT, SIGTERM) stopped the run before its end; `ticks` says where.
+    pub interrupted: bool,
+    /// Paced runs: the most a tick started behind its wall-clock deadline, s (`None`: not paced).
+    pub realtime_lag_s: Option<f64>,
 }
 
 impl Summary {
@@ -86,6 +90,8 @@ impl Summary {
                 f64::INFINITY
             },
             diverged,
+            interrupted: false,
+            realtime_lag_s: None,
         }
     }
 }
@@ -153,6 +159,9 @@ impl std::fmt::Display for Summary {
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;
+        }
+        if self.interrupted {
+            writeln!(f, "  INTERRUPTED at t = {:.3} s", self.sim_time_s)?;
         }
         write!(
             f,

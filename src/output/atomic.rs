@@ -1,0 +1,115 @@
+//! Files that appear whole or not at all: written under a temporary name in the target's own folder,
+//! flushed to disk, then renamed over the target. A failed or abandoned write leaves the target as it
+//! was (absent, or the previous complete file) and removes its temporary file.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// A temporary file that becomes `target` on [`AtomicFile::commit`]; dropped uncommitted, it is removed.
+pub struct AtomicFile {
+    target: PathBuf,
+    temp: PathBuf,
+    out: Option<BufWriter<File>>,
+}
+
+/// The temporary name for `target`: hidden, in the same folder (so the rename never crosses file
+/// systems), unique to this process, and with the target's extension kept (tools such as ffmpeg choose
+/// the format by extension).
+pub fn temp_path(target: &Path) -> PathBuf {
+    let name = target
+        .file_name()
+        .map_or_else(|| "output".into(), |n| n.to_string_lossy().into_owned());
+    let ext = target
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    target.with_file_name(format!(".{name}.tmp-{}{ext}", std::process::id()))
+}
+
+/// Creates the parent folder of `path` if it has one.
+pub fn create_parent(path: &Path) -> std::io::Result<()> {
+    match path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(dir) => std::fs::create_dir_all(dir),
+        None => Ok(()),
+    }
+}
+
+impl AtomicFile {
+    /// Opens a temporary file beside `target` (creating the folder).
+    pub fn create(target: &Path) -> std::io::Result<Self> {
+        create_parent(target)?;
+        let temp = temp_path(target);
+        let out = BufWriter::new(File::create(&temp)?);
+        Ok(Self {
+            target: target.to_path_buf(),
+            temp,
+            out: Some(out),
+        })
+    }
+
+    /// Flushes, syncs and renames the temporary file over the target.
+    pub fn commit(mut self) -> std::io::Result<()> {
+        let Some(out) = self.out.take() else {
+            return Ok(());
+        };
+        let file = out.into_inner().map_err(|e| e.into_error())?;
+        file.sync_all()?;
+        drop(file);
+        std::fs::rename(&self.temp, &self.target)
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match &mut self.out {
+            Some(out) => out.write(buf),
+            None => Err(std::io::Error::other("write after commit")),
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.out {
+            Some(out) => out.flush(),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if self.out.take().is_some() {
+            // Best effort: an abandoned temporary file is never worth a second error.
+            let _ = std::fs::remove_file(&self.temp);
+        }
+    }
+}
+
+/// Writes `path` atomically with `fill`; if `fill` or the commit fails, `path` is left as it was.
+pub fn write_atomic(
+    path: &Path,
+    fill: impl FnOnce(&mut AtomicFile) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let mut file = AtomicFile::create(path)?;
+    fill(&mut file)?;
+    file.commit()
+}
+
+/// Writes `bytes` to `path` atomically.
+pub fn write_bytes(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    write_atomic(path, |f| f.write_all(bytes))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn temp_name_is_hidden_beside_the_target_and_keeps_the_extension() {
+        let t = temp_path(Path::new("out/run/video.mp4"));
+        assert_eq!(t.parent(), Some(Path::new("out/run")));
+        let name = t.file_name().unwrap().to_string_lossy().into_owned();
+        assert!(name.starts_with(".video.mp4.tmp-"), "{name}");
+        assert!(name.ends_with(".mp4"), "{name}");
+    }
+}
