@@ -16,6 +16,7 @@ pub mod font;
 pub mod image_io;
 pub mod math;
 pub mod model;
+pub mod number;
 pub mod output;
 pub mod plot;
 pub mod render;

@@ -7,7 +7,7 @@ use anyhow::Context;
 
 use crate::model::Model;
 use crate::render::extract::Extractor;
-use crate::render::{Camera, Image, Renderer};
+use crate::render::{Camera, Image, RenderError, Renderer};
 use crate::sim::snapshot::Snapshot;
 
 /// Renders snapshots to `DIR/frame_00000.png`, `frame_00001.png`, ...
@@ -30,7 +30,7 @@ impl FrameWriter {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         Ok(Self {
             dir: dir.to_path_buf(),
-            renderer: Renderer::new(w, h)?,
+            renderer: open_renderer(w, h)?,
             extractor: Extractor::new(model),
             camera,
             image: Image::filled(w, h, [0; 4]),
@@ -55,6 +55,16 @@ impl FrameWriter {
     pub fn dir(&self) -> &Path {
         &self.dir
     }
+}
+
+/// A renderer for `w` × `h` images; a size the adapter cannot take is reported against `--size`.
+pub fn open_renderer(w: u32, h: u32) -> anyhow::Result<Renderer> {
+    Renderer::new(w, h).map_err(|e| match e {
+        RenderError::Size { .. } | RenderError::TooLarge { .. } => {
+            anyhow::Error::new(e).context(format!("--size {w}x{h}"))
+        }
+        e => e.into(),
+    })
 }
 
 /// Ticks between frames for `fps` frames per second at `tick_rate_hz`; they must divide exactly so frame

@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use super::common::{ScenarioOverrides, load_model, parse_size};
+use crate::render::Camera;
 use crate::render::extract::Extractor;
-use crate::render::{Camera, Renderer};
 use crate::runtime::{simulate, sources};
 use crate::sim::State;
 
@@ -31,15 +31,16 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let mut model = load_model(&args.scenario)?;
     args.overrides.apply(&mut model)?;
+    let max = crate::model::plausibility::MAX_DURATION_S;
     anyhow::ensure!(
-        args.at.is_finite() && args.at >= 0.0,
-        "--at {}: must be >= 0",
+        args.at.is_finite() && (0.0..=max).contains(&args.at),
+        "--at {}: must be in [0, {max}] s",
         args.at
     );
     let camera: Camera = args.camera.parse()?;
     let (w, h) = parse_size(&args.size)?;
     super::outputs::render_plan(&args).prepare()?;
-    let mut renderer = Renderer::new(w, h)?;
+    let mut renderer = super::frames::open_renderer(w, h)?;
     let mut state = State::new(&model);
     let ticks = (args.at * f64::from(model.tick_rate_hz)).round() as u64;
     simulate(&model, &mut state, &mut sources(&model)?, ticks, |_| {})?;

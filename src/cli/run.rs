@@ -57,11 +57,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut model = load_model(&args.scenario)?;
     args.overrides.apply(&mut model)?;
     let duration = args.duration.unwrap_or(model.duration_s);
-    anyhow::ensure!(
-        duration.is_finite() && duration > 0.0,
-        "--duration {duration}: must be > 0"
-    );
-    let ticks = (duration * f64::from(model.tick_rate_hz)).round() as u64;
+    let ticks = crate::model::plausibility::run_ticks(duration, model.tick_rate_hz)
+        .map_err(|reason| anyhow::anyhow!("--duration {duration}: {reason}"))?;
     let camera: Camera = args.camera.parse()?;
     let size = parse_size(&args.size)?;
     super::outputs::run_plan(&args).prepare()?;
@@ -158,7 +155,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .into());
     }
     if let Some(d) = outcome.divergence {
-        return Err(anyhow::anyhow!(d)
+        let cause = outcome.summary.divergence_cause.unwrap_or_default();
+        return Err(anyhow::anyhow!("{d}; likely cause: {cause}")
             .context("the run stopped early; everything before the divergence was recorded"));
     }
     if let Some(lag) = outcome

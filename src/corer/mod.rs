@@ -53,7 +53,7 @@ pub enum ToolSpec {
 /// A bad tool parameter, naming the field (as a path inside the tool's parameters) and its value.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ToolParamError {
-    #[error("tool parameter `{tool}.{field}` = {value}: {reason}")]
+    #[error("tool parameter `{tool}.{field}` = {}: {reason}", crate::number::shown(*value))]
     Invalid {
         tool: &'static str,
         field: &'static str,
@@ -85,6 +85,15 @@ impl ToolKind {
         match self {
             ToolKind::Ultrasonic => Quantity::AxialForce,
             _ => Quantity::Torque,
+        }
+    }
+
+    /// The variant's name in a scenario file (`tool: Some(RotaryPercussive(...))`).
+    pub fn scenario_name(self) -> &'static str {
+        match self {
+            ToolKind::RotaryFriction => "RotaryFriction",
+            ToolKind::RotaryPercussive => "RotaryPercussive",
+            ToolKind::Ultrasonic => "Ultrasonic",
         }
     }
 
@@ -185,6 +194,13 @@ pub struct ToolLoad {
 }
 
 impl ToolLoad {
+    /// Whether every component is finite.
+    pub fn is_finite(&self) -> bool {
+        self.axial_force_n.is_finite()
+            && self.torque_nm.is_finite()
+            && self.lateral_force_n.iter().all(|f| f.is_finite())
+    }
+
     /// `self + w·other`, component by component.
     #[inline]
     fn add_scaled(&mut self, w: f64, other: &ToolLoad) {

@@ -6,6 +6,28 @@ use super::params::{
     DrillParams, Drive, MountParams, RotaryFrictionParams, RotaryPercussiveParams, UltrasonicParams,
 };
 
+/// Fastest drive a tool may be given, rev/min: ten times the Honeybee's 200 and above the percussive
+/// tool's 800; beyond it the drill's sliding speeds leave the friction law's range and the sub-stepping
+/// cost grows without bound.
+pub const MAX_RPM: f64 = 3000.0;
+
+/// Shortest sub-step a tool may ask for, s. A tenth of the ultrasonic default (1 µs); at ≈ 10 ns per
+/// sub-step this costs ≈ 0.1 s of computing per simulated second. Smaller values hang a run.
+pub const MIN_SUBSTEP_S: f64 = 1.0e-7;
+
+/// Most sub-steps one impact may be divided into (the default is 20).
+pub const MAX_SUBSTEPS_PER_IMPACT: u32 = 1000;
+
+/// Most impacts per revolution (the paper's tool has 3).
+pub const MAX_IMPACTS_PER_REVOLUTION: u32 = 100;
+
+/// Most impact sub-steps per second of tool time: `rpm/60 · per_revolution · substeps_per_impact`
+/// (the default is 800 sub-steps/s); the same cost bound as [`MIN_SUBSTEP_S`].
+pub const MAX_IMPACT_SUBSTEPS_PER_S: f64 = 1.0e7;
+
+/// Highest horn frequency, Hz: ultrasonic drills run at 20–40 kHz (the USDC at 22.5 kHz).
+pub const MAX_HORN_FREQUENCY_HZ: f64 = 1.0e5;
+
 /// What a value must be.
 #[derive(Clone, Copy)]
 enum Rule {
@@ -13,6 +35,8 @@ enum Rule {
     NonNegative,
     /// Closed interval.
     Within(f64, f64),
+    /// At least this, finite.
+    AtLeast(f64),
 }
 
 fn check(
@@ -32,7 +56,15 @@ fn check(
         ),
         Rule::Within(lo, hi) => (
             value.is_finite() && (lo..=hi).contains(&value),
-            format!("must lie between {lo} and {hi}"),
+            format!(
+                "must lie between {} and {}",
+                crate::number::shown(lo),
+                crate::number::shown(hi)
+            ),
+        ),
+        Rule::AtLeast(lo) => (
+            value.is_finite() && value >= lo,
+            format!("must be finite and at least {}", crate::number::shown(lo)),
         ),
     };
     if ok {
@@ -97,7 +129,12 @@ impl DrillParams {
             self.lever_damping_n_s_per_m,
             NonNegative,
         )?;
-        check(tool, "drill.max_substep_s", self.max_substep_s, Positive)?;
+        check(
+            tool,
+            "drill.max_substep_s",
+            self.max_substep_s,
+            AtLeast(MIN_SUBSTEP_S),
+        )?;
         // The explicit integrator needs ≥ 10 sub-steps per period of the fastest spring–mass mode.
         let m_min = self.bit_mass_kg.min(self.lever_mass_kg);
         let k_sum = self.main_stiffness_n_per_m + self.secondary_stiffness_n_per_m;
@@ -157,9 +194,10 @@ impl RotaryFrictionParams {
         const T: &str = "rotary_friction";
         check(T, "preload_n", self.preload_n, Rule::Positive)?;
         check(T, "rpm", self.rpm, Rule::Positive)?;
+        check(T, "rpm", self.rpm, Rule::Within(0.0, MAX_RPM))?;
         self.drill.validate(T)?;
         if let Some(m) = &self.mount {
-            m.validate(T)?;
+            m.validate(T, self.drill.max_substep_s)?;
         }
         Ok(())
     }
@@ -170,6 +208,7 @@ impl RotaryPercussiveParams {
         const T: &str = "rotary_percussive";
         check(T, "preload_n", self.preload_n, Rule::Positive)?;
         check(T, "rpm", self.rpm, Rule::Positive)?;
+        check(T, "rpm", self.rpm, Rule::Within(0.0, MAX_RPM))?;
         self.drill.validate(T)?;
         let i = &self.impact;
         check(T, "impact.amplitude_n", i.amplitude_n, Rule::NonNegative)?;
@@ -182,12 +221,33 @@ impl RotaryPercussiveParams {
                 "must be at least 1".into(),
             ));
         }
-        if i.substeps_per_impact == 0 {
+        if i.per_revolution > MAX_IMPACTS_PER_REVOLUTION {
+            return Err(inconsistent(
+                T,
+                "impact.per_revolution",
+                f64::from(i.per_revolution),
+                format!("must be at most {MAX_IMPACTS_PER_REVOLUTION}"),
+            ));
+        }
+        if !(1..=MAX_SUBSTEPS_PER_IMPACT).contains(&i.substeps_per_impact) {
             return Err(inconsistent(
                 T,
                 "impact.substeps_per_impact",
-                0.0,
-                "must be at least 1".into(),
+                f64::from(i.substeps_per_impact),
+                format!("must be in 1..={MAX_SUBSTEPS_PER_IMPACT}"),
+            ));
+        }
+        let per_s =
+            self.rpm / 60.0 * f64::from(i.per_revolution) * f64::from(i.substeps_per_impact);
+        if per_s > MAX_IMPACT_SUBSTEPS_PER_S {
+            return Err(inconsistent(
+                T,
+                "impact.substeps_per_impact",
+                f64::from(i.substeps_per_impact),
+                format!(
+                    "gives {per_s:.3e} impact sub-steps per second (rpm/60 · per_revolution · \
+                     substeps_per_impact), more than {MAX_IMPACT_SUBSTEPS_PER_S:e}"
+                ),
             ));
         }
         let period = 60.0 / (self.rpm * f64::from(i.per_revolution));
@@ -203,7 +263,7 @@ impl RotaryPercussiveParams {
             ));
         }
         if let Some(m) = &self.mount {
-            m.validate(T)?;
+            m.validate(T, self.drill.max_substep_s)?;
         }
         Ok(())
     }
@@ -215,6 +275,12 @@ impl UltrasonicParams {
         const T: &str = "ultrasonic";
         check(T, "preload_n", self.preload_n, NonNegative)?;
         check(T, "horn_frequency_hz", self.horn_frequency_hz, Positive)?;
+        check(
+            T,
+            "horn_frequency_hz",
+            self.horn_frequency_hz,
+            Within(0.0, MAX_HORN_FREQUENCY_HZ),
+        )?;
         check(T, "horn_amplitude_m", self.horn_amplitude_m, NonNegative)?;
         check(T, "horn_mass_kg", self.horn_mass_kg, Positive)?;
         check(T, "free_mass_kg", self.free_mass_kg, Positive)?;
@@ -244,7 +310,12 @@ impl UltrasonicParams {
             Within(0.0, 1.0),
         )?;
         check(T, "power_w", self.power_w, Positive)?;
-        check(T, "max_substep_s", self.max_substep_s, Positive)?;
+        check(
+            T,
+            "max_substep_s",
+            self.max_substep_s,
+            AtLeast(MIN_SUBSTEP_S),
+        )?;
         let horn_period = 1.0 / self.horn_frequency_hz;
         if self.max_substep_s > horn_period / 16.0 {
             return Err(inconsistent(
@@ -263,14 +334,56 @@ impl UltrasonicParams {
             ));
         }
         if let Some(m) = &self.mount {
-            m.validate(T)?;
+            m.validate(T, self.max_substep_s)?;
         }
         Ok(())
     }
 }
 
+/// Semi-implicit Euler on m·q̈ = F − k·q − c·q̇ with step h is stable when h·(2c/m + h·k/m) < 4 (Jury's
+/// test on its characteristic polynomial λ² − (2 − a − b)·λ + (1 − a), a = h·c/m, b = h²·k/m); half of
+/// that is required, so the mount's own response is not distorted by the integrator either.
+fn mount_channel(
+    tool: &'static str,
+    fields: [&'static str; 3],
+    inertia: f64,
+    stiffness: f64,
+    damping: f64,
+    h: f64,
+) -> Result<(), ToolParamError> {
+    let growth = h * (2.0 * damping / inertia + h * stiffness / inertia);
+    if growth > 2.0 {
+        let [inertia_field, stiffness_field, damping_field] = fields;
+        let field = if 2.0 * damping / inertia >= h * stiffness / inertia {
+            damping_field
+        } else {
+            stiffness_field
+        };
+        let value = if field == damping_field {
+            damping
+        } else {
+            stiffness
+        };
+        return Err(inconsistent(
+            tool,
+            field,
+            value,
+            format!(
+                "makes the mount unstable at the tool's {h:.3e} s sub-step: h·(2c/m + h·k/m) = \
+                 {growth:.3e}, must be at most 2 (with {inertia_field} = {inertia})"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 impl MountParams {
-    pub(crate) fn validate(&self, tool: &'static str) -> Result<(), ToolParamError> {
+    /// Checks every field, and the mount's stability at the tool's longest sub-step `max_substep_s`.
+    pub(crate) fn validate(
+        &self,
+        tool: &'static str,
+        max_substep_s: f64,
+    ) -> Result<(), ToolParamError> {
         use Rule::*;
         check(tool, "mount.body_mass_kg", self.body_mass_kg, Positive)?;
         check(
@@ -302,6 +415,30 @@ impl MountParams {
             "mount.torsional_damping_nm_s_per_rad",
             self.torsional_damping_nm_s_per_rad,
             NonNegative,
+        )?;
+        mount_channel(
+            tool,
+            [
+                "mount.body_mass_kg",
+                "mount.stiffness_n_per_m",
+                "mount.damping_n_s_per_m",
+            ],
+            self.body_mass_kg,
+            self.stiffness_n_per_m,
+            self.damping_n_s_per_m,
+            max_substep_s,
+        )?;
+        mount_channel(
+            tool,
+            [
+                "mount.body_inertia_kg_m2",
+                "mount.torsional_stiffness_nm_per_rad",
+                "mount.torsional_damping_nm_s_per_rad",
+            ],
+            self.body_inertia_kg_m2,
+            self.torsional_stiffness_nm_per_rad,
+            self.torsional_damping_nm_s_per_rad,
+            max_substep_s,
         )?;
         Ok(())
     }

@@ -125,6 +125,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     }
     c.non_negative("tool_start_s", s.tool_start_s)?;
     let push = s.push.as_ref().map(|p| compile_push(&c, p)).transpose()?;
+    super::plausibility::check(s, &c)?;
 
     let layout = layout(r, a, chassis_mass);
     let terrain = Terrain::inclined(

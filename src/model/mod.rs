@@ -1,6 +1,7 @@
 //! The compiled model: immutable during a run, SI units, validated. Built once from a `Scenario`.
 
 mod compile;
+pub mod plausibility;
 mod rover;
 mod terrain;
 mod validate;

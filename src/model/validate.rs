@@ -12,7 +12,7 @@ impl Checker<'_> {
         ScenarioError::Invalid {
             file: self.file.to_string(),
             field: field.to_string(),
-            value: format!("{value}"),
+            value: crate::number::shown(value),
             reason: reason.to_string(),
         }
     }

@@ -50,6 +50,17 @@ pub enum RenderError {
         value: u32,
         max: u32,
     },
+    /// The image's readback buffer is larger than the adapter allows.
+    #[error(
+        "image size {width}x{height}: its readback buffer needs {bytes} bytes, more than the \
+         adapter's limit of {max_bytes} bytes"
+    )]
+    TooLarge {
+        width: u32,
+        height: u32,
+        bytes: u64,
+        max_bytes: u64,
+    },
     /// A frame field is not finite or out of range (see `Frame::validate`).
     #[error("frame {field} = {value}: {reason}")]
     InvalidFrame {

@@ -52,6 +52,13 @@ fn texture(
 }
 
 impl Targets {
+    /// Size of the staging buffer for `width` × `height` RGBA8 with rows padded to 256 bytes, bytes.
+    pub fn readback_bytes(width: u32, height: u32) -> u64 {
+        let padded_row =
+            (u64::from(width) * 4).next_multiple_of(u64::from(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT));
+        padded_row * u64::from(height)
+    }
+
     /// Creates targets of `width` × `height` with `samples` MSAA.
     pub fn new(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Self {
         let attach = wgpu::TextureUsages::RENDER_ATTACHMENT;
@@ -91,7 +98,7 @@ impl Targets {
             * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let staging = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
-            size: padded_row as u64 * height as u64,
+            size: Self::readback_bytes(width, height),
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });

@@ -90,6 +90,16 @@ impl Renderer {
                 return Err(RenderError::Size { field, value, max });
             }
         }
+        let bytes = Targets::readback_bytes(width, height);
+        let max_bytes = gpu.device.limits().max_buffer_size;
+        if bytes > max_bytes {
+            return Err(RenderError::TooLarge {
+                width,
+                height,
+                bytes,
+                max_bytes,
+            });
+        }
         let device = &gpu.device;
         // wgpu panics on errors outside an error scope; inside one they become a `RenderError`.
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);

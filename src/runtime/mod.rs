@@ -2,6 +2,7 @@
 //! Only this module sleeps; the simulation itself never knows about wall-clock time.
 
 mod batch;
+mod diagnosis;
 mod force_source;
 mod interrupt;
 mod latest;
@@ -12,6 +13,7 @@ mod summary;
 mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
+pub use diagnosis::likely_cause;
 pub use force_source::{ForceSource, ScriptedPush};
 pub use interrupt::{Interrupted, StopFlag};
 pub use latest::LatestSnapshot;

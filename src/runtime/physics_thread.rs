@@ -7,6 +7,7 @@ use std::sync::mpsc::{Receiver, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
+use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
 use super::interrupt::StopFlag;
 use super::latest::LatestSnapshot;
@@ -197,6 +198,7 @@ pub fn run(
             summary.interrupted = divergence.is_none()
                 && state.tick < end_tick
                 && opts.stop.as_ref().is_some_and(StopFlag::requested);
+            summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
             summary.realtime_lag_s = (opts.pacing == Pacing::Realtime).then(|| late.as_secs_f64());
             Ok(RunOutcome {
                 summary,

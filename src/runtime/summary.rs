@@ -47,6 +47,8 @@ pub struct Summary {
     pub realtime_factor: f64,
     /// The diagnosis if the run diverged.
     pub diverged: Option<String>,
+    /// The likeliest cause of the divergence, with the quantity that names it (`runtime::likely_cause`).
+    pub divergence_cause: Option<String>,
     /// Whether a signal (SIGINT, SIGTERM) stopped the run before its end; `ticks` says where.
     pub interrupted: bool,
     /// Paced runs: the most a tick started behind its wall-clock deadline, s (`None`: not paced).
@@ -90,6 +92,7 @@ impl Summary {
                 f64::INFINITY
             },
             diverged,
+            divergence_cause: None,
             interrupted: false,
             realtime_lag_s: None,
         }
@@ -159,6 +162,9 @@ impl std::fmt::Display for Summary {
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;
+            if let Some(c) = &self.divergence_cause {
+                writeln!(f, "  likely cause: {c}")?;
+            }
         }
         if self.interrupted {
             writeln!(f, "  INTERRUPTED at t = {:.3} s", self.sim_time_s)?;

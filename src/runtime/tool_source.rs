@@ -61,6 +61,14 @@ impl ForceSource for ToolSource {
             return Ok(());
         }
         let load = self.corer.advance(model.dt_s);
+        if !load.is_finite() {
+            return Err(LoadError::Tool {
+                tool: self.corer.kind().scenario_name(),
+                time_s,
+                axial_n: load.axial_force_n,
+                torque_nm: load.torque_nm,
+            });
+        }
         let k = ((time_s - self.start_s) / PRESS_ON_S).min(1.0);
         let force =
             (-x * load.axial_force_n + y * load.lateral_force_n[0] + z * load.lateral_force_n[1])

@@ -12,13 +12,40 @@ pub use spec::*;
 
 use std::path::Path;
 
+/// Largest scenario file read, bytes. The bundled ones are under 2 KB; reading stops here, so a device
+/// such as `/dev/zero` or a wrong file is refused instead of filling memory.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
 /// Reads and parses a scenario file. Syntax errors and unknown fields carry the file, line and column.
 pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-        file: path.display().to_string(),
+    use std::io::Read;
+    let file = path.display().to_string();
+    let io = |source| ScenarioError::Io {
+        file: file.clone(),
         source,
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(ScenarioError::TooLarge {
+            file,
+            limit: MAX_FILE_BYTES,
+        });
+    }
+    let text = String::from_utf8(bytes).map_err(|e| ScenarioError::Syntax {
+        file: file.clone(),
+        line: 0,
+        column: 0,
+        message: format!(
+            "not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ),
     })?;
-    parse(&text, &path.display().to_string())
+    parse(&text, &file)
 }
 
 /// Parses scenario text; `file` names it in errors.

@@ -57,6 +57,21 @@ pub enum LoadError {
     TooMany(#[from] TooManyLoads),
     #[error(transparent)]
     NonFinite(#[from] NonFiniteLoad),
+    /// The coring tool's own model produced a non-finite load (names the scenario's `tool` fields).
+    #[error(
+        "field `tool` ({tool}): the tool model's load became non-finite at t = {time_s} s (axial \
+         {axial_n} N, torque {torque_nm} N·m): its sub-stepped springs went unstable; lower \
+         `max_substep_s` or the stiffness and damping under `tool` (`mount`, `drill`)"
+    )]
+    Tool {
+        tool: &'static str,
+        /// s.
+        time_s: f64,
+        /// N.
+        axial_n: f64,
+        /// N·m.
+        torque_nm: f64,
+    },
 }
 
 impl Inputs {

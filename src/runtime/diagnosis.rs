@@ -1,0 +1,57 @@
+//! The likeliest cause of a divergence, named from the model and the state it stopped in: the applied
+//! load against the rover's weight, else the stiffest spring against the tick.
+
+use crate::model::Model;
+use crate::number::shown;
+use crate::sim::State;
+
+/// An applied force above this many times the rover's weight is named as the cause: a braked rover
+/// whose wheels hold at most μ·m·g cannot resist it, and the step is flung.
+const FORCE_TO_WEIGHT: f64 = 1.0;
+
+/// One sentence naming the likeliest cause and the quantity that points to it.
+pub fn likely_cause(model: &Model, state: &State) -> String {
+    let s = &state.snapshot;
+    let applied: f64 = s.applied[..s.applied_count]
+        .iter()
+        .map(|a| magnitude(a.wrench.force))
+        .sum();
+    let weight = model.weight_n();
+    if applied > FORCE_TO_WEIGHT * weight {
+        return format!(
+            "the applied force, {} N, is {}× the rover's weight m·g = {weight:.2} N (push or tool)",
+            shown(applied),
+            shown(applied / weight)
+        );
+    }
+    let share_kg = model.mass_kg() / 6.0;
+    let (name, k) = if model.friction.grip_n_per_m > model.contact.stiffness_n_per_m {
+        ("friction.grip_n_per_m", model.friction.grip_n_per_m)
+    } else {
+        ("contact.stiffness_n_per_m", model.contact.stiffness_n_per_m)
+    };
+    let period_s = std::f64::consts::TAU * (share_kg / k).sqrt();
+    let tool = if model.corer.is_some() {
+        ", or the tool's springs (`tool`)"
+    } else {
+        ""
+    };
+    format!(
+        "the applied force ({} N) is within the rover's weight ({weight:.2} N); the stiffest wheel \
+         spring, {name} = {} N/m, has a {period_s:.4} s period ({:.0} ticks){tool}, and the arm gains \
+         (arm.kp_nm_per_rad, arm.kd_nms_per_rad) act on light links: check those",
+        shown(applied),
+        shown(k),
+        (period_s / model.dt_s).floor()
+    )
+}
+
+/// |v| without overflow for components near f64::MAX (a 1e300 N push is 1e300 N, not ∞).
+fn magnitude(v: crate::math::DVec3) -> f64 {
+    let m = v.abs().max_element();
+    if m > 0.0 && m.is_finite() {
+        m * (v / m).length()
+    } else {
+        m
+    }
+}
