@@ -83,6 +83,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if !(args.slope.is_finite() && (0.0..90.0).contains(&args.slope)) {
         anyhow::bail!("--slope = {}: must be in [0, 90) degrees", args.slope);
     }
+    use crate::model::plausibility::{MAX_GRAVITY_MPS2, MAX_TOTAL_MASS_KG};
+    for (flag, value, max) in [
+        ("--mass", args.mass, MAX_TOTAL_MASS_KG),
+        ("--gravity", args.gravity, MAX_GRAVITY_MPS2),
+    ] {
+        anyhow::ensure!(
+            value <= max,
+            "{flag} = {}: must be at most {max} (the scenario bound, model::plausibility)",
+            crate::number::shown(value)
+        );
+    }
     let names: Vec<&'static str> = if args.soil.is_empty() {
         PRESETS.iter().map(|p| p.name).collect()
     } else {

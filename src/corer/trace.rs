@@ -325,9 +325,23 @@ pub fn steady_state_index(
 }
 
 /// Columns of [`Trace::write_csv`]: time (s), the load on the arm (N·m, N), stem speed (rev/min), bit
-/// sliding speed (m/s) and the event count; the two speeds are NaN for the ultrasonic tool.
+/// sliding speed (m/s) and the event count; the two speeds are empty cells for the ultrasonic tool
+/// (it has neither), so the file holds no non-finite number.
 pub const CSV_HEADER: &str =
     "t_s,torque_nm,axial_force_n,lateral_y_n,lateral_z_n,drive_rpm,bit_speed_m_per_s,events";
+
+/// A CSV cell: the value with `.1` decimals, or empty for NaN (a quantity the tool does not have).
+struct Cell(f64, usize);
+
+impl std::fmt::Display for Cell {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.0.is_nan() {
+            Ok(())
+        } else {
+            write!(f, "{:.*}", self.1, self.0)
+        }
+    }
+}
 
 impl Trace {
     /// Writes [`CSV_HEADER`] and one row per sample.
@@ -338,14 +352,14 @@ impl Trace {
             let l = &s.load;
             writeln!(
                 out,
-                "{:.6},{:.6},{:.6},{:.6},{:.6},{:.3},{:.6},{}",
+                "{:.6},{:.6},{:.6},{:.6},{:.6},{},{},{}",
                 s.t_s,
                 l.torque_nm,
                 l.axial_force_n,
                 l.lateral_force_n[0],
                 l.lateral_force_n[1],
-                s.drive_rpm,
-                s.bit_speed_m_per_s,
+                Cell(s.drive_rpm, 3),
+                Cell(s.bit_speed_m_per_s, 6),
                 s.events
             )?;
         }

@@ -189,6 +189,38 @@ impl DrillParams {
     }
 }
 
+/// The motor's torque–speed line acts on the rotor as a damper of `slope = (stall − rated)/ω` (N·m·s/rad,
+/// ω the tool's speed in rad/s); the explicit sub-step h keeps it stable for h·slope/J < 2, and half of
+/// that is required. Slow tools make the line steep: this is what bounds `rpm` from below.
+fn drive_stability(
+    tool: &'static str,
+    rpm: f64,
+    drill: &DrillParams,
+) -> Result<(), ToolParamError> {
+    let Drive::Motor(m) = &drill.drive else {
+        return Ok(());
+    };
+    let omega = rpm * std::f64::consts::TAU / 60.0;
+    let slope = (m.stall_torque_nm - m.rated_torque_nm) / omega;
+    let growth = drill.max_substep_s * slope / m.rotor_inertia_kg_m2;
+    if growth > 1.0 {
+        return Err(inconsistent(
+            tool,
+            "rpm",
+            rpm,
+            format!(
+                "makes the drive's torque–speed line too steep for the {} s sub-step: slope \
+                 (stall − rated)/ω = {slope:.3e} N·m·s/rad on the {} kg·m² rotor gives h·slope/J = \
+                 {growth:.3}, must be \
+                 at most 1; raise rpm or drill.drive.rotor_inertia_kg_m2, or lower drill.max_substep_s",
+                crate::number::shown(drill.max_substep_s),
+                crate::number::shown(m.rotor_inertia_kg_m2),
+            ),
+        ));
+    }
+    Ok(())
+}
+
 impl RotaryFrictionParams {
     pub fn validate(&self) -> Result<(), ToolParamError> {
         const T: &str = "rotary_friction";
@@ -196,6 +228,7 @@ impl RotaryFrictionParams {
         check(T, "rpm", self.rpm, Rule::Positive)?;
         check(T, "rpm", self.rpm, Rule::Within(0.0, MAX_RPM))?;
         self.drill.validate(T)?;
+        drive_stability(T, self.rpm, &self.drill)?;
         if let Some(m) = &self.mount {
             m.validate(T, self.drill.max_substep_s)?;
         }
@@ -210,6 +243,7 @@ impl RotaryPercussiveParams {
         check(T, "rpm", self.rpm, Rule::Positive)?;
         check(T, "rpm", self.rpm, Rule::Within(0.0, MAX_RPM))?;
         self.drill.validate(T)?;
+        drive_stability(T, self.rpm, &self.drill)?;
         let i = &self.impact;
         check(T, "impact.amplitude_n", i.amplitude_n, Rule::NonNegative)?;
         check(T, "impact.frequency_hz", i.frequency_hz, Rule::Positive)?;

@@ -19,7 +19,8 @@ pub fn likely_cause(model: &Model, state: &State) -> String {
     let weight = model.weight_n();
     if applied > FORCE_TO_WEIGHT * weight {
         return format!(
-            "the applied force, {} N, is {}× the rover's weight m·g = {weight:.2} N (push or tool)",
+            "the applied force, {} N, is {}× the rover's weight m·g = {weight:.2} N: lower `push.force_n` \
+             (--push) or the tool's `preload_n`",
             shown(applied),
             shown(applied / weight)
         );
