@@ -199,7 +199,8 @@ pub fn run(
                 && state.tick < end_tick
                 && opts.stop.as_ref().is_some_and(StopFlag::requested);
             summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
-            summary.realtime_lag_s = (opts.pacing == Pacing::Realtime).then(|| late.as_secs_f64());
+            summary.realtime_lag_s =
+                (opts.pacing == Pacing::Realtime).then_some(late.as_secs_f64());
             Ok(RunOutcome {
                 summary,
                 state,
