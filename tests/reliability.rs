@@ -556,3 +556,29 @@ fn a_headless_render_prints_no_driver_noise() {
     assert!(out.status.success(), "{}", stderr(&out));
     assert_eq!(stderr(&out), "", "stderr of a headless render");
 }
+
+#[test]
+fn a_divergence_names_the_applied_force_against_the_weight() {
+    // A diverging run's hint named no cause ("check applied forces and contact stiffness").
+    let scenario = common::asset("rocky8_flat.ron");
+    let out = coresim(&[
+        "run",
+        s(&scenario),
+        "--duration",
+        "0.2",
+        "--push=-1e9,0,0",
+        "--push-start",
+        "0",
+    ]);
+    assert_refused(
+        &out,
+        &[
+            "diverged",
+            "likely cause",
+            "1000000000 N",
+            "4.367e6×",
+            "228.97 N",
+            "push.force_n",
+        ],
+    );
+}
