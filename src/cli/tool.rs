@@ -23,9 +23,14 @@ pub enum ToolArg {
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Which tool model to run.
-    #[arg(value_enum)]
-    pub tool: ToolArg,
+    /// Which tool model to run, at its defaults (or give --spec instead).
+    #[arg(value_enum, required_unless_present = "spec", conflicts_with = "spec")]
+    pub tool: Option<ToolArg>,
+    /// A tool spec file (RON): what a scenario's `tool:` field holds, e.g.
+    /// `RotaryFriction((preload_n: 155.0, drill: (bit_mass_kg: 0.5)))`; every model parameter can be
+    /// set. The flags below, where given, win over the file's values.
+    #[arg(long, value_name = "FILE.ron")]
+    pub spec: Option<PathBuf>,
     /// Axial preload, N [default: 155 for the rotary tools, 8 for the ultrasonic one].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub preload: Option<f64>,
@@ -38,7 +43,8 @@ pub struct Args {
     /// Folder for the CSV and the plots.
     #[arg(long, value_name = "DIR", default_value = "out/tool")]
     pub out: PathBuf,
-    /// Hold the tool through the testbed's compliant mount (paper section 6); the plots show the rigidly
+    /// Hold the tool through the testbed's compliant mount (paper section 6), the default mount unless
+    /// the spec file has one (a spec with a mount is always run mounted); the plots show the rigidly
     /// held tool beside it.
     #[arg(long)]
     pub mount: bool,
@@ -54,6 +60,7 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let spec = spec_from(&args)?;
     let kind = spec.kind();
+    let mounted_run = spec.mount().is_some();
     let mut options = TraceOptions::for_tool(kind);
     if let Some(d) = args.duration {
         if !(d.is_finite() && d > 0.0) {
@@ -79,7 +86,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .expect("static template")
             .progress_chars("=> "),
     );
-    let runs = if args.mount { 2 } else { 1 };
+    let runs = if mounted_run { 2 } else { 1 };
     let run_one = |spec: &ToolSpec, label: &str, index: u64| {
         bar.set_message(format!("{} ({label})", kind.name()));
         trace_with_progress(spec, &options, |f| {
@@ -87,7 +94,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         })
     };
     let rigid = run_one(&spec.with_mount(None), "rigid", 0)?;
-    let mounted = if args.mount {
+    let mounted = if mounted_run {
         Some(run_one(&spec, "mounted", 1)?)
     } else {
         None
@@ -95,7 +102,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     bar.finish_and_clear();
 
     let main = mounted.as_ref().unwrap_or(&rigid);
-    print_summary(main, args.mount);
+    print_summary(main, mounted_run);
     if let Some(m) = &mounted {
         let q = rigid.stats.quantity;
         println!(
@@ -109,7 +116,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
 
-    let stem = if args.mount {
+    let stem = if mounted_run {
         format!("{}-mount", kind.name())
     } else {
         kind.name().to_string()
@@ -167,45 +174,54 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The tool's parameters: paper defaults, changed by the flags, each flag checked on its own first so
-/// that the error names the flag.
+/// The tool's parameters: the spec file's (checked on their own, so that an error names the file) or
+/// the paper defaults, then the flags, which win over the file. Both go through the one validator,
+/// [`ToolSpec::validate`]; an error after the flags names them.
 fn spec_from(args: &Args) -> anyhow::Result<ToolSpec> {
-    if let Some(p) = args.preload
-        && !(p.is_finite() && p >= 0.0)
-    {
-        bail!("--preload {p}: the preload must be a finite, non-negative force in newtons");
-    }
-    if let Some(r) = args.rpm
-        && !(r.is_finite() && r > 0.0)
-    {
-        bail!(
-            "--rpm {r}: the stem speed must be a finite, positive number of revolutions per minute"
-        );
-    }
-    let spec = match args.tool {
-        ToolArg::RotaryFriction => ToolSpec::RotaryFriction(RotaryFrictionParams::default()),
-        ToolArg::RotaryPercussive => ToolSpec::RotaryPercussive(RotaryPercussiveParams::default()),
-        ToolArg::Ultrasonic => {
-            if args.rpm.is_some() {
-                bail!("--rpm does not apply to the ultrasonic tool (it does not turn)");
-            }
-            if args.constant_speed {
-                bail!("--constant-speed does not apply to the ultrasonic tool (it has no drive)");
-            }
-            ToolSpec::Ultrasonic(UltrasonicParams::default())
+    let mut spec = match (&args.spec, args.tool) {
+        (Some(path), _) => crate::scenario::load_tool(path)?,
+        (None, Some(ToolArg::RotaryFriction)) => {
+            ToolSpec::RotaryFriction(RotaryFrictionParams::default())
+        }
+        (None, Some(ToolArg::RotaryPercussive)) => {
+            ToolSpec::RotaryPercussive(RotaryPercussiveParams::default())
+        }
+        (None, Some(ToolArg::Ultrasonic)) => ToolSpec::Ultrasonic(UltrasonicParams::default()),
+        (None, None) => {
+            bail!("name a tool (rotary-friction, rotary-percussive, ultrasonic) or give --spec")
         }
     };
-    let mut spec = spec.with_mount(args.mount.then(MountParams::default));
-    if let Some(p) = args.preload {
-        *spec.preload_mut() = p;
-    }
-    if let Some((rpm, drill)) = spec.rotary_mut() {
-        *rpm = args.rpm.unwrap_or(*rpm);
+    if spec.kind() == ToolKind::Ultrasonic {
+        if args.rpm.is_some() {
+            bail!("--rpm does not apply to the ultrasonic tool (it does not turn)");
+        }
         if args.constant_speed {
-            drill.drive = Drive::ConstantSpeed;
+            bail!("--constant-speed does not apply to the ultrasonic tool (it has no drive)");
         }
     }
-    spec.validate()?;
+    let mut flags = Vec::new();
+    if args.mount && spec.mount().is_none() {
+        spec = spec.with_mount(Some(MountParams::default()));
+        flags.push("--mount".to_string());
+    }
+    if let Some(p) = args.preload {
+        *spec.preload_mut() = p;
+        flags.push(format!("--preload {p}"));
+    }
+    if let Some((rpm, drill)) = spec.rotary_mut() {
+        if let Some(r) = args.rpm {
+            *rpm = r;
+            flags.push(format!("--rpm {r}"));
+        }
+        if args.constant_speed {
+            drill.drive = Drive::ConstantSpeed;
+            flags.push("--constant-speed".to_string());
+        }
+    }
+    // The defaults and the file are valid already: only the flags can have made it invalid.
+    if !flags.is_empty() {
+        spec.validate().with_context(|| flags.join(" "))?;
+    }
     Ok(spec)
 }
 

@@ -1,5 +1,5 @@
-//! Dry friction between bit and rock: the kinetic branch of paper eq. 2 (Batako's law) and, for the
-//! closed-form tests, plain Coulomb friction.
+//! Dry friction between bit and rock: the kinetic branch of paper eq. 2 (Batako's law) or plain Coulomb
+//! friction with a kinetic/static ratio, as [`super::DrillParams::friction_law`] chooses.
 //!
 //! The static branch (eq. 2, ẋ = 0) is not a function of speed; it is handled by the stick/slip state
 //! machine in [`super::rotary_friction`], which holds the bit exactly still while the spring force it

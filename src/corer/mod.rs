@@ -30,8 +30,8 @@ use serde::{Deserialize, Serialize};
 
 pub use mount::Mount;
 pub use params::{
-    DrillParams, Drive, ImpactParams, MotorParams, MountParams, RotaryFrictionParams,
-    RotaryPercussiveParams, UltrasonicParams,
+    DrillParams, Drive, FrictionLawParams, ImpactParams, MotorParams, MountParams,
+    RotaryFrictionParams, RotaryPercussiveParams, UltrasonicParams,
 };
 pub use trace::{
     Quantity, Trace, TraceOptions, TraceSample, TraceStats, trace, trace_with_progress,

@@ -44,8 +44,11 @@ pub struct DrillParams {
     pub bit_radius_m: f64,
     /// Critical sliding speed v_cr of the friction law (eq. 2), m/s: friction falls from f_st at rest to
     /// f_st/3 at v_cr, then rises again. Default 1.25 m/s, between the bit speeds at 200 RPM (0.52 m/s,
-    /// stick-slip) and 800 RPM (2.1 m/s, steady sliding).
+    /// stick-slip) and 800 RPM (2.1 m/s, steady sliding). Used by [`FrictionLawParams::Batako`] only.
     pub critical_speed_m_per_s: f64,
+    /// How kinetic friction depends on the sliding speed. Default [`FrictionLawParams::Batako`], the
+    /// paper's eq. 2.
+    pub friction_law: FrictionLawParams,
     /// Equivalent mass of the bit tip, m1, kg (bit-head inertia / r_b²). Default 0.5 kg
     /// (3.1·10⁻⁴ kg·m²).
     pub bit_mass_kg: f64,
@@ -71,6 +74,7 @@ impl Default for DrillParams {
             friction_coefficient: 0.815,
             bit_radius_m: 0.025,
             critical_speed_m_per_s: 1.25,
+            friction_law: FrictionLawParams::Batako,
             bit_mass_kg: 0.5,
             lever_mass_kg: 0.05,
             main_stiffness_n_per_m: 1.0e5,
@@ -80,6 +84,24 @@ impl Default for DrillParams {
             max_substep_s: 20.0e-6,
         }
     }
+}
+
+/// Kinetic friction between bit and rock while the bit slides; either way the bit sticks while the
+/// spring force on it stays within the static limit f_st = μ·preload (plus μ·Γ during an impact).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum FrictionLawParams {
+    /// Batako's law, paper eq. 2: f_st·(1 − |v|/v_cr + |v|³/(3·v_cr³)), with v_cr =
+    /// [`DrillParams::critical_speed_m_per_s`]. Falls to f_st/3 at v_cr (which drives stick-slip), then
+    /// rises again.
+    Batako,
+    /// Plain Coulomb friction: `kinetic_ratio`·f_st at any sliding speed, e.g.
+    /// `Coulomb(kinetic_ratio: 0.6)`. The textbook stick-slip oscillator, whose limit cycle is known in
+    /// closed form (`tests/corer_coulomb.rs`).
+    Coulomb {
+        /// Kinetic over static friction, dimensionless, in (0, 1].
+        kinetic_ratio: f64,
+    },
 }
 
 /// The drive that turns the stem (paper Fig. 3, element 1).

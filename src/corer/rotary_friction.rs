@@ -49,7 +49,7 @@
 
 use super::ToolLoad;
 use super::friction_law::FrictionLaw;
-use super::params::{DrillParams, Drive};
+use super::params::{DrillParams, Drive, FrictionLawParams};
 
 /// The drive, resolved to the bit circle.
 #[derive(Clone, Copy, Debug)]
@@ -131,8 +131,13 @@ impl DrillConfig {
             radius: d.bit_radius_m,
             mu: d.friction_coefficient,
             preload: preload_n,
-            law: FrictionLaw::Batako {
-                critical_speed: d.critical_speed_m_per_s,
+            law: match d.friction_law {
+                FrictionLawParams::Batako => FrictionLaw::Batako {
+                    critical_speed: d.critical_speed_m_per_s,
+                },
+                FrictionLawParams::Coulomb { kinetic_ratio } => {
+                    FrictionLaw::Coulomb { kinetic_ratio }
+                }
             },
             drive,
             impact,

@@ -3,7 +3,8 @@
 
 use super::ToolParamError;
 use super::params::{
-    DrillParams, Drive, MountParams, RotaryFrictionParams, RotaryPercussiveParams, UltrasonicParams,
+    DrillParams, Drive, FrictionLawParams, MountParams, RotaryFrictionParams,
+    RotaryPercussiveParams, UltrasonicParams,
 };
 
 /// What a value must be.
@@ -77,6 +78,11 @@ impl DrillParams {
             self.critical_speed_m_per_s,
             Positive,
         )?;
+        if let FrictionLawParams::Coulomb { kinetic_ratio } = self.friction_law {
+            let field = "drill.friction_law.kinetic_ratio";
+            check(tool, field, kinetic_ratio, Positive)?;
+            check(tool, field, kinetic_ratio, Within(0.0, 1.0))?;
+        }
         check(tool, "drill.bit_mass_kg", self.bit_mass_kg, Positive)?;
         check(tool, "drill.lever_mass_kg", self.lever_mass_kg, Positive)?;
         check(

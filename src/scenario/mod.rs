@@ -6,9 +6,11 @@
 
 mod error;
 mod spec;
+mod tool_file;
 
 pub use error::ScenarioError;
 pub use spec::*;
+pub use tool_file::{load_tool, parse_tool};
 
 use std::path::Path;
 

@@ -1,0 +1,50 @@
+//! A tool spec on its own in a file (`coresim tool --spec FILE.ron`): exactly what a scenario's `tool:`
+//! field holds, e.g. `RotaryFriction((preload_n: 155.0, drill: (bit_mass_kg: 0.5)))`. Parsed with the
+//! same types (unknown fields refused) and checked by the same validator, [`ToolSpec::validate`], as a
+//! scenario's tool.
+
+use std::path::Path;
+
+use super::ScenarioError;
+use crate::corer::{ToolParamError, ToolSpec};
+
+/// Reads, parses and validates a tool spec file. Syntax errors and unknown fields carry the file, line
+/// and column; bad values the file, the field path and the value.
+pub fn load_tool(path: &Path) -> Result<ToolSpec, ScenarioError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+        file: file.clone(),
+        source,
+    })?;
+    parse_tool(&text, &file)
+}
+
+/// Parses and validates tool spec text; `file` names it in errors.
+pub fn parse_tool(text: &str, file: &str) -> Result<ToolSpec, ScenarioError> {
+    let spec = ron::Options::default()
+        .from_str::<ToolSpec>(text)
+        .map_err(|e| ScenarioError::Syntax {
+            file: file.to_string(),
+            line: e.span.start.line,
+            column: e.span.start.col,
+            message: e.code.to_string(),
+        })?;
+    spec.validate().map_err(|e| invalid(file, e))?;
+    Ok(spec)
+}
+
+fn invalid(file: &str, e: ToolParamError) -> ScenarioError {
+    match e {
+        ToolParamError::Invalid {
+            tool,
+            field,
+            value,
+            reason,
+        } => ScenarioError::Invalid {
+            file: file.to_string(),
+            field: format!("{tool}.{field}"),
+            value: value.to_string(),
+            reason,
+        },
+    }
+}
