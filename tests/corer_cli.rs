@@ -168,3 +168,130 @@ fn bad_values_give_clear_errors() {
     }
     assert!(!dir.exists(), "nothing written on error");
 }
+
+/// The bundled spec file, wherever the test runs from.
+fn honeybee() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/tools/honeybee.ron")
+        .display()
+        .to_string()
+}
+
+/// The line of the summary that carries the mean torque.
+fn torque_line(stdout: &str) -> &str {
+    stdout
+        .lines()
+        .find(|l| l.contains("torque on the arm: steady mean"))
+        .unwrap_or_else(|| panic!("no mean torque in\n{stdout}"))
+}
+
+#[test]
+fn spec_file_runs_the_same_tool_as_the_named_one_and_flags_win_over_it() {
+    let (by_name, by_spec) = (out_dir("by-name"), out_dir("by-spec"));
+    let duration = ["--duration", "0.2"];
+    let named = run_ok(
+        &[&["tool", "rotary-friction"], &duration[..]].concat(),
+        &by_name,
+        &[],
+    );
+    let spec = honeybee();
+    let from_file = run_ok(
+        &[&["tool", "--spec", spec.as_str()], &duration[..]].concat(),
+        &by_spec,
+        &["rotary-friction corer: preload 155 N, 200 RPM, motor drive"],
+    );
+    assert_eq!(torque_line(&from_file), torque_line(&named));
+    let csv = |dir: &Path| std::fs::read_to_string(dir.join("rotary-friction.csv")).unwrap();
+    assert!(
+        csv(&by_spec) == csv(&by_name),
+        "the histories differ: honeybee.ron is not the rotary-friction defaults"
+    );
+
+    let dir = out_dir("spec-flags");
+    let args = [
+        "tool",
+        "--spec",
+        spec.as_str(),
+        "--preload",
+        "100",
+        "--constant-speed",
+    ];
+    let stdout = run_ok(
+        &[&args[..], &duration[..]].concat(),
+        &dir,
+        &["preload 100 N, 200 RPM, constant-speed drive"],
+    );
+    assert_ne!(torque_line(&stdout), torque_line(&named));
+
+    // A spec with a mount runs through it, the rigidly held tool beside it, as `--mount` does.
+    let mounted = spec_file("mounted.ron", "RotaryFriction((mount: Some(())))");
+    let dir = out_dir("spec-mount");
+    run_ok(
+        &[&["tool", "--spec", mounted.as_str()], &duration[..]].concat(),
+        &dir,
+        &["compliant mount", "rigidly held, for comparison"],
+    );
+    assert!(dir.join("rotary-friction-mount.csv").exists());
+}
+
+/// A spec file with `body` in it, under the test's output folder; returns its path.
+fn spec_file(name: &str, body: &str) -> String {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("corer_cli_specs");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, body).unwrap();
+    path.display().to_string()
+}
+
+#[test]
+fn bad_spec_files_give_errors_naming_file_field_and_value() {
+    let unknown = spec_file(
+        "unknown-field.ron",
+        "RotaryFriction((\n    preload_n: 155.0,\n    drill: (bit_mas_kg: 0.5),\n))\n",
+    );
+    let bad_value = spec_file(
+        "bad-value.ron",
+        "RotaryFriction((\n    drill: (bit_mass_kg: -0.5),\n))\n",
+    );
+    let bad_law = spec_file(
+        "bad-law.ron",
+        "RotaryPercussive((drill: (friction_law: Coulomb(kinetic_ratio: 1.5))))\n",
+    );
+    let dir = out_dir("spec-errors");
+    let d = dir.to_str().unwrap();
+    let cases = [
+        (
+            unknown.clone(),
+            format!("{unknown}:3:13: Unexpected field named `bit_mas_kg` in `DrillParams`"),
+        ),
+        (
+            bad_value.clone(),
+            format!(
+                "{bad_value}: field `rotary_friction.drill.bit_mass_kg` = -0.5: must be finite and \
+                 greater than zero"
+            ),
+        ),
+        (
+            bad_law.clone(),
+            format!(
+                "{bad_law}: field `rotary_percussive.drill.friction_law.kinetic_ratio` = 1.5: must \
+                 lie between 0 and 1"
+            ),
+        ),
+    ];
+    for (file, expected) in cases {
+        let out = coresim(&["tool", "--spec", &file, "--out", d]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{file} ran");
+        assert!(stderr.contains(&expected), "{file}: {stderr}");
+    }
+    // A flag that spoils a good file is named as the culprit.
+    let spec = honeybee();
+    let out = coresim(&["tool", "--spec", &spec, "--rpm", "-3", "--out", d]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("--rpm -3: tool parameter `rotary_friction.rpm` = -3"),
+        "{stderr}"
+    );
+    assert!(!dir.exists(), "nothing written on error");
+}

@@ -2,8 +2,8 @@
 //! errors that name the field and the value.
 
 use coresim::corer::{
-    Corer, MountParams, RotaryFrictionParams, RotaryPercussiveParams, ToolParamError, ToolSpec,
-    UltrasonicParams,
+    Corer, FrictionLawParams, MountParams, RotaryFrictionParams, RotaryPercussiveParams,
+    ToolParamError, ToolSpec, UltrasonicParams,
 };
 
 fn field_of(err: ToolParamError) -> (&'static str, &'static str, f64) {
@@ -171,4 +171,51 @@ fn inconsistent_values_are_refused_with_the_reason() {
         field_of(ToolSpec::RotaryFriction(p).validate().unwrap_err()).1,
         "drill.max_substep_s"
     );
+}
+
+#[test]
+fn bundled_honeybee_spec_is_the_rotary_friction_defaults_written_out() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/tools/honeybee.ron");
+    let spec = coresim::scenario::load_tool(&path).unwrap();
+    assert_eq!(
+        spec,
+        ToolSpec::RotaryFriction(RotaryFrictionParams::default())
+    );
+}
+
+#[test]
+fn friction_law_is_chosen_in_the_spec_and_its_ratio_checked() {
+    let spec = coresim::scenario::parse_tool(
+        "RotaryPercussive((drill: (friction_law: Coulomb(kinetic_ratio: 0.6))))",
+        "inline",
+    )
+    .unwrap();
+    let ToolSpec::RotaryPercussive(p) = &spec else {
+        panic!("percussive")
+    };
+    assert_eq!(
+        p.drill.friction_law,
+        FrictionLawParams::Coulomb { kinetic_ratio: 0.6 }
+    );
+    assert_eq!(
+        RotaryFrictionParams::default().drill.friction_law,
+        FrictionLawParams::Batako
+    );
+    for bad in [0.0, -0.1, 1.01, f64::NAN] {
+        let mut p = RotaryFrictionParams::default();
+        p.drill.friction_law = FrictionLawParams::Coulomb { kinetic_ratio: bad };
+        let (tool, field, value) = field_of(ToolSpec::RotaryFriction(p).validate().unwrap_err());
+        assert_eq!(
+            (tool, field),
+            ("rotary_friction", "drill.friction_law.kinetic_ratio")
+        );
+        assert!(value == bad || (value.is_nan() && bad.is_nan()));
+    }
+    // The ratio is required: a Coulomb law without one is refused, by name.
+    let err = coresim::scenario::parse_tool(
+        "RotaryFriction((drill: (friction_law: Coulomb())))",
+        "inline",
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("kinetic_ratio"), "{err}");
 }
