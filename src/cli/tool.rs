@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, bail};
 
 use crate::corer::{
-    Drive, MountParams, Quantity, RotaryFrictionParams, RotaryPercussiveParams, ToolKind, ToolSpec,
-    Trace, TraceOptions, UltrasonicParams, trace_with_progress,
+    Drive, FrictionLawParams, MountParams, Quantity, RotaryFrictionParams, RotaryPercussiveParams,
+    ToolKind, ToolSpec, Trace, TraceOptions, UltrasonicParams, trace_with_progress,
 };
 use crate::plot::LinePlot;
 
@@ -27,8 +27,9 @@ pub struct Args {
     #[arg(value_enum, required_unless_present = "spec", conflicts_with = "spec")]
     pub tool: Option<ToolArg>,
     /// A tool spec file (RON): what a scenario's `tool:` field holds, e.g.
-    /// `RotaryFriction((preload_n: 155.0, drill: (bit_mass_kg: 0.5)))`; every model parameter can be
-    /// set. The flags below, where given, win over the file's values.
+    /// `RotaryFriction((preload_n: 155.0, drill: (friction_law: Coulomb(kinetic_ratio: 0.6))))`;
+    /// every model parameter can be set (all of them: assets/tools/honeybee.ron). The flags below,
+    /// where given, win over the file's values.
     #[arg(long, value_name = "FILE.ron")]
     pub spec: Option<PathBuf>,
     /// Axial preload, N [default: 155 for the rotary tools, 8 for the ultrasonic one].
@@ -233,9 +234,15 @@ fn setup(spec: &ToolSpec) -> String {
     };
     match (spec, spec.rotary()) {
         (_, Some((rpm, drill))) => format!(
-            "preload {} N, {rpm} RPM, {}, {mount}",
+            "preload {} N, {rpm} RPM, {}{}, {mount}",
             spec.preload_n(),
-            drive_name(&drill.drive)
+            drive_name(&drill.drive),
+            match drill.friction_law {
+                FrictionLawParams::Batako => String::new(),
+                FrictionLawParams::Coulomb { kinetic_ratio } => {
+                    format!(", Coulomb friction (kinetic/static {kinetic_ratio})")
+                }
+            }
         ),
         (ToolSpec::Ultrasonic(p), None) => format!(
             "preload {} N, horn {} kHz, free mass {} g, {mount}",
