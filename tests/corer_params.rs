@@ -219,3 +219,13 @@ fn friction_law_is_chosen_in_the_spec_and_its_ratio_checked() {
     .unwrap_err();
     assert!(err.to_string().contains("kinetic_ratio"), "{err}");
 }
+
+#[test]
+fn a_spec_file_holds_what_a_scenario_tool_field_holds() {
+    let tool = "RotaryPercussive((preload_n: 50.0, drill: (friction_law: Coulomb(kinetic_ratio: 0.7), \
+                bit_radius_m: 0.02), mount: Some(())))";
+    let from_file = coresim::scenario::parse_tool(tool, "inline").unwrap();
+    let scenario =
+        coresim::scenario::parse(&format!("Scenario(tool: Some({tool}))"), "inline").unwrap();
+    assert_eq!(scenario.tool, Some(from_file));
+}
