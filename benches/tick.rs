@@ -5,20 +5,20 @@ use std::hint::black_box;
 use std::path::Path;
 
 use coresim::math::DVec3;
-use coresim::model::{ForcePoint, Model, Push, compile};
-use coresim::runtime::{ForceSource, ScriptedPush, tick_once};
-use coresim::scenario;
-use coresim::sim::State;
+use coresim::model::ForcePoint;
+use coresim::runtime::{ForceSource, Prepared, Push, ScriptedPush, prepare_file, tick_once};
 use criterion::{Criterion, criterion_group, criterion_main};
 
-fn default_model() -> Model {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/rocky8_flat.ron");
-    compile(&scenario::load(&path).expect("parses"), "rocky8_flat.ron").expect("compiles")
+fn bundled(name: &str) -> Prepared {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/scenarios")
+        .join(name);
+    prepare_file(&path).expect("bundled scenario compiles")
 }
 
 fn bench(c: &mut Criterion) {
-    let model = default_model();
-    let mut state = State::new(&model);
+    let Prepared { model, start, .. } = bundled("rocky8_flat.ron");
+    let mut state = start.clone();
     let mut none: Vec<Box<dyn ForceSource>> = Vec::new();
     c.bench_function("tick/rest", |b| {
         b.iter(|| tick_once(black_box(&model), &mut state, &mut none).expect("tick"))
@@ -32,7 +32,7 @@ fn bench(c: &mut Criterion) {
     };
     let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
     // Start from a rover already sliding, and rewind every 2 s so it never runs away.
-    let mut start = State::new(&model);
+    let mut start = start;
     for _ in 0..500 {
         tick_once(&model, &mut start, &mut sources).expect("tick");
     }
@@ -49,15 +49,13 @@ fn bench(c: &mut Criterion) {
 
 /// One tick with the rotary-percussive tool in the loop (the tool model sub-steps inside the tick).
 fn bench_coring(c: &mut Criterion) {
-    let path =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/rocky8_core_horizontal.ron");
-    let model = compile(
-        &scenario::load(&path).expect("parses"),
-        "rocky8_core_horizontal.ron",
-    )
-    .expect("compiles");
-    let mut sources = coresim::runtime::sources(&model).expect("tool");
-    let mut state = State::new(&model);
+    let Prepared {
+        model,
+        script,
+        start,
+    } = bundled("rocky8_core_horizontal.ron");
+    let mut sources = script.sources().expect("tool");
+    let mut state = start;
     for _ in 0..1000 {
         tick_once(&model, &mut state, &mut sources).expect("tick");
     }

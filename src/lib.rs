@@ -9,6 +9,7 @@
 
 pub mod cli;
 pub mod contact;
+pub mod control;
 pub mod corer;
 pub mod dynamics;
 pub mod experiments;

@@ -40,8 +40,8 @@ fn run_prints_the_wheel_loads_and_writes_the_summary_and_record() {
         assert!(stdout.contains(wheel), "{stdout}");
     }
     assert!(
-        stdout.contains("SLIPPED at t ="),
-        "140 N is past the 106 N limit:\n{stdout}"
+        stdout.contains("slip              t ="),
+        "140 N is past the 105.6 N slip force:\n{stdout}"
     );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
@@ -50,8 +50,27 @@ fn run_prints_the_wheel_loads_and_writes_the_summary_and_record() {
     assert_eq!(json["wheel_normal_n"].as_array().unwrap().len(), 6);
     assert_eq!(json["grf_sum_n"].as_array().unwrap().len(), 3);
     assert_eq!(json["slipped"], true);
-    let t = json["slip_time_s"].as_f64().unwrap();
+    let slip = &json["events"]["slip"];
+    let t = slip["time_s"].as_f64().unwrap();
     assert!(t > 0.5 && t < 4.0, "slip at {t} s");
+    // The push ramps from 0 at 0.5 s to 140 N at 2.5 s: the force recorded at slip is the ramp's then.
+    let f = slip["applied_force_magnitude_n"].as_f64().unwrap();
+    let ramp = 140.0 * ((t - 0.5) / 2.0).min(1.0);
+    assert!(
+        (f - ramp).abs() < 0.1,
+        "slip at {t} s with {f} N, ramp {ramp} N"
+    );
+    let breakaway = json["events"]["breakaway"]["time_s"].as_f64().unwrap();
+    assert!(
+        breakaway <= t,
+        "break-away {breakaway} s precedes slip {t} s"
+    );
+    // Sliding on at 140 N the rover may later lift a wheel; it did not tip before it slipped.
+    let tip = &json["events"]["tip"]["time_s"];
+    assert!(
+        tip.is_null() || tip.as_f64().unwrap() > t,
+        "tip {tip} before slip {t}"
+    );
     assert_eq!(json["ticks"], 4000);
     assert!(json["wall_s"].as_f64().unwrap() > 0.0);
     let rows = std::fs::read_to_string(&record).unwrap().lines().count();
@@ -68,7 +87,7 @@ fn run_without_a_push_holds_and_says_so() {
     ]);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
-        out.status.success() && stdout.contains("no slip"),
+        out.status.success() && stdout.contains("verdict: holds"),
         "{stdout}"
     );
     let percent: f64 = stdout

@@ -6,10 +6,10 @@ use std::sync::Arc;
 
 use coresim::math::DVec3;
 use coresim::runtime::{self, ForceSource, RunOptions, ScriptedPush};
-use coresim::sim::State;
 
 fn record(path: &std::path::Path) -> Vec<u8> {
-    let model = Arc::new(common::model("rocky8_flat.ron"));
+    let p = common::prepared("rocky8_flat.ron");
+    let model = Arc::new(p.model);
     let sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(common::tool_push(
         DVec3::new(-150.0, 20.0, 0.0),
     )))];
@@ -17,7 +17,7 @@ fn record(path: &std::path::Path) -> Vec<u8> {
         record: Some(path.to_path_buf()),
         ..RunOptions::new(4000)
     };
-    let outcome = runtime::run(model.clone(), State::new(&model), sources, opts)
+    let outcome = runtime::run(model, p.start, sources, opts)
         .expect("start")
         .join()
         .expect("run");

@@ -7,14 +7,14 @@ use std::sync::Arc;
 use coresim::math::DVec3;
 use coresim::model::ForcePoint;
 use coresim::runtime::{self, ForceSource, RunError, RunOptions, ScriptedPush, TickError};
-use coresim::sim::{ExternalLoad, Inputs, LoadError, State};
+use coresim::sim::{ExternalLoad, Inputs, LoadError};
 
 #[test]
 fn an_absurd_force_stops_the_run_with_a_diagnosis_and_keeps_the_record() {
     let dir = common::scratch("divergence");
     let path = dir.join("run.csv");
-    let model = Arc::new(common::model("rocky8_flat.ron"));
-    let push = coresim::model::Push {
+    let p = common::prepared("rocky8_flat.ron");
+    let push = coresim::runtime::Push {
         point: ForcePoint::ToolTip,
         force_n: DVec3::new(0.0, 0.0, 1.0e9),
         start_s: 0.1,
@@ -25,7 +25,7 @@ fn an_absurd_force_stops_the_run_with_a_diagnosis_and_keeps_the_record() {
         record: Some(path.clone()),
         ..RunOptions::new(2000)
     };
-    let outcome = runtime::run(model.clone(), State::new(&model), sources, opts)
+    let outcome = runtime::run(Arc::new(p.model), p.start, sources, opts)
         .expect("start")
         .join()
         .expect("run ends");
@@ -64,18 +64,13 @@ impl ForceSource for NanSource {
 
 #[test]
 fn a_nan_force_is_refused_before_it_reaches_the_dynamics() {
-    let model = Arc::new(common::model("rocky8_flat.ron"));
+    let p = common::prepared("rocky8_flat.ron");
     let opts = RunOptions::new(10);
-    let err = runtime::run(
-        model.clone(),
-        State::new(&model),
-        vec![Box::new(NanSource)],
-        opts,
-    )
-    .expect("start")
-    .join()
-    .err()
-    .expect("refused");
+    let err = runtime::run(Arc::new(p.model), p.start, vec![Box::new(NanSource)], opts)
+        .expect("start")
+        .join()
+        .err()
+        .expect("refused");
     assert!(
         matches!(err, RunError::Input(TickError::Input { tick: 0, .. })),
         "{err}"

@@ -2,7 +2,8 @@
 
 mod common;
 
-use coresim::experiments::min_mass::{MinMassError, Outcome, min_mass, model_at, outcome_at};
+use coresim::experiments::Outcome;
+use coresim::experiments::min_mass::{MinMassError, min_mass, outcome_at, prepared_at};
 use coresim::experiments::slip_boundary::quasi_static_limit;
 use coresim::math::DVec3;
 use coresim::scenario;
@@ -13,16 +14,16 @@ fn the_lightest_rover_that_cores_horizontally_at_155_n_has_a_slip_limit_of_155_n
     let file = path.display().to_string();
     let s = scenario::load(&path).unwrap();
     let found = min_mass(&s, &file, 200.0, 1.0, || {}).expect("search");
-    assert_eq!(found.failure_below, Outcome::Slips);
+    assert_eq!(found.failure_below, Some(Outcome::Slips));
     assert!(
         found.mass_kg > 62.0,
         "Rocky 8's 62 kg cannot hold 155 N horizontally"
     );
     // Independent check: the quasi-static slip limit of a horizontal push at the tool tip, at the found
     // mass, equals the tool's 155 N preload.
-    let model = model_at(&s, &file, found.mass_kg).unwrap();
-    let mut pushed = model.clone();
-    pushed.corer = None;
+    let mut pushed = s.clone();
+    pushed.tool = None;
+    let pushed = prepared_at(&pushed, &file, found.mass_kg).unwrap();
     let limit = quasi_static_limit(&pushed, DVec3::NEG_X, 140.0).unwrap();
     eprintln!(
         "min mass {:.2} kg (±{:.2}); quasi-static limit there {limit:.2} N",
@@ -56,7 +57,7 @@ fn vertical_coring_at_50_n_fails_by_tipping_below_rocky_8s_mass() {
     );
     assert_eq!(
         found.failure_below,
-        Outcome::Tips,
+        Some(Outcome::Tips),
         "a vertical preload lifts the rover rather than pushing it"
     );
 }

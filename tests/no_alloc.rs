@@ -11,8 +11,8 @@ static GLOBAL: Counting = Counting;
 fn a_tick_with_contacts_a_push_and_slip_does_not_allocate() {
     use coresim::math::DVec3;
     use coresim::runtime::{ForceSource, ScriptedPush, tick_once};
-    let model = common::model("rocky8_flat.ron");
-    let mut state = coresim::sim::State::new(&model);
+    let p = common::prepared("rocky8_flat.ron");
+    let (model, mut state) = (p.model, p.start);
     // Push hard enough to slip, so stick, slide and transitions all run while counting.
     let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(common::tool_push(
         DVec3::new(-200.0, 0.0, 0.0),
@@ -25,7 +25,7 @@ fn a_tick_with_contacts_a_push_and_slip_does_not_allocate() {
         }
     });
     assert!(
-        state.slip_tick.is_some(),
+        state.events.slip.is_some(),
         "the run must reach the sliding branch"
     );
     assert_eq!(allocations, 0, "allocations during 4000 ticks");
@@ -33,9 +33,9 @@ fn a_tick_with_contacts_a_push_and_slip_does_not_allocate() {
 
 #[test]
 fn a_tick_with_the_coring_tool_in_the_loop_does_not_allocate() {
-    let model = common::model("rocky8_core_horizontal.ron");
-    let mut state = coresim::sim::State::new(&model);
-    let mut sources = coresim::runtime::sources(&model).expect("tool");
+    let p = common::prepared("rocky8_core_horizontal.ron");
+    let mut sources = p.script.sources().expect("tool");
+    let (model, mut state) = (p.model, p.start);
     let (allocations, ()) = allocations_during(|| {
         for _ in 0..3000 {
             coresim::runtime::tick_once(&model, &mut state, &mut sources).expect("tick");

@@ -3,17 +3,17 @@
 mod common;
 
 use coresim::math::DVec3;
-use coresim::model::Model;
+use coresim::runtime::Prepared;
 use coresim::sim::State;
 
-fn settled(model: &Model, seconds: f64) -> State {
-    common::run(model, None, seconds, |_| {})
+fn settled(p: &Prepared, seconds: f64) -> State {
+    common::run(p, None, seconds, |_| {})
 }
 
 #[test]
 fn at_rest_on_flat_ground_vertical_grfs_sum_to_weight() {
-    let model = common::model("rocky8_flat.ron");
-    let state = settled(&model, 2.0);
+    let p = common::prepared("rocky8_flat.ron");
+    let (model, state) = (&p.model, settled(&p, 2.0));
     let sum: DVec3 = state.snapshot.wheels.iter().map(|w| w.force).sum();
     let weight = model.weight_n();
     assert!(
@@ -36,8 +36,8 @@ fn at_rest_on_flat_ground_vertical_grfs_sum_to_weight() {
 
 #[test]
 fn on_the_25_degree_slope_normals_sum_to_weight_times_cos_and_friction_holds_the_rest() {
-    let model = common::model("rocky8_slope25.ron");
-    let state = settled(&model, 3.0);
+    let p = common::prepared("rocky8_slope25.ron");
+    let (model, state) = (&p.model, settled(&p, 3.0));
     let weight = model.weight_n();
     let slope = 25f64.to_radians();
     let normal: f64 = state.snapshot.wheels.iter().map(|w| w.normal_n).sum();
@@ -57,7 +57,7 @@ fn on_the_25_degree_slope_normals_sum_to_weight_times_cos_and_friction_holds_the
         weight * slope.sin()
     );
     assert!(
-        state.slip_tick.is_none(),
+        state.events.slip.is_none(),
         "μ = 0.6 > tan 25° = 0.466: the braked rover must hold"
     );
 }
@@ -78,13 +78,14 @@ fn hand_moment_balance(weight: f64, xc: f64, yc: f64, spacing: f64, track_half: 
     [l[0], l[1], l[2], r[0], r[1], r[2]]
 }
 
-/// Total centre of mass in the rover frame at the initial configuration, m.
-fn rover_frame_com(model: &Model) -> DVec3 {
+/// Total centre of mass in the rover frame at the start, m.
+fn rover_frame_com(p: &Prepared) -> DVec3 {
+    let model = &p.model;
     let mut kin = coresim::dynamics::Kinematics::default();
     coresim::dynamics::forward(
         &model.tree,
-        &model.initial_base,
-        &model.initial_q,
+        &p.start.base,
+        &p.start.q,
         &[0.0; coresim::dynamics::NV],
         &mut kin,
     );
@@ -96,16 +97,16 @@ fn rover_frame_com(model: &Model) -> DVec3 {
         .map(|(b, c)| c * b.mass_kg)
         .sum::<DVec3>()
         / model.mass_kg();
-    model.initial_base.rotation.inverse() * com
+    p.start.base.rotation.inverse() * com
 }
 
 #[test]
 fn extending_the_arm_front_left_loads_the_front_left_wheel_as_a_moment_balance_predicts() {
-    let model = common::model("rocky8_flat.ron");
-    let state = settled(&model, 2.0);
+    let p = common::prepared("rocky8_flat.ron");
+    let (model, state) = (&p.model, settled(&p, 2.0));
     let loads = state.snapshot.wheels.map(|w| w.normal_n);
     // Centre of mass relative to the rocker pivots (x = 0 at the pivots; y = 0 on the centre line).
-    let com = rover_frame_com(&model);
+    let com = rover_frame_com(&p);
     let hand = hand_moment_balance(model.weight_n(), com.x, com.y, 0.38, 0.33);
     assert!(
         com.x > 0.0 && com.y > 0.0,
@@ -122,10 +123,9 @@ fn extending_the_arm_front_left_loads_the_front_left_wheel_as_a_moment_balance_p
         );
     }
     // Against the arm stowed over the chassis centre, the shift is toward the front left.
-    let mut stowed = model.clone();
-    stowed.initial_q[coresim::model::dof::ARM_0] = std::f64::consts::PI; // yaw the arm back over the chassis
-    stowed.arm.targets_rad[0] = std::f64::consts::PI;
-    coresim::sim::settle(&mut stowed).expect("stowed rover stands");
+    let mut stowed = common::scenario("rocky8_flat.ron");
+    stowed.arm.joint_targets_deg[0] = 180.0; // yaw the arm back over the chassis
+    let stowed = common::prepared_from(&stowed, "stowed");
     let stowed_loads = settled(&stowed, 2.0).snapshot.wheels.map(|w| w.normal_n);
     assert!(
         loads[0] - stowed_loads[0] > 5.0,
@@ -144,39 +144,41 @@ fn extending_the_arm_front_left_loads_the_front_left_wheel_as_a_moment_balance_p
 /// The pure-Coulomb (μ_s = μ_d = 0.5) slip force of a horizontal push backward at the tool tip, from the
 /// quasi-static limit (`statics::planar_slip_limit`) over the wheel loads the simulation carries under a
 /// push of `below_n`.
-fn quasi_static_limit(model: &Model, below_n: f64) -> f64 {
-    coresim::experiments::slip_boundary::quasi_static_limit(model, DVec3::NEG_X, below_n)
+fn quasi_static_limit(p: &Prepared, below_n: f64) -> f64 {
+    coresim::experiments::slip_boundary::quasi_static_limit(p, DVec3::NEG_X, below_n)
         .expect("holds")
 }
 
 #[test]
 fn the_slip_force_matches_the_quasi_static_limit_and_is_below_mu_m_g() {
-    let model = common::model("rocky8_flat.ron");
-    let mu_m_g = model.friction.static_mu * model.weight_n();
-    let limit = quasi_static_limit(&model, 0.85 * mu_m_g);
+    let p = common::prepared("rocky8_flat.ron");
+    let mu_m_g = p.model.friction.static_mu * p.model.weight_n();
+    // Bisect the simulated slip force with ramped pushes held for 2.5 s.
+    let slips = |f: f64| {
+        common::run(
+            &p,
+            Some(common::tool_push(DVec3::new(-f, 0.0, 0.0))),
+            5.0,
+            |_| {},
+        )
+        .events
+        .slip
+        .is_some()
+    };
+    let (mut lo, mut hi) = (0.7 * mu_m_g, mu_m_g);
+    assert!(!slips(lo) && slips(hi));
+    for _ in 0..10 {
+        let mid = 0.5 * (lo + hi);
+        if slips(mid) { hi = mid } else { lo = mid }
+    }
+    let sim = 0.5 * (lo + hi);
+    // The quasi-static limit over the wheel loads at the largest push that holds (as `coresim sweep`).
+    let limit = quasi_static_limit(&p, lo);
     // The push is off-centre (arm at the front left): the rover fails by yawing, below μ·m·g.
     assert!(
         limit < 0.97 * mu_m_g,
         "limit {limit:.2} N vs μ·m·g {mu_m_g:.2} N"
     );
-    // Bisect the simulated slip force with ramped pushes held for 2.5 s.
-    let slips = |f: f64| {
-        common::run(
-            &model,
-            Some(common::tool_push(DVec3::new(-f, 0.0, 0.0))),
-            5.0,
-            |_| {},
-        )
-        .slip_tick
-        .is_some()
-    };
-    let (mut lo, mut hi) = (0.8 * limit, 1.2 * limit);
-    assert!(!slips(lo) && slips(hi));
-    for _ in 0..7 {
-        let mid = 0.5 * (lo + hi);
-        if slips(mid) { hi = mid } else { lo = mid }
-    }
-    let sim = 0.5 * (lo + hi);
     let err = (sim - limit).abs() / limit;
     eprintln!(
         "slip force: sim {sim:.2} N, quasi-static {limit:.2} N ({:+.2} %), μ·m·g {mu_m_g:.2} N",
@@ -191,12 +193,12 @@ fn the_slip_force_matches_the_quasi_static_limit_and_is_below_mu_m_g() {
 
 #[test]
 fn below_the_slip_force_the_braked_rover_does_not_creep_and_above_it_slips() {
-    let model = common::model("rocky8_flat.ron");
-    let limit = quasi_static_limit(&model, 0.85 * model.friction.static_mu * model.weight_n());
+    let p = common::prepared("rocky8_flat.ron");
+    let limit = quasi_static_limit(&p, 0.85 * p.model.friction.static_mu * p.model.weight_n());
     // 90 %: the push is fully on from t = 2.5 s; creep is measured from t = 3 s to t = 13 s.
     let mut at_3s = DVec3::ZERO;
     let state = common::run(
-        &model,
+        &p,
         Some(common::tool_push(DVec3::new(-0.9 * limit, 0.0, 0.0))),
         13.0,
         |s| {
@@ -209,31 +211,31 @@ fn below_the_slip_force_the_braked_rover_does_not_creep_and_above_it_slips() {
     eprintln!(
         "creep at 90 %: {:.3e} m over 10 s; elastic offset {:.3} mm",
         creep,
-        1e3 * (state.base.position - model.initial_base.position).length()
+        1e3 * (state.base.position - p.start.base.position).length()
     );
     assert!(
         creep < 1e-4,
         "creep {:.4} mm over 10 s at 90 % of the slip force",
         creep * 1e3
     );
-    assert!(state.slip_tick.is_none());
+    assert!(state.events.slip.is_none());
     // 110 %: it slips.
     let state = common::run(
-        &model,
+        &p,
         Some(common::tool_push(DVec3::new(-1.1 * limit, 0.0, 0.0))),
         5.0,
         |_| {},
     );
     assert!(
-        state.slip_tick.is_some(),
+        state.events.slip.is_some(),
         "110 % of the slip force must slip"
     );
 }
 
 #[test]
 fn the_shoulder_holds_the_extended_arm_against_its_weight() {
-    let model = common::model("rocky8_flat.ron");
-    let state = settled(&model, 2.0);
+    let p = common::prepared("rocky8_flat.ron");
+    let (model, state) = (&p.model, settled(&p, 2.0));
     // Hand moment balance about the shoulder pitch axis: every link beyond it, and the tool, at its
     // horizontal distance (all horizontal at zero joint angles).
     let spec = coresim::scenario::ArmSpec::default();

@@ -7,11 +7,11 @@ use std::path::Path;
 use std::sync::{Mutex, MutexGuard, OnceLock};
 
 use coresim::math::DVec3;
-use coresim::model::Model;
 use coresim::render::compare::{Tolerance, compare};
 use coresim::render::extract::Extractor;
 use coresim::render::snapshot::{self, Outcome, SNAPSHOT_DIR};
 use coresim::render::{Camera, CameraPreset, Frame, Image, Renderer};
+use coresim::runtime::Prepared;
 use coresim::sim::snapshot::Snapshot;
 
 fn renderer() -> MutexGuard<'static, Renderer> {
@@ -24,13 +24,13 @@ fn renderer() -> MutexGuard<'static, Renderer> {
 }
 
 /// The snapshot at `seconds`, with an optional backward push at the tool tip (N).
-fn simulated(model: &Model, push_n: Option<f64>, seconds: f64) -> Snapshot {
+fn simulated(p: &Prepared, push_n: Option<f64>, seconds: f64) -> Snapshot {
     let push = push_n.map(|f| common::tool_push(DVec3::new(-f, 0.0, 0.0)));
-    common::run(model, push, seconds, |_| {}).snapshot
+    common::run(p, push, seconds, |_| {}).snapshot
 }
 
-fn frame(model: &Model, snap: &Snapshot, preset: CameraPreset) -> Frame {
-    Extractor::new(model).frame(model, snap, Camera::Preset(preset))
+fn frame(p: &Prepared, snap: &Snapshot, preset: CameraPreset) -> Frame {
+    Extractor::new(&p.model, &p.start.snapshot).frame(&p.model, snap, Camera::Preset(preset))
 }
 
 fn check(name: &str, frame: &Frame) -> Image {
@@ -49,7 +49,7 @@ fn check(name: &str, frame: &Frame) -> Image {
 
 #[test]
 fn sim_rover_at_rest() {
-    let model = common::model("rocky8_flat.ron");
+    let model = common::prepared("rocky8_flat.ron");
     let snap = simulated(&model, None, 1.0);
     assert!(snap.wheels.iter().all(|w| !w.slipping));
     check(
@@ -60,7 +60,7 @@ fn sim_rover_at_rest() {
 
 #[test]
 fn sim_arm_extended_with_grf_arrows_and_push() {
-    let model = common::model("rocky8_flat.ron");
+    let model = common::prepared("rocky8_flat.ron");
     let snap = simulated(&model, Some(80.0), 3.0);
     let f = frame(&model, &snap, CameraPreset::Iso);
     assert_eq!(f.arrows.len(), 7, "six ground reaction forces and the push");
@@ -69,7 +69,7 @@ fn sim_arm_extended_with_grf_arrows_and_push() {
 
 #[test]
 fn sim_mid_slip_wheels_turn_red_and_a_grey_wheel_fails_the_comparison() {
-    let model = common::model("rocky8_flat.ron");
+    let model = common::prepared("rocky8_flat.ron");
     let snap = simulated(&model, Some(140.0), 2.6);
     assert!(
         snap.wheels.iter().filter(|w| w.slipping).count() >= 2,
@@ -116,7 +116,7 @@ fn sim_mid_slip_wheels_turn_red_and_a_grey_wheel_fails_the_comparison() {
 
 #[test]
 fn sim_on_the_25_degree_slope() {
-    let model = common::model("rocky8_slope25_vk2.ron");
+    let model = common::prepared("rocky8_slope25_vk2.ron");
     let snap = simulated(&model, None, 1.0);
     check(
         "sim_slope_25deg_vk2",

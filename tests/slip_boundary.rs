@@ -4,30 +4,36 @@ mod common;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use coresim::experiments::slip_boundary::sweep;
+use coresim::experiments::slip_boundary::{Failure, sweep};
 use coresim::math::DVec3;
 
 #[test]
 fn the_simulated_boundary_follows_the_quasi_static_limit_and_rises_with_friction() {
-    let model = common::model("rocky8_flat.ron");
+    let s = common::scenario("rocky8_flat.ron");
     let done = AtomicUsize::new(0);
-    let points = sweep(&model, &[0.3, 0.5, 0.7], DVec3::NEG_X, 8, 2, || {
+    let points: Vec<_> = sweep(&s, "flat", &[0.3, 0.5, 0.7], DVec3::NEG_X, 8, 2, || {
         done.fetch_add(1, Ordering::Relaxed);
     })
-    .expect("sweep");
+    .into_iter()
+    .map(|p| p.expect("point"))
+    .collect();
     assert_eq!(
         done.load(Ordering::Relaxed),
         3,
         "progress reported once per point"
     );
     for p in &points {
-        let err = (p.slip_force_n - p.quasi_static_n).abs() / p.quasi_static_n;
+        assert_eq!(p.failure, Failure::Slip, "μ = {}", p.mu);
+        let qs = p
+            .quasi_static_n
+            .expect("a slip point has a quasi-static limit");
+        let err = (p.slip_force_n - qs).abs() / qs;
         assert!(
             err < 0.03,
             "μ = {}: sim {:.2} N vs quasi-static {:.2} N",
             p.mu,
             p.slip_force_n,
-            p.quasi_static_n
+            qs
         );
         // Off-centre: below μ·m·g.
         assert!(

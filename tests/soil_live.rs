@@ -4,15 +4,14 @@
 mod common;
 
 use coresim::math::DVec3;
-use coresim::model::{ForcePoint, Model, Push, TractionLaw};
+use coresim::model::{ForcePoint, TractionLaw};
+use coresim::runtime::{Prepared, Push};
 use coresim::soil::{Rover, SoilSpec, rover_traction_n};
 
-fn on_soil(name: &str) -> Model {
-    let mut model = common::model("rocky8_flat.ron");
-    let soil = SoilSpec::Preset(name.into()).compile().expect("preset");
-    let wheel = coresim::soil::WheelSoil::ROCKY8;
-    model.traction = TractionLaw::Soil { soil, wheel };
-    model
+fn on_soil(name: &str) -> Prepared {
+    let mut s = common::scenario("rocky8_flat.ron");
+    s.soil = Some(SoilSpec::Preset(name.into()));
+    common::prepared_from(&s, name)
 }
 
 fn chassis_pull(force_n: f64) -> Push {
@@ -24,16 +23,18 @@ fn chassis_pull(force_n: f64) -> Push {
     }
 }
 
-fn slips(model: &Model, force_n: f64) -> bool {
-    common::run(model, Some(chassis_pull(force_n)), 5.0, |_| {})
-        .slip_tick
+fn slips(p: &Prepared, force_n: f64) -> bool {
+    common::run(p, Some(chassis_pull(force_n)), 5.0, |_| {})
+        .events
+        .slip
         .is_some()
 }
 
 #[test]
 fn a_horizontal_pull_on_the_chassis_slips_at_the_predicted_total_traction_on_each_soil() {
     for name in ["VK1", "VK2", "PF", "MER"] {
-        let model = on_soil(name);
+        let p = on_soil(name);
+        let model = &p.model;
         let TractionLaw::Soil { soil, wheel } = model.traction else {
             unreachable!()
         };
@@ -46,20 +47,13 @@ fn a_horizontal_pull_on_the_chassis_slips_at_the_predicted_total_traction_on_eac
         let predicted = rover_traction_n(&soil, &rover, 0.0);
         let (mut lo, mut hi) = (0.85 * predicted, 1.15 * predicted);
         assert!(
-            !slips(&model, lo),
+            !slips(&p, lo),
             "{name}: slipped at 85 % of {predicted:.1} N"
         );
-        assert!(
-            slips(&model, hi),
-            "{name}: held at 115 % of {predicted:.1} N"
-        );
+        assert!(slips(&p, hi), "{name}: held at 115 % of {predicted:.1} N");
         for _ in 0..7 {
             let mid = 0.5 * (lo + hi);
-            if slips(&model, mid) {
-                hi = mid
-            } else {
-                lo = mid
-            }
+            if slips(&p, mid) { hi = mid } else { lo = mid }
         }
         let sim = 0.5 * (lo + hi);
         let err = (sim - predicted) / predicted;
@@ -76,20 +70,20 @@ fn a_horizontal_pull_on_the_chassis_slips_at_the_predicted_total_traction_on_eac
 
 #[test]
 fn braked_on_a_25_degree_slope_the_rover_holds_on_vk2_and_slips_on_vk1() {
-    let vk2 = common::model("rocky8_slope25_vk2.ron");
+    let vk2 = common::prepared("rocky8_slope25_vk2.ron");
     let state = common::run(&vk2, None, 5.0, |_| {});
     assert!(
-        state.slip_tick.is_none(),
+        state.events.slip.is_none(),
         "VK2 must hold: slid {:?} m",
         state.friction.map(|f| f.slid_m)
     );
-    let vk1 = common::model("rocky8_slope25_vk1.ron");
+    let vk1 = common::prepared("rocky8_slope25_vk1.ron");
     let state = common::run(&vk1, None, 5.0, |_| {});
-    let t = state.slip_tick.expect("VK1 must slip on 25°") as f64 * vk1.dt_s;
+    let t = state.events.slip.expect("VK1 must slip on 25°").tick as f64 * vk1.model.dt_s;
     // It slides downhill, not across.
-    let moved = state.base.position - vk1.initial_base.position;
+    let moved = state.base.position - vk1.start.base.position;
     assert!(
-        moved.dot(vk1.terrain.downhill) > 0.9 * moved.length(),
+        moved.dot(vk1.model.terrain.downhill) > 0.9 * moved.length(),
         "moved {moved:?}"
     );
     eprintln!(

@@ -3,16 +3,16 @@
 mod common;
 
 use coresim::math::DVec3;
-use coresim::model::Model;
+use coresim::runtime::Prepared;
 use coresim::sim::State;
 
 /// Means over ticks from `from_s` on of (ΣGRF, Σ applied force, Σ applied torque, ground moment about z
 /// through the tool tip).
-fn means(model: &Model, from_s: f64) -> (DVec3, DVec3, DVec3, f64, State) {
+fn means(p: &Prepared, from_s: f64) -> (DVec3, DVec3, DVec3, f64, State) {
     let (mut grf, mut applied, mut torque, mut yaw, mut n) =
         (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO, 0.0, 0.0);
-    let from = (from_s * f64::from(model.tick_rate_hz)) as u64;
-    let state = common::run(model, None, model.duration_s, |s| {
+    let from = (from_s * f64::from(p.model.tick_rate_hz)) as u64;
+    let state = common::run(p, None, p.script.duration_s, |s| {
         if s.tick > from {
             let snap = &s.snapshot;
             let tip = snap.applied[0].point;
@@ -38,9 +38,9 @@ fn means(model: &Model, from_s: f64) -> (DVec3, DVec3, DVec3, f64, State) {
 
 #[test]
 fn a_vertical_preload_unloads_the_wheels_by_the_preload_and_the_drill_torque_reaches_the_ground() {
-    let model = common::model("rocky8_core_vertical.ron");
-    let (grf, applied, torque, yaw, state) = means(&model, 1.5);
-    let weight = model.weight_n();
+    let p = common::prepared("rocky8_core_vertical.ron");
+    let (grf, applied, torque, yaw, state) = means(&p, 1.5);
+    let weight = p.model.weight_n();
     eprintln!(
         "ΣGRF {grf:.3?} N, applied {applied:.3?} N, tool torque {torque:.4?} N·m, ground yaw moment {yaw:.4} N·m"
     );
@@ -70,27 +70,27 @@ fn a_vertical_preload_unloads_the_wheels_by_the_preload_and_the_drill_torque_rea
         torque.z
     );
     assert!(
-        state.slip_tick.is_none() && state.lift.is_none(),
+        !state.events.failed(),
         "50 N vertical coring neither slips nor tips"
     );
 }
 
 #[test]
 fn horizontal_coring_holds_at_50_n_percussive_and_slips_at_the_155_n_rotary_friction_preload() {
-    let model = common::model("rocky8_core_horizontal.ron");
-    let state = common::run(&model, None, model.duration_s, |_| {});
+    let p = common::prepared("rocky8_core_horizontal.ron");
+    let state = common::run(&p, None, p.script.duration_s, |_| {});
     assert!(
-        state.slip_tick.is_none(),
+        state.events.slip.is_none(),
         "50 N is below the 106 N slip limit of the extended arm"
     );
     assert_eq!(
         state.snapshot.applied_count, 1,
         "the tool is still on the rock"
     );
-    let model = common::model("rocky8_core_horizontal_rotary.ron");
-    let state = common::run(&model, None, model.duration_s, |_| {});
+    let p = common::prepared("rocky8_core_horizontal_rotary.ron");
+    let state = common::run(&p, None, p.script.duration_s, |_| {});
     assert!(
-        state.slip_tick.is_some(),
+        state.events.slip.is_some(),
         "155 N exceeds the 106 N slip limit"
     );
     // The rover slid back and pulled the tool out of the hole: the tool's load is gone.
@@ -101,10 +101,10 @@ fn horizontal_coring_holds_at_50_n_percussive_and_slips_at_the_155_n_rotary_fric
 }
 
 /// Peak-to-peak and mean of the torque the force–torque sensor reads about the tool axis.
-fn sensor_torque(model: &Model) -> (f64, f64) {
+fn sensor_torque(p: &Prepared) -> (f64, f64) {
     let (mut lo, mut hi, mut sum, mut n) = (f64::MAX, f64::MIN, 0.0, 0.0);
-    common::run(model, None, model.duration_s, |s| {
-        if s.time_s(model) > 2.0 {
+    common::run(p, None, p.script.duration_s, |s| {
+        if s.time_s(&p.model) > 2.0 {
             let axis = s.snapshot.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
             let t = s.snapshot.tool_mount_wrench.torque.dot(axis);
             (lo, hi, sum, n) = (lo.min(t), hi.max(t), sum + t, n + 1.0);
@@ -115,9 +115,10 @@ fn sensor_torque(model: &Model) -> (f64, f64) {
 
 #[test]
 fn the_compliant_mount_lowers_the_torque_swings_the_arm_feels_and_keeps_their_mean() {
-    let mounted = common::model("rocky8_core_horizontal.ron");
-    let mut rigid = mounted.clone();
-    rigid.corer = rigid.corer.as_ref().map(|spec| spec.with_mount(None));
+    let mounted = common::prepared("rocky8_core_horizontal.ron");
+    let mut rigid = common::scenario("rocky8_core_horizontal.ron");
+    rigid.tool = rigid.tool.as_ref().map(|spec| spec.with_mount(None));
+    let rigid = common::prepared_from(&rigid, "rigid");
     let (swing_m, mean_m) = sensor_torque(&mounted);
     let (swing_r, mean_r) = sensor_torque(&rigid);
     eprintln!(

@@ -5,15 +5,15 @@ use std::path::Path;
 use anyhow::Context;
 
 use crate::math::DVec3;
-use crate::model::{ForcePoint, Model, Push, compile};
-use crate::scenario;
-use crate::sim::snapshot::WHEEL_NAMES;
+use crate::model::layout::{WHEEL_NAMES, wheel_index};
+use crate::runtime::{Prepared, prepare};
+use crate::scenario::{self, PointSpec, PushSpec, Scenario};
 
-/// Loads and compiles a scenario file.
-pub fn load_model(path: &Path) -> anyhow::Result<Model> {
-    let file = path.display().to_string();
-    let s = scenario::load(path)?;
-    Ok(compile(&s, &file)?)
+/// Loads a scenario file, applies the command line's overrides to it, and prepares it.
+pub fn load_prepared(path: &Path, overrides: &ScenarioOverrides) -> anyhow::Result<Prepared> {
+    let mut s = scenario::load(path)?;
+    overrides.apply(&mut s)?;
+    Ok(prepare(&s, &path.display().to_string())?)
 }
 
 /// Parses "x,y,z" into a finite vector; `flag` names the option in errors.
@@ -77,37 +77,29 @@ pub struct ScenarioOverrides {
 }
 
 impl ScenarioOverrides {
-    /// Replaces the model's push when `--push` is given, and its traction when `--soil` is.
-    pub fn apply(&self, model: &mut Model) -> anyhow::Result<()> {
+    /// Edits the scenario: `--soil` replaces its ground (keeping its `soil_contact_angle`), `--push` its
+    /// push. Flag values are checked here so errors name the flag.
+    pub fn apply(&self, s: &mut Scenario) -> anyhow::Result<()> {
         if let Some(name) = &self.soil {
-            let soil = crate::soil::SoilSpec::Preset(name.clone())
-                .compile()
-                .with_context(|| format!("--soil {name}"))?;
-            let w = &model.wheels[0];
-            let wheel = crate::soil::WheelSoil {
-                radius_m: w.radius_m,
-                width_m: w.width_m,
-                contact_angle: Default::default(),
-            };
-            wheel
-                .validate(&soil)
-                .with_context(|| format!("--soil {name}"))?;
-            model.traction = crate::model::TractionLaw::Soil { soil, wheel };
+            let spec = crate::soil::SoilSpec::Preset(name.clone());
+            spec.compile().with_context(|| format!("--soil {name}"))?;
+            s.soil = Some(spec);
         }
         let Some(text) = &self.push else {
             return Ok(());
         };
         let force_n = parse_vec3("--push", text)?;
         let point = match self.push_at.as_str() {
-            "tool" => ForcePoint::ToolTip,
-            "chassis" => ForcePoint::Chassis,
+            "tool" => PointSpec::ToolTip,
+            "chassis" => PointSpec::Chassis,
             w => {
-                ForcePoint::Wheel(WHEEL_NAMES.iter().position(|n| *n == w).with_context(|| {
+                wheel_index(w).with_context(|| {
                     format!(
                         "--push-at {w:?}: expected tool, chassis or one of {}",
                         WHEEL_NAMES.join(", ")
                     )
-                })?)
+                })?;
+                PointSpec::Wheel(w.to_string())
             }
         };
         anyhow::ensure!(
@@ -120,9 +112,9 @@ impl ScenarioOverrides {
             "--ramp {}: must be >= 0",
             self.ramp
         );
-        model.push = Some(Push {
+        s.push = Some(PushSpec {
             point,
-            force_n,
+            force_n: force_n.to_array(),
             start_s: self.push_start,
             ramp_s: self.ramp,
         });

@@ -24,6 +24,7 @@ impl FrameWriter {
     pub fn new(
         dir: &Path,
         model: &Model,
+        start: &Snapshot,
         camera: Camera,
         (w, h): (u32, u32),
     ) -> anyhow::Result<Self> {
@@ -31,7 +32,7 @@ impl FrameWriter {
         Ok(Self {
             dir: dir.to_path_buf(),
             renderer: Renderer::new(w, h)?,
-            extractor: Extractor::new(model),
+            extractor: Extractor::new(model, start),
             camera,
             image: Image::filled(w, h, [0; 4]),
             written: 0,

@@ -27,23 +27,27 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--max {}: must be > 0",
         args.max
     );
-    anyhow::ensure!(
-        args.resolution.is_finite() && args.resolution > 0.0,
-        "--resolution {}: must be > 0",
-        args.resolution
-    );
     let file = args.scenario.display().to_string();
     let s = scenario::load(&args.scenario)?;
-    let steps = ((args.max / args.resolution).log2().ceil() as u64).max(1) + 1;
+    let steps = ((args.max / args.resolution).log2().ceil() as u64).max(1) + 2;
     let bar = progress_bar(steps, "bisecting the rover mass");
     let answer = min_mass(&s, &file, args.max, args.resolution, || bar.inc(1))?;
     bar.finish_and_clear();
     println!("{}", s.name);
-    println!(
-        "  minimum total mass that cores for {:.1} s: {:.1} kg (±{:.1} kg; the paper's Rocky 8 is 62 kg)",
-        s.duration_s, answer.mass_kg, answer.resolution_kg
-    );
-    println!("  just below it the rover {:?}", answer.failure_below);
+    match &answer.failure_below {
+        Some(failure) => {
+            println!(
+                "  minimum total mass that cores for {:.1} s: {:.1} kg (±{:.1} kg; the paper's Rocky 8 is 62 kg)",
+                s.duration_s, answer.mass_kg, answer.resolution_kg
+            );
+            println!("  just below it the rover {}", failure.describe());
+        }
+        None => println!(
+            "  even the lightest rover that can be built ({:.1} kg: every part but a 1 kg chassis) holds for {:.1} s: \
+             this tool does not limit the rover's mass",
+            answer.mass_kg, s.duration_s
+        ),
+    }
     if let Some(path) = &args.json {
         write_json(path, &answer)?;
         println!("  wrote {}", path.display());

@@ -2,11 +2,10 @@
 
 use std::path::PathBuf;
 
-use super::common::{ScenarioOverrides, load_model, parse_size};
+use super::common::{ScenarioOverrides, load_prepared, parse_size};
 use crate::render::extract::Extractor;
 use crate::render::{Camera, Renderer};
-use crate::runtime::{simulate, sources};
-use crate::sim::State;
+use crate::runtime::{Prepared, simulate};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -29,8 +28,11 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let mut model = load_model(&args.scenario)?;
-    args.overrides.apply(&mut model)?;
+    let Prepared {
+        model,
+        script,
+        start,
+    } = load_prepared(&args.scenario, &args.overrides)?;
     anyhow::ensure!(
         args.at.is_finite() && args.at >= 0.0,
         "--at {}: must be >= 0",
@@ -39,10 +41,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let camera: Camera = args.camera.parse()?;
     let (w, h) = parse_size(&args.size)?;
     let mut renderer = Renderer::new(w, h)?;
-    let mut state = State::new(&model);
+    let mut state = start.clone();
     let ticks = (args.at * f64::from(model.tick_rate_hz)).round() as u64;
-    simulate(&model, &mut state, &mut sources(&model)?, ticks, |_| {})?;
-    let frame = Extractor::new(&model).frame(&model, &state.snapshot, camera);
+    simulate(&model, &mut state, &mut script.sources()?, ticks, |_| {})?;
+    let frame = Extractor::new(&model, &start.snapshot).frame(&model, &state.snapshot, camera);
     renderer.render(&frame)?.write_png(&args.out)?;
     println!(
         "{} at t = {:.3} s → {} ({w}×{h}, {})",

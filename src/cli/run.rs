@@ -6,11 +6,10 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
-use super::common::{ScenarioOverrides, load_model, parse_size, progress_bar};
+use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
 use crate::render::Camera;
-use crate::runtime::{self, LatestSnapshot, Pacing, RunOptions, sources};
-use crate::sim::State;
+use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -51,9 +50,12 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let mut model = load_model(&args.scenario)?;
-    args.overrides.apply(&mut model)?;
-    let duration = args.duration.unwrap_or(model.duration_s);
+    let Prepared {
+        model,
+        script,
+        start,
+    } = load_prepared(&args.scenario, &args.overrides)?;
+    let duration = args.duration.unwrap_or(script.duration_s);
     anyhow::ensure!(
         duration.is_finite() && duration > 0.0,
         "--duration {duration}: must be > 0"
@@ -62,7 +64,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let camera: Camera = args.camera.parse()?;
     let size = parse_size(&args.size)?;
     let mut frames = match &args.frames {
-        Some(dir) => Some(FrameWriter::new(dir, &model, camera, size)?),
+        Some(dir) => Some(FrameWriter::new(
+            dir,
+            &model,
+            &start.snapshot,
+            camera,
+            size,
+        )?),
         None => None,
     };
     let tap_every = match frames {
@@ -72,10 +80,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let latest = args.window.then(LatestSnapshot::default);
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
+    let ramped = script.pushes.iter().any(|p| p.ramp_s > 0.0);
     let mut running = runtime::run(
         model.clone(),
-        State::new(&model),
-        sources(&model)?,
+        start.clone(),
+        script.sources()?,
         RunOptions {
             ticks,
             pacing: if args.realtime || args.window {
@@ -103,7 +112,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             bar.set_position(snap.tick);
         }
     } else if let Some(latest) = latest {
-        super::window::show(&model, &latest, &running, camera, size)?;
+        super::window::show(&model, &start.snapshot, &latest, &running, camera, size)?;
     }
     while !running.is_finished() {
         bar.set_position(progress.load(Ordering::Relaxed));
@@ -112,6 +121,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     bar.finish_and_clear();
     let outcome = running.join()?;
     println!("{}", outcome.summary);
+    if ramped && outcome.summary.slipped {
+        println!(
+            "  note: under a ramp the force at slip includes what the ramp added while the wheels slid {:.1} mm;\n        \
+             the force the rover holds (ramp, then hold) is what `coresim sweep` bisects for",
+            1e3 * outcome.summary.slip_threshold_m
+        );
+    }
     if let Some(path) = &args.record {
         println!(
             "  record: {} ({} rows)",

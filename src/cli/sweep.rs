@@ -6,13 +6,15 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 
-use super::common::{load_model, parse_vec3, progress_bar, write_json};
-use crate::experiments::slip_boundary::sweep;
+use super::common::{parse_vec3, progress_bar, write_json};
+use crate::experiments::slip_boundary::{BoundaryPoint, Failure, sweep};
 use crate::plot::LinePlot;
+use crate::scenario;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Scenario file (RON); its arm pose and mass are kept, its friction is swept.
+    /// Scenario file (RON); its arm pose, mass and slope are kept, its friction is swept (a soil is
+    /// replaced by Coulomb friction).
     #[arg(default_value = "assets/scenarios/rocky8_flat.ron")]
     pub scenario: PathBuf,
     /// Friction coefficients to sweep, comma separated.
@@ -34,7 +36,8 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let model = load_model(&args.scenario)?;
+    let file = args.scenario.display().to_string();
+    let scenario = scenario::load(&args.scenario)?;
     let mus = args
         .mu
         .split(',')
@@ -63,28 +66,62 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let bar = progress_bar(mus.len() as u64, "sweeping friction");
-    let points = sweep(&model, &mus, direction, args.iterations, threads, || {
-        bar.inc(1)
-    })?;
+    let results = sweep(
+        &scenario,
+        &file,
+        &mus,
+        direction,
+        args.iterations,
+        threads,
+        || bar.inc(1),
+    );
     bar.finish_and_clear();
+    let (points, failed): (Vec<_>, Vec<_>) = results.into_iter().partition(Result::is_ok);
+    let points: Vec<BoundaryPoint> = points.into_iter().filter_map(Result::ok).collect();
+    let failed: Vec<_> = failed.into_iter().filter_map(Result::err).collect();
 
     println!(
-        "Slip boundary: {} — horizontal force at the tool tip along ({:.2}, {:.2})",
-        model.name, direction.x, direction.y
+        "Slip boundary: {} — force at the tool tip along ({:.2}, {:.2}, {:.2}){}",
+        scenario.name,
+        direction.x,
+        direction.y,
+        direction.z,
+        if scenario.terrain.slope_deg > 0.0 {
+            format!(
+                ", on a {}° slope (quasi-static limit includes gravity's pull along the ground)",
+                scenario.terrain.slope_deg
+            )
+        } else {
+            String::new()
+        }
     );
-    println!("    μ   slip force (sim) N   quasi-static N   diff     μ·m·g N");
+    println!("    μ   fails at (sim) N     how    quasi-static N   diff     μ·m·g N");
     for p in &points {
+        let (qs, diff) = match p.quasi_static_n {
+            Some(q) => (
+                format!("{q:>10.2}"),
+                format!("{:+5.2} %", 100.0 * (p.slip_force_n - q) / q),
+            ),
+            None => (format!("{:>10}", "—"), "       ".to_string()),
+        };
         println!(
-            "  {:.2}   {:>8.2} ± {:<5.2}    {:>10.2}   {:+5.2} %   {:>8.2}",
+            "  {:.2}   {:>8.2} ± {:<5.2}   {:<5}  {qs}   {diff}   {:>8.2}",
             p.mu,
             p.slip_force_n,
             p.resolution_n,
-            p.quasi_static_n,
-            100.0 * (p.slip_force_n - p.quasi_static_n) / p.quasi_static_n,
+            match p.failure {
+                Failure::Slip => "slip",
+                Failure::Tip => "TIP",
+            },
             p.mu_weight_n
         );
     }
-    println!("  below the curve the rover holds; above it, it slips");
+    println!(
+        "  below the curve the rover holds; above it, it slips (or, marked TIP, lifts a wheel first)"
+    );
+    for e in &failed {
+        println!("  no point for {e}");
+    }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let csv_path = args.out.join("slip_boundary.csv");
@@ -92,18 +129,29 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .with_context(|| format!("writing {}", csv_path.display()))?;
     writeln!(
         csv,
-        "mu,slip_force_n,resolution_n,quasi_static_n,mu_weight_n"
+        "mu,slip_force_n,resolution_n,failure,quasi_static_n,mu_weight_n"
     )?;
     for p in &points {
         writeln!(
             csv,
-            "{},{},{},{},{}",
-            p.mu, p.slip_force_n, p.resolution_n, p.quasi_static_n, p.mu_weight_n
+            "{},{},{},{},{},{}",
+            p.mu,
+            p.slip_force_n,
+            p.resolution_n,
+            match p.failure {
+                Failure::Slip => "slip",
+                Failure::Tip => "tip",
+            },
+            p.quasi_static_n.map_or(String::new(), |q| q.to_string()),
+            p.mu_weight_n
         )?;
     }
     write_json(&args.out.join("slip_boundary.json"), &points)?;
-    let series = |f: fn(&crate::experiments::slip_boundary::BoundaryPoint) -> f64| {
-        points.iter().map(|p| (p.mu, f(p))).collect()
+    let series = |f: fn(&BoundaryPoint) -> Option<f64>| {
+        points
+            .iter()
+            .filter_map(|p| f(p).map(|y| (p.mu, y)))
+            .collect()
     };
     let png = args.out.join("slip_boundary.png");
     LinePlot::new(
@@ -113,12 +161,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     )
     .series(
         "simulated slip force (slips above)",
-        series(|p| p.slip_force_n),
+        series(|p| (p.failure == Failure::Slip).then_some(p.slip_force_n)),
+    )
+    .series(
+        "simulated tip-over force (a wheel lifts)",
+        series(|p| (p.failure == Failure::Tip).then_some(p.slip_force_n)),
     )
     .series("quasi-static limit", series(|p| p.quasi_static_n))
     .series(
         "μ·m·g (push through the wheel centre)",
-        series(|p| p.mu_weight_n),
+        series(|p| Some(p.mu_weight_n)),
     )
     .write_png(&png)?;
     println!(
@@ -126,5 +178,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         csv_path.display(),
         png.display()
     );
-    Ok(())
+    match failed.len() {
+        0 => Ok(()),
+        n => anyhow::bail!(
+            "{n} of {} points have no answer (listed above); the others were written",
+            mus.len()
+        ),
+    }
 }

@@ -3,16 +3,18 @@
 use crate::model::Model;
 use crate::render::Camera;
 use crate::runtime::{LatestSnapshot, Running};
+use crate::sim::snapshot::Snapshot;
 
 #[cfg(feature = "window")]
 pub fn show(
     model: &Model,
+    start: &Snapshot,
     latest: &LatestSnapshot,
     running: &Running,
     camera: Camera,
     (w, h): (u32, u32),
 ) -> anyhow::Result<()> {
-    let extractor = crate::render::extract::Extractor::new(model);
+    let extractor = crate::render::extract::Extractor::new(model, start);
     let mut shown_last = false;
     crate::render::window::show(w, h, &model.name, || {
         // One more frame after the run ends, so the window closes on the final state.
@@ -28,6 +30,7 @@ pub fn show(
 #[cfg(not(feature = "window"))]
 pub fn show(
     _: &Model,
+    _: &Snapshot,
     _: &LatestSnapshot,
     _: &Running,
     _: Camera,

@@ -1,4 +1,6 @@
-//! Disc-on-plane contact: the lowest point of a wheel's rim relative to the terrain.
+//! The terrain query of the contact stage: where a wheel's rim touches the ground, how deep, and the
+//! ground's local normal and tangent directions there. The contact stage reads only this, so a terrain
+//! other than a plane (a heightfield) changes this function and nothing downstream.
 
 use crate::math::DVec3;
 use crate::model::Terrain;
@@ -10,6 +12,10 @@ pub struct WheelTouch {
     pub point: DVec3,
     /// Penetration of the rim below the terrain, m (> 0).
     pub depth_m: f64,
+    /// Terrain normal at the contact, unit, out of the ground.
+    pub normal: DVec3,
+    /// Two unit tangents of the terrain at the contact, orthogonal to each other and to `normal`.
+    pub tangents: [DVec3; 2],
 }
 
 /// Contact of a wheel (centre `center` m, unit axle `axle`, radius `radius_m` m) with `terrain`; `None`
@@ -28,7 +34,12 @@ pub fn wheel_touch(
     let dir = if len > 1e-9 { down / len } else { -n };
     let point = center + dir * radius_m;
     let depth_m = -terrain.height(point);
-    (depth_m > 0.0).then_some(WheelTouch { point, depth_m })
+    (depth_m > 0.0).then_some(WheelTouch {
+        point,
+        depth_m,
+        normal: n,
+        tangents: [terrain.downhill, terrain.across],
+    })
 }
 
 #[cfg(test)]
@@ -50,10 +61,15 @@ mod tests {
         let t = Terrain::inclined(slope, 0.0);
         // A wheel whose axle lies in the plane, centred one radius above the plane.
         let axle = t.across;
-        let c = wheel_touch(&t, t.normal * 0.1, axle, 0.1).unwrap_or(WheelTouch {
-            point: DVec3::ZERO,
-            depth_m: 0.0,
-        });
-        assert!(c.point.length() < 1e-12, "contact at {:?}", c.point);
+        let c = wheel_touch(&t, t.normal * 0.0999, axle, 0.1).expect("sunk 0.1 mm");
+        assert!(
+            (c.point + t.normal * 1e-4).length() < 1e-12,
+            "contact at {:?}",
+            c.point
+        );
+        assert_eq!(c.normal, t.normal);
+        for d in c.tangents {
+            assert!(d.dot(c.normal).abs() < 1e-15 && (d.length() - 1.0).abs() < 1e-15);
+        }
     }
 }

@@ -2,10 +2,7 @@
 
 use crate::math::{DMat3, DVec3};
 
-/// Number of bodies the dynamics sees (fixed children such as wheels and the tool are merged in).
-pub const DYN_BODY_COUNT: usize = 10;
-/// Number of joint coordinates.
-pub const DOF_COUNT: usize = 8;
+pub use crate::model::layout::{DOF_COUNT, DYN_BODY_COUNT};
 /// Length of the generalised velocity: 6 for the floating chassis plus the joint rates.
 pub const NV: usize = 6 + DOF_COUNT;
 

@@ -1,88 +1,77 @@
 //! The minimum rover mass that can core: the lightest total mass at which the rover, with the scenario's
 //! tool pressing on the rock for the scenario's duration, neither slips nor lifts a wheel. Found by
-//! bisection on `rover.total_mass_kg` (the chassis takes the difference; arm, tool and wheels stay).
+//! bisection on `rover.total_mass_kg` (the chassis takes the difference; arm, tool and wheels stay)
+//! between the lightest rover that can be built and `max_kg`, after running both ends.
 
-use crate::model::{Model, compile};
-use crate::runtime::{simulate, sources};
+use super::outcome::{ExperimentError, Outcome, run_for};
+use crate::runtime::{Prepared, prepare};
 use crate::scenario::{Scenario, ScenarioError};
-use crate::sim::State;
 
-use super::slip_boundary::SweepError;
+/// Finest search resolution, kg: below it the bisection would only split rounding.
+pub const MIN_RESOLUTION_KG: f64 = 1e-3;
 
 /// Why a minimum-mass search stopped.
 #[derive(Debug, thiserror::Error)]
 pub enum MinMassError {
     #[error(transparent)]
-    Scenario(#[from] ScenarioError),
-    #[error(transparent)]
-    Run(#[from] SweepError),
+    Run(#[from] ExperimentError),
     #[error("the scenario names no tool: there is nothing to core with (add `tool: Some(...)`)")]
     NoTool,
     #[error("even {mass_kg} kg {outcome}: no mass up to the search bound cores")]
-    NeverHolds { mass_kg: f64, outcome: &'static str },
+    NeverHolds { mass_kg: f64, outcome: String },
+    #[error("--resolution {0} kg: must be at least {MIN_RESOLUTION_KG} kg")]
+    Resolution(f64),
+    #[error(
+        "--max {max_kg} kg: must be heavier than the lightest rover that can be built ({lightest_kg:.3} kg)"
+    )]
+    MaxTooLight { max_kg: f64, lightest_kg: f64 },
 }
 
-/// What a run at one mass did.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-pub enum Outcome {
-    Holds,
-    Slips,
-    Tips,
-    /// The run diverged: the rover was thrown (the diagnosis is dropped; rerun `coresim run` to see it).
-    Thrown,
-}
-
-impl Outcome {
-    fn describe(self) -> &'static str {
-        match self {
-            Outcome::Holds => "holds",
-            Outcome::Slips => "slips",
-            Outcome::Tips => "lifts a wheel",
-            Outcome::Thrown => "is thrown (the run diverged)",
-        }
+impl From<ScenarioError> for MinMassError {
+    fn from(e: ScenarioError) -> Self {
+        MinMassError::Run(e.into())
     }
 }
 
 /// The answer.
-#[derive(Clone, Copy, Debug, serde::Serialize)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct MinMass {
     /// Lightest mass found to hold, kg.
     pub mass_kg: f64,
-    /// The search resolution, kg: `mass_kg − resolution_kg` failed.
+    /// The search resolution, kg: `mass_kg − resolution_kg` failed (unless `lightest_holds`).
     pub resolution_kg: f64,
-    /// How the rover failed just below it.
-    pub failure_below: Outcome,
+    /// How the rover failed just below it; `None` when the lightest rover that can be built holds.
+    pub failure_below: Option<Outcome>,
+    /// The lightest rover that can be built (its chassis 1 kg) holds: the tool never limits the mass.
+    pub lightest_holds: bool,
 }
 
-/// The model of `scenario` at total mass `mass_kg`, kg.
-pub fn model_at(scenario: &Scenario, file: &str, mass_kg: f64) -> Result<Model, ScenarioError> {
+/// The scenario prepared at total mass `mass_kg`, kg.
+pub fn prepared_at(
+    scenario: &Scenario,
+    file: &str,
+    mass_kg: f64,
+) -> Result<Prepared, ScenarioError> {
     let mut s = scenario.clone();
     s.rover.total_mass_kg = mass_kg;
-    compile(&s, file)
+    prepare(&s, file)
 }
 
 /// Runs the scenario's tool for its duration at `mass_kg` and says what happened.
 pub fn outcome_at(scenario: &Scenario, file: &str, mass_kg: f64) -> Result<Outcome, MinMassError> {
-    let model = model_at(scenario, file, mass_kg)?;
-    let mut state = State::new(&model);
-    let mut srcs = sources(&model).map_err(SweepError::from)?;
-    let ticks = (model.duration_s * f64::from(model.tick_rate_hz)).round() as u64;
-    match simulate(&model, &mut state, &mut srcs, ticks, |_| {}) {
-        Ok(()) => {}
-        Err(crate::runtime::TickError::Diverged(_)) => return Ok(Outcome::Thrown),
-        Err(e) => return Err(SweepError::from(e).into()),
-    }
-    Ok(if state.lift.is_some() {
-        Outcome::Tips
-    } else if state.slip_tick.is_some() {
-        Outcome::Slips
-    } else {
-        Outcome::Holds
-    })
+    let p = prepared_at(scenario, file, mass_kg)?;
+    let ticks = p.script.ticks(&p.model);
+    Ok(run_for(&p, Vec::new(), ticks)?.0)
 }
 
-/// Bisects the total mass between the lightest compilable rover and `max_kg` (kg) to `resolution_kg`.
-/// `progress` is called after each run.
+/// The lightest total mass that can be built from the scenario: the parts other than the chassis plus a
+/// kilogram of chassis, kg.
+pub fn lightest_kg(scenario: &Scenario) -> f64 {
+    crate::model::non_chassis_mass_kg(&scenario.rover, &scenario.arm) + 1.0
+}
+
+/// Bisects the total mass between [`lightest_kg`] and `max_kg` (kg) to `resolution_kg`. Both ends are
+/// run first. `progress` is called after each run.
 pub fn min_mass(
     scenario: &Scenario,
     file: &str,
@@ -93,31 +82,47 @@ pub fn min_mass(
     if scenario.tool.is_none() {
         return Err(MinMassError::NoTool);
     }
+    if resolution_kg.is_nan() || resolution_kg < MIN_RESOLUTION_KG {
+        return Err(MinMassError::Resolution(resolution_kg));
+    }
+    let lightest = lightest_kg(scenario);
+    if max_kg.is_nan() || max_kg <= lightest {
+        return Err(MinMassError::MaxTooLight {
+            max_kg,
+            lightest_kg: lightest,
+        });
+    }
     let top = outcome_at(scenario, file, max_kg)?;
     progress();
-    if top != Outcome::Holds {
+    if !top.holds() {
         return Err(MinMassError::NeverHolds {
             mass_kg: max_kg,
             outcome: top.describe(),
         });
     }
-    // The parts other than the chassis, plus a kilogram of chassis, is the lightest rover that compiles.
-    let parts = crate::model::non_chassis_mass_kg(&scenario.rover, &scenario.arm);
-    let (mut lo, mut hi, mut failure) = (parts + 1.0, max_kg, Outcome::Slips);
+    let bottom = outcome_at(scenario, file, lightest)?;
+    progress();
+    if bottom.holds() {
+        return Ok(MinMass {
+            mass_kg: lightest,
+            resolution_kg: 0.0,
+            failure_below: None,
+            lightest_holds: true,
+        });
+    }
+    let (mut lo, mut hi, mut failure) = (lightest, max_kg, bottom);
     while hi - lo > resolution_kg {
         let mid = 0.5 * (lo + hi);
         match outcome_at(scenario, file, mid)? {
             Outcome::Holds => hi = mid,
-            other => {
-                lo = mid;
-                failure = other;
-            }
+            other => (lo, failure) = (mid, other),
         }
         progress();
     }
     Ok(MinMass {
         mass_kg: hi,
         resolution_kg: hi - lo,
-        failure_below: failure,
+        failure_below: Some(failure),
+        lightest_holds: false,
     })
 }

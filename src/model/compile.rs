@@ -2,16 +2,19 @@
 
 use std::time::Duration;
 
+use super::layout::{WHEEL_NAMES, dof, wheel_index};
 use super::rover::{layout, non_chassis_mass_kg};
 use super::validate::Checker;
-use super::{ArmController, Contact, ForcePoint, Friction, Model, Push, Terrain, TractionLaw, dof};
+use super::{Contact, ForcePoint, Friction, Model, Terrain, TractionLaw};
+use crate::control::{ArmController, JointPd};
 use crate::dynamics::DOF_COUNT;
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{PointSpec, Scenario, ScenarioError};
-use crate::sim::snapshot::WHEEL_NAMES;
 use crate::soil::WheelSoil;
 
-/// Compiles a parsed scenario. `file` names the source in errors.
+/// Compiles the plant of a parsed scenario: validates every field it reads and lays out and places the
+/// rover. The run's script (pushes, tool, duration) is compiled by `runtime::RunScript::compile`, and the
+/// rover is settled by `runtime::prepare`. `file` names the source in errors.
 pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     let c = Checker { file };
     if s.tick_rate_hz == 0 || 1_000_000_000 % s.tick_rate_hz != 0 {
@@ -22,7 +25,6 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         ));
     }
     c.positive("gravity_mps2", s.gravity_mps2)?;
-    c.positive("duration_s", s.duration_s)?;
     c.positive("slip_threshold_m", s.slip_threshold_m)?;
     c.in_range("terrain.slope_deg", s.terrain.slope_deg, 0.0, 60.0)?;
     c.finite(
@@ -119,13 +121,6 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             TractionLaw::Soil { soil, wheel }
         }
     };
-    if let Some(tool) = &s.tool {
-        tool.validate()
-            .map_err(|e| c.custom("tool", format!("{:?}", tool.kind()), &e.to_string()))?;
-    }
-    c.non_negative("tool_start_s", s.tool_start_s)?;
-    let push = s.push.as_ref().map(|p| compile_push(&c, p)).transpose()?;
-
     let layout = layout(r, a, chassis_mass);
     let terrain = Terrain::inclined(
         s.terrain.slope_deg.to_radians(),
@@ -138,15 +133,15 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         / s.contact.stiffness_n_per_m;
     let rotation = DQuat::from_rotation_arc(DVec3::Z, terrain.normal)
         * DQuat::from_rotation_z(r.heading_deg.to_radians());
-    let initial_base = Pose::new(
+    let placement = Pose::new(
         rotation * (layout.chassis_com - DVec3::Z * sinkage),
         rotation,
     );
     let targets_rad = a.joint_targets_deg.map(f64::to_radians);
-    let mut initial_q = [0.0; DOF_COUNT];
-    initial_q[dof::ARM_0..].copy_from_slice(&targets_rad);
+    let mut placement_q = [0.0; DOF_COUNT];
+    placement_q[dof::ARM_0..].copy_from_slice(&targets_rad);
 
-    let mut model = Model {
+    Ok(Model {
         name: s.name.clone(),
         source: file.to_string(),
         tick_rate_hz: s.tick_rate_hz,
@@ -157,13 +152,13 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         tree: layout.tree,
         bodies: layout.bodies,
         wheels: layout.wheels,
-        arm: ArmController {
+        controller: ArmController::JointPd(JointPd {
             targets_rad,
             kp: a.kp_nm_per_rad,
             kd: a.kd_nms_per_rad,
             torque_limit_nm: a.torque_limit_nm,
             gravity_compensation: a.gravity_compensation,
-        },
+        }),
         tool_dyn_body: layout.tool_dyn_body,
         tool: layout.tool,
         friction: Friction {
@@ -178,22 +173,10 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             stiffness_n_per_m: s.contact.stiffness_n_per_m,
             damping_ns_per_m: s.contact.damping_ns_per_m,
         },
-        initial_base,
-        initial_q,
-        push,
-        corer: s.tool.clone(),
-        tool_start_s: s.tool_start_s,
+        placement,
+        placement_q,
         slip_threshold_m: s.slip_threshold_m,
-        duration_s: s.duration_s,
-    };
-    crate::sim::settle(&mut model).map_err(|d| {
-        c.custom(
-            "(model)",
-            "the rover at rest",
-            &format!("cannot stand: {d}"),
-        )
-    })?;
-    Ok(model)
+    })
 }
 
 /// Resolves a point name.
@@ -201,26 +184,12 @@ pub fn force_point(c: &Checker, field: &str, p: &PointSpec) -> Result<ForcePoint
     Ok(match p {
         PointSpec::ToolTip => ForcePoint::ToolTip,
         PointSpec::Chassis => ForcePoint::Chassis,
-        PointSpec::Wheel(name) => {
-            ForcePoint::Wheel(WHEEL_NAMES.iter().position(|w| w == name).ok_or_else(|| {
-                c.custom(
-                    field,
-                    format!("Wheel({name:?})"),
-                    &format!("unknown wheel; one of {}", WHEEL_NAMES.join(", ")),
-                )
-            })?)
-        }
-    })
-}
-
-fn compile_push(c: &Checker, p: &crate::scenario::PushSpec) -> Result<Push, ScenarioError> {
-    for (i, v) in p.force_n.iter().enumerate() {
-        c.finite(&format!("push.force_n[{i}]"), *v)?;
-    }
-    Ok(Push {
-        point: force_point(c, "push.point", &p.point)?,
-        force_n: DVec3::from_array(p.force_n),
-        start_s: c.non_negative("push.start_s", p.start_s)?,
-        ramp_s: c.non_negative("push.ramp_s", p.ramp_s)?,
+        PointSpec::Wheel(name) => ForcePoint::Wheel(wheel_index(name).ok_or_else(|| {
+            c.custom(
+                field,
+                format!("Wheel({name:?})"),
+                &format!("unknown wheel; one of {}", WHEEL_NAMES.join(", ")),
+            )
+        })?),
     })
 }

@@ -1,44 +1,24 @@
 //! The compiled model: immutable during a run, SI units, validated. Built once from a `Scenario`.
 
 mod compile;
+pub mod layout;
 mod rover;
 mod terrain;
 mod validate;
 
-pub use compile::compile;
+pub use compile::{compile, force_point};
+pub use layout::{body, dof};
 pub use rover::non_chassis_mass_kg;
 pub use terrain::Terrain;
+pub use validate::Checker;
 
 use std::time::Duration;
 
+use crate::control::ArmController;
 use crate::dynamics::{DOF_COUNT, Tree};
 use crate::math::{DVec3, Pose};
-use crate::sim::snapshot::{ARM_JOINTS, BODY_COUNT, WHEEL_COUNT};
 use crate::soil::{Soil, WheelSoil, traction_n};
-
-/// Body indices into `Snapshot::body_poses` and `Model::bodies`.
-pub mod body {
-    pub const CHASSIS: usize = 0;
-    pub const ROCKER_L: usize = 1;
-    pub const ROCKER_R: usize = 2;
-    pub const BOGIE_L: usize = 3;
-    pub const BOGIE_R: usize = 4;
-    /// First wheel; wheels follow in `WHEEL_NAMES` order.
-    pub const WHEEL_0: usize = 5;
-    /// First arm link (the yaw turret); five links follow.
-    pub const ARM_0: usize = 11;
-    pub const TOOL: usize = 16;
-}
-
-/// Joint coordinate indices (into `State::q`).
-pub mod dof {
-    /// Rocker differential: left rocker turns by +q, right by −q.
-    pub const DIFFERENTIAL: usize = 0;
-    pub const BOGIE_L: usize = 1;
-    pub const BOGIE_R: usize = 2;
-    /// First arm joint; five follow (yaw, shoulder pitch, elbow pitch, wrist pitch, roll).
-    pub const ARM_0: usize = 3;
-}
+use layout::{BODY_COUNT, WHEEL_COUNT};
 
 /// Shape of a body for drawing, in the body's frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,20 +59,6 @@ pub struct Wheel {
     pub radius_m: f64,
     /// Width, m.
     pub width_m: f64,
-}
-
-/// The arm's joint controller: PD about set-points with gravity compensation, torque-limited.
-#[derive(Clone, Copy, Debug)]
-pub struct ArmController {
-    /// Set-points, rad.
-    pub targets_rad: [f64; ARM_JOINTS],
-    /// N·m/rad.
-    pub kp: [f64; ARM_JOINTS],
-    /// N·m·s/rad.
-    pub kd: [f64; ARM_JOINTS],
-    /// N·m.
-    pub torque_limit_nm: [f64; ARM_JOINTS],
-    pub gravity_compensation: bool,
 }
 
 /// Wheel–ground friction (the four SAI terms).
@@ -144,38 +110,17 @@ pub struct Contact {
     pub damping_ns_per_m: f64,
 }
 
-/// Where an external force acts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Where an external load acts.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ForcePoint {
+    /// The tip of the coring tool.
     ToolTip,
+    /// The chassis centre of mass.
     Chassis,
+    /// A wheel's centre, by index in [`layout::WHEEL_NAMES`] order.
     Wheel(usize),
-}
-
-/// A scripted force: zero before `start`, then a linear ramp to `force_n` over `ramp`.
-#[derive(Clone, Copy, Debug)]
-pub struct Push {
-    pub point: ForcePoint,
-    /// N, world.
-    pub force_n: DVec3,
-    /// s.
-    pub start_s: f64,
-    /// s.
-    pub ramp_s: f64,
-}
-
-impl Push {
-    /// The force at time `t_s` (s), N.
-    pub fn force_at(&self, t_s: f64) -> DVec3 {
-        let x = t_s - self.start_s;
-        if x < 0.0 {
-            DVec3::ZERO
-        } else if self.ramp_s <= 0.0 || x >= self.ramp_s {
-            self.force_n
-        } else {
-            self.force_n * (x / self.ramp_s)
-        }
-    }
+    /// A point fixed to a body: index into `Model::bodies` and the offset in that body's frame, m.
+    Body { body: usize, offset: DVec3 },
 }
 
 /// Mass properties of the tool, for the force–torque sensor at its mount.
@@ -193,7 +138,8 @@ pub struct ToolBody {
     pub tip: DVec3,
 }
 
-/// Everything fixed about a run.
+/// The plant: everything `step` reads, fixed for a run. What a run *does* (pushes, the tool, duration)
+/// is a `runtime::RunScript`.
 #[derive(Clone, Debug)]
 pub struct Model {
     pub name: String,
@@ -211,26 +157,21 @@ pub struct Model {
     pub tree: Tree,
     pub bodies: [Body; BODY_COUNT],
     pub wheels: [Wheel; WHEEL_COUNT],
-    pub arm: ArmController,
+    /// What commands the arm's joints.
+    pub controller: ArmController,
     /// Dynamic body of the roll link, which carries the tool.
     pub tool_dyn_body: usize,
     pub tool: ToolBody,
     pub friction: Friction,
     pub traction: TractionLaw,
     pub contact: Contact,
-    /// Initial chassis pose (resting on the terrain with the static sinkage).
-    pub initial_base: Pose,
-    /// Initial joint coordinates, rad.
-    pub initial_q: [f64; DOF_COUNT],
-    pub push: Option<Push>,
-    /// The coring tool, validated.
-    pub corer: Option<crate::corer::ToolSpec>,
-    /// When the tool starts pressing, s.
-    pub tool_start_s: f64,
-    /// m.
+    /// Where the rover is placed before it settles: chassis pose with every wheel sunk by its static
+    /// share of the weight (`runtime::prepare` settles it from here).
+    pub placement: Pose,
+    /// Joint coordinates at placement, rad: suspension level, arm at its set-points.
+    pub placement_q: [f64; DOF_COUNT],
+    /// A wheel whose accumulated sliding exceeds this has slipped, m.
     pub slip_threshold_m: f64,
-    /// Default run length, s.
-    pub duration_s: f64,
 }
 
 impl Model {

@@ -3,22 +3,11 @@
 //! the ground under the chassis centre) with the arm at zero joint angles, where every body frame is
 //! parallel to the rover frame.
 
-use super::{Body, ToolBody, VisualShape, Wheel, body, dof};
+use super::layout::{WHEEL_COUNT, body, dof, dyn_body};
+use super::{Body, ToolBody, VisualShape, Wheel};
 use crate::dynamics::{DYN_BODY_COUNT, DynBody, Tree};
 use crate::math::{DMat3, DVec3, Pose};
 use crate::scenario::{ArmSpec, LinkSpec, RoverSpec};
-use crate::sim::snapshot::WHEEL_COUNT;
-
-/// Dynamic body indices.
-mod dyn_body {
-    pub const CHASSIS: usize = 0;
-    pub const ROCKER_L: usize = 1;
-    pub const ROCKER_R: usize = 2;
-    pub const BOGIE_L: usize = 3;
-    pub const BOGIE_R: usize = 4;
-    pub const ARM_0: usize = 5;
-    pub const ROLL: usize = 9;
-}
 
 /// Mass, centre of mass and inertia about that centre.
 #[derive(Clone, Copy)]
@@ -78,7 +67,7 @@ impl MassProps {
 /// Everything `compile` needs from the geometry.
 pub struct RoverLayout {
     pub tree: Tree,
-    pub bodies: [Body; crate::sim::snapshot::BODY_COUNT],
+    pub bodies: [Body; super::layout::BODY_COUNT],
     pub wheels: [Wheel; WHEEL_COUNT],
     pub tool: ToolBody,
     /// Chassis centre of mass in the rover frame, m.

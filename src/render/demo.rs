@@ -6,7 +6,7 @@
 
 use glam::{Quat, Vec3};
 
-use crate::sim::snapshot::WHEEL_NAMES;
+use crate::model::layout::WHEEL_NAMES;
 
 use super::frame::{Arrow, ArrowKind, Camera, CameraPreset, Frame, Primitive, Shape, Terrain};
 use super::palette::{ARM, CHASSIS, LINKAGE, ROCK, SLIPPING, TOOL, WHEEL};

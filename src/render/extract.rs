@@ -5,10 +5,10 @@ use glam::{DQuat, DVec3, Vec3};
 
 use super::frame::{Arrow, ArrowKind, Camera, Frame, Primitive, Shape, Terrain};
 use super::palette::{ARM, CHASSIS, LINKAGE, ROCK, SLIPPING, TOOL, WHEEL};
-use crate::dynamics::{Kinematics, NV, forward};
 use crate::math::Pose;
+use crate::model::layout::{WHEEL_COUNT, WHEEL_NAMES};
 use crate::model::{Model, VisualShape, body};
-use crate::sim::snapshot::{Snapshot, WHEEL_COUNT, WHEEL_NAMES};
+use crate::sim::snapshot::Snapshot;
 
 /// Drawn arrow length per newton, m/N: the rover's 229 N weight spread over six wheels draws ≈ 0.2 m.
 pub const FORCE_SCALE_M_PER_N: f32 = 0.005;
@@ -25,9 +25,10 @@ fn v3(v: DVec3) -> Vec3 {
 }
 
 impl Extractor {
-    pub fn new(model: &Model) -> Self {
+    /// The extractor for runs of `model` that start at `start` (where the rock is placed).
+    pub fn new(model: &Model, start: &Snapshot) -> Self {
         Self {
-            rock: rock(model),
+            rock: rock(model, start),
             terrain: terrain(model),
             title: model.name.clone(),
         }
@@ -145,25 +146,16 @@ fn terrain(model: &Model) -> Terrain {
 
 /// The rock being cored, where the tool tip starts: a block rising from the ground in front of a
 /// horizontal tool, or a slab under a vertical one.
-fn rock(model: &Model) -> Option<Primitive> {
-    let mut kin = Kinematics::default();
-    forward(
-        &model.tree,
-        &model.initial_base,
-        &model.initial_q,
-        &[0.0; NV],
-        &mut kin,
-    );
-    let pose = kin.pose[model.tool_dyn_body];
-    let tip = pose.transform_point(model.tool.tip);
-    let axis = pose.rotation * DVec3::X;
+fn rock(model: &Model, start: &Snapshot) -> Option<Primitive> {
+    let tip = start.tool_tip;
+    let axis = start.body_poses[body::TOOL].rotation * DVec3::X;
     let n = model.terrain.normal;
     let height = model.terrain.height(tip);
     let across = axis - n * n.dot(axis);
     let heading = if across.length() > 0.3 {
         across.normalize()
     } else {
-        model.initial_base.rotation * DVec3::X
+        start.body_poses[body::CHASSIS].rotation * DVec3::X
     };
     let frame = DQuat::from_rotation_arc(DVec3::Z, n);
     let yaw = DQuat::from_rotation_arc(frame * DVec3::X, heading);

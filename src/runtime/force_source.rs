@@ -1,7 +1,8 @@
 //! Sources of external force, sampled once per tick before the step.
 
+use super::script::Push;
 use crate::math::DVec3;
-use crate::model::{Model, Push};
+use crate::model::Model;
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{ExternalLoad, Inputs, LoadError};
 
@@ -20,6 +21,7 @@ pub trait ForceSource: Send {
 }
 
 /// A constant or ramped force at a point, from the scenario or `--push`.
+#[derive(Clone, Copy, Debug)]
 pub struct ScriptedPush(pub Push);
 
 impl ForceSource for ScriptedPush {

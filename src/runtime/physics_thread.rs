@@ -135,6 +135,7 @@ pub fn run(
                     (Some(tx), Some(handle))
                 }
             };
+            let start_base = state.base;
             let start = Instant::now();
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
@@ -181,6 +182,7 @@ pub fn run(
             }
             let summary = Summary::new(
                 &model,
+                &start_base,
                 &state,
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),

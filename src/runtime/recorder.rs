@@ -5,7 +5,8 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-use crate::sim::snapshot::{ARM_JOINTS, Snapshot, WHEEL_NAMES};
+use crate::model::layout::{ARM_JOINTS, JOINT_NAMES, WHEEL_NAMES, dof};
+use crate::sim::snapshot::Snapshot;
 
 /// The CSV header, column names with units.
 pub fn csv_header() -> String {
@@ -54,6 +55,38 @@ pub fn csv_header() -> String {
         "applied_fz_n",
     ] {
         cols.push(c.to_string());
+    }
+    // Velocities over the tick (v⁺), appended so older column positions stay.
+    for c in [
+        "chassis_vx_mps",
+        "chassis_vy_mps",
+        "chassis_vz_mps",
+        "chassis_wx_radps",
+        "chassis_wy_radps",
+        "chassis_wz_radps",
+    ] {
+        cols.push(c.to_string());
+    }
+    for j in &JOINT_NAMES[..dof::ARM_0] {
+        cols.push(format!("{j}_rad"));
+    }
+    for j in JOINT_NAMES {
+        cols.push(format!("{j}_radps"));
+    }
+    for c in [
+        "tool_tip_x_m",
+        "tool_tip_y_m",
+        "tool_tip_z_m",
+        "tool_tip_vx_mps",
+        "tool_tip_vy_mps",
+        "tool_tip_vz_mps",
+    ] {
+        cols.push(c.to_string());
+    }
+    for w in WHEEL_NAMES {
+        for c in ["vx_mps", "vy_mps", "vz_mps"] {
+            cols.push(format!("{w}_{c}"));
+        }
     }
     cols.join(",")
 }
@@ -121,15 +154,24 @@ impl CsvRecorder {
             )?;
         }
         let (tf, tt) = (s.tool_mount_wrench.force, s.tool_mount_wrench.torque);
-        let applied = s.applied[..s.applied_count]
-            .iter()
-            .map(|a| a.wrench.force)
-            .sum::<glam::DVec3>();
-        writeln!(
+        let applied = s.applied_force_sum();
+        write!(
             o,
             ",{},{},{},{},{},{},{},{},{}",
             tf.x, tf.y, tf.z, tt.x, tt.y, tt.z, applied.x, applied.y, applied.z
-        )
+        )?;
+        let (v, w) = (s.chassis_velocity, s.chassis_angular_velocity);
+        write!(o, ",{},{},{},{},{},{}", v.x, v.y, v.z, w.x, w.y, w.z)?;
+        let rates = s.suspension_rates.iter().chain(&s.joint_rates);
+        for x in s.suspension_angles.iter().chain(rates) {
+            write!(o, ",{x}")?;
+        }
+        let (p, v) = (s.tool_tip, s.tool_tip_velocity);
+        write!(o, ",{},{},{},{},{},{}", p.x, p.y, p.z, v.x, v.y, v.z)?;
+        for w in &s.wheels {
+            write!(o, ",{},{},{}", w.velocity.x, w.velocity.y, w.velocity.z)?;
+        }
+        writeln!(o)
     }
 
     /// Flushes buffered rows to disk.

@@ -2,9 +2,47 @@
 
 use serde::Serialize;
 
+use crate::math::{DVec3, Pose};
 use crate::model::Model;
-use crate::sim::State;
-use crate::sim::snapshot::{WHEEL_COUNT, WHEEL_NAMES};
+use crate::model::layout::{WHEEL_COUNT, WHEEL_NAMES};
+use crate::sim::{Event, State};
+
+/// One event of the run (see `sim::Events` for the vocabulary).
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct EventSummary {
+    /// s.
+    pub time_s: f64,
+    pub tick: u64,
+    /// The wheel it happened at.
+    pub wheel: &'static str,
+    /// Sum of the applied external forces at that tick, N, world.
+    pub applied_force_n: [f64; 3],
+    /// Its magnitude, N.
+    pub applied_force_magnitude_n: f64,
+}
+
+impl EventSummary {
+    fn new(e: &Event, dt_s: f64) -> Self {
+        Self {
+            time_s: e.tick as f64 * dt_s,
+            tick: e.tick,
+            wheel: WHEEL_NAMES[e.wheel],
+            applied_force_n: e.applied_force_n.to_array(),
+            applied_force_magnitude_n: e.applied_force_n.length(),
+        }
+    }
+}
+
+/// The first break-away, slip and tip of a run (null when it did not happen).
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct Events {
+    /// First tick a wheel contact left stick (partial slip; the rover may still hold).
+    pub breakaway: Option<EventSummary>,
+    /// First tick a wheel's accumulated sliding passed `slip_threshold_m`: the rover moved.
+    pub slip: Option<EventSummary>,
+    /// First tick a wheel left the ground: the rover tips.
+    pub tip: Option<EventSummary>,
+}
 
 /// The outcome of a run.
 #[derive(Clone, Debug, Serialize)]
@@ -19,24 +57,22 @@ pub struct Summary {
     /// Normal load per wheel at the end, N, in `wheels` order.
     pub wheel_normal_n: [f64; WHEEL_COUNT],
     pub wheels: [&'static str; WHEEL_COUNT],
-    /// Sum of ground reaction forces at the end, N, world.
+    /// Sum of ground reaction forces (of the ground on the wheels) at the end, N, world.
     pub grf_sum_n: [f64; 3],
-    /// Whether any wheel slid more than the slip threshold.
+    /// Whether a wheel slid more than the slip threshold (`events.slip` is set).
     pub slipped: bool,
-    /// When it did, s.
-    pub slip_time_s: Option<f64>,
-    /// Sum of applied forces at that moment, N.
-    pub slip_applied_force_n: Option<[f64; 3]>,
-    /// When a wheel first left the ground (the rover tipping), s, and which.
-    pub lift_time_s: Option<f64>,
-    pub lifted_wheel: Option<&'static str>,
+    /// Whether a wheel left the ground (`events.tip` is set).
+    pub tipped: bool,
+    /// The slip threshold, m.
+    pub slip_threshold_m: f64,
+    pub events: Events,
     /// Distance each wheel slid, m.
     pub wheel_slid_m: [f64; WHEEL_COUNT],
-    /// Chassis displacement from its initial position, m, world.
+    /// Chassis displacement from its start, m, world.
     pub chassis_displacement_m: [f64; 3],
-    /// Sum of applied external forces at the end, N.
+    /// Sum of applied external forces at the end, N, world.
     pub applied_force_n: [f64; 3],
-    /// Force the tool exerts on the arm at its mount at the end, N.
+    /// Force the tool exerts on the arm at its mount at the end, N, world.
     pub tool_mount_force_n: [f64; 3],
     pub ticks: u64,
     /// s.
@@ -50,14 +86,17 @@ pub struct Summary {
 }
 
 impl Summary {
-    pub fn new(model: &Model, state: &State, wall_s: f64, diverged: Option<String>) -> Self {
+    /// The summary of `state` after a run that started with the chassis at `start`.
+    pub fn new(
+        model: &Model,
+        start: &Pose,
+        state: &State,
+        wall_s: f64,
+        diverged: Option<String>,
+    ) -> Self {
         let s = &state.snapshot;
-        let grf = s.wheels.iter().map(|w| w.force).sum::<glam::DVec3>();
-        let applied = s.applied[..s.applied_count]
-            .iter()
-            .map(|a| a.wrench.force)
-            .sum::<glam::DVec3>();
         let sim_time_s = state.time_s(model);
+        let event = |e: &Option<Event>| e.as_ref().map(|e| EventSummary::new(e, model.dt_s));
         Self {
             scenario: model.name.clone(),
             mass_kg: model.mass_kg(),
@@ -65,17 +104,18 @@ impl Summary {
             weight_n: model.weight_n(),
             wheel_normal_n: s.wheels.map(|w| w.normal_n),
             wheels: WHEEL_NAMES,
-            grf_sum_n: grf.to_array(),
-            slipped: state.slip_tick.is_some(),
-            slip_time_s: state.slip_tick.map(|t| t as f64 * model.dt_s),
-            slip_applied_force_n: state
-                .slip_tick
-                .map(|_| state.slip_applied_force_n.to_array()),
-            lift_time_s: state.lift.map(|(t, _)| t as f64 * model.dt_s),
-            lifted_wheel: state.lift.map(|(_, w)| WHEEL_NAMES[w]),
+            grf_sum_n: s.grf_sum().to_array(),
+            slipped: state.events.slip.is_some(),
+            tipped: state.events.tip.is_some(),
+            slip_threshold_m: model.slip_threshold_m,
+            events: Events {
+                breakaway: event(&state.events.breakaway),
+                slip: event(&state.events.slip),
+                tip: event(&state.events.tip),
+            },
             wheel_slid_m: state.friction.map(|f| f.slid_m),
-            chassis_displacement_m: (state.base.position - model.initial_base.position).to_array(),
-            applied_force_n: applied.to_array(),
+            chassis_displacement_m: (state.base.position - start.position).to_array(),
+            applied_force_n: s.applied_force_sum().to_array(),
             tool_mount_force_n: s.tool_mount_wrench.force.to_array(),
             ticks: state.tick,
             sim_time_s,
@@ -88,6 +128,10 @@ impl Summary {
             diverged,
         }
     }
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    DVec3::from_array(v).length()
 }
 
 impl std::fmt::Display for Summary {
@@ -123,7 +167,11 @@ impl std::fmt::Display for Summary {
         )?;
         let [ax, ay, az] = self.applied_force_n;
         if ax != 0.0 || ay != 0.0 || az != 0.0 {
-            writeln!(f, "  applied force ({ax:.2}, {ay:.2}, {az:.2}) N")?;
+            writeln!(
+                f,
+                "  applied force ({ax:.2}, {ay:.2}, {az:.2}) N, |F| = {:.2} N",
+                norm(self.applied_force_n)
+            )?;
         }
         let d = self.chassis_displacement_m;
         writeln!(
@@ -133,23 +181,44 @@ impl std::fmt::Display for Summary {
             1e3 * d[1],
             1e3 * d[2]
         )?;
-        match self.slip_time_s {
-            Some(t) => {
-                let applied = self
-                    .slip_applied_force_n
-                    .map_or(0.0, |[x, y, z]| (x * x + y * y + z * z).sqrt());
-                writeln!(
+        let verdict = match (&self.events.slip, &self.events.tip) {
+            (None, None) => "holds (no slip, no tip)",
+            (Some(s), Some(t)) if t.tick < s.tick => "TIPPED, then slipped",
+            (Some(_), Some(_)) => "SLIPPED, then tipped",
+            (Some(_), None) => "SLIPPED",
+            (None, Some(_)) => "TIPPED",
+        };
+        writeln!(f, "  verdict: {verdict}")?;
+        writeln!(f, "  events (|F| = the applied force at that tick):")?;
+        let rows = [
+            (
+                "first break-away",
+                &self.events.breakaway,
+                "a wheel left stick (partial slip; the rover can still hold)".to_string(),
+            ),
+            (
+                "slip",
+                &self.events.slip,
+                format!(
+                    "a wheel slid past {:.1} mm: the rover moved",
+                    1e3 * self.slip_threshold_m
+                ),
+            ),
+            (
+                "tip",
+                &self.events.tip,
+                "a wheel left the ground: the rover tips".to_string(),
+            ),
+        ];
+        for (name, event, meaning) in rows {
+            match event {
+                Some(e) => writeln!(
                     f,
-                    "  SLIPPED at t = {t:.3} s: a wheel had slid past the slip threshold, with {applied:.1} N applied"
-                )?
+                    "    {name:<16}  t = {:.3} s  wheel {:<2}  |F| = {:>7.2} N   {meaning}",
+                    e.time_s, e.wheel, e.applied_force_magnitude_n
+                )?,
+                None => writeln!(f, "    {name:<16}  none")?,
             }
-            None => writeln!(f, "  no slip")?,
-        }
-        if let (Some(t), Some(w)) = (self.lift_time_s, self.lifted_wheel) {
-            writeln!(
-                f,
-                "  WHEEL OFF THE GROUND: {w} at t = {t:.3} s (the rover tips)"
-            )?;
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;

@@ -1,7 +1,7 @@
 //! The coring tool in the loop: each tick the tool model advances one tick and its load is applied at the
 //! tool tip, in the tool's current frame, as the rock's reaction on the arm.
 
-use super::force_source::{ForceSource, ScriptedPush};
+use super::force_source::ForceSource;
 use crate::corer::{Corer, ToolParamError, ToolSpec};
 use crate::math::DVec3;
 use crate::model::{ForcePoint, Model, body};
@@ -71,16 +71,4 @@ impl ForceSource for ToolSource {
             torque: -x * (load.torque_nm * k),
         })
     }
-}
-
-/// The force sources a model names: its scripted push and its coring tool.
-pub fn sources(model: &Model) -> Result<Vec<Box<dyn ForceSource>>, ToolParamError> {
-    let mut out: Vec<Box<dyn ForceSource>> = Vec::new();
-    if let Some(p) = model.push {
-        out.push(Box::new(ScriptedPush(p)));
-    }
-    if let Some(spec) = &model.corer {
-        out.push(Box::new(ToolSource::new(spec, model.tool_start_s)?));
-    }
-    Ok(out)
 }

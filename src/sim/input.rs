@@ -1,9 +1,13 @@
 //! External loads written into the state before each tick: the seam scripted pushes, haptic stand-ins
-//! and the coring tool all act through.
+//! and the coring tool all act through. A load is a force and torque at a point of a body; a
+//! generalised force acts on one coordinate directly (a joint torque, a force on the floating base).
 
-use super::snapshot::MAX_APPLIED;
+use crate::dynamics::{NV, Vector};
 use crate::math::DVec3;
 use crate::model::ForcePoint;
+
+/// Most external loads applied in one tick.
+pub const MAX_APPLIED: usize = 8;
 
 /// A force and torque applied at a named point for one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,6 +24,9 @@ pub struct ExternalLoad {
 pub struct Inputs {
     loads: [ExternalLoad; MAX_APPLIED],
     count: usize,
+    /// Generalised forces, per coordinate of the generalised velocity (N for the chassis' linear
+    /// coordinates, N·m for its angular ones and the joints).
+    generalized: Vector,
 }
 
 impl Default for Inputs {
@@ -32,6 +39,7 @@ impl Default for Inputs {
         Self {
             loads: [zero; MAX_APPLIED],
             count: 0,
+            generalized: [0.0; NV],
         }
     }
 }
@@ -50,6 +58,16 @@ pub struct NonFiniteLoad {
     pub torque: DVec3,
 }
 
+/// Returned for a generalised force on a coordinate that does not exist or that is not finite.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error(
+    "generalised force {value} on coordinate {index} refused: coordinates are 0..{NV}, values finite"
+)]
+pub struct BadGeneralized {
+    pub index: usize,
+    pub value: f64,
+}
+
 /// Why a load was refused.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum LoadError {
@@ -57,11 +75,28 @@ pub enum LoadError {
     TooMany(#[from] TooManyLoads),
     #[error(transparent)]
     NonFinite(#[from] NonFiniteLoad),
+    #[error(transparent)]
+    Generalized(#[from] BadGeneralized),
 }
 
 impl Inputs {
     pub fn clear(&mut self) {
         self.count = 0;
+        self.generalized = [0.0; NV];
+    }
+
+    /// Adds `value` to the generalised force on coordinate `index` for this tick.
+    pub fn add_generalized(&mut self, index: usize, value: f64) -> Result<(), LoadError> {
+        if index >= NV || !value.is_finite() {
+            return Err(BadGeneralized { index, value }.into());
+        }
+        self.generalized[index] += value;
+        Ok(())
+    }
+
+    /// This tick's generalised forces.
+    pub fn generalized(&self) -> &Vector {
+        &self.generalized
     }
 
     /// Adds a load for this tick. Non-finite loads are refused, so a NaN never reaches the dynamics.

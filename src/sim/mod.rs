@@ -1,15 +1,19 @@
-//! The simulation: `State::new(&model)`, then `step(&model, &mut state)` once per tick. Inputs (external
-//! forces) are written into `state.inputs` before the step; the step's result is `state.snapshot`.
+//! The simulation: a `State` for a `Model`, then `step(&model, &mut state)` once per tick. Inputs
+//! (external loads) are written into `state.inputs` before the step; the step's result is
+//! `state.snapshot`; first break-away, slip and tip are in `state.events`.
 
 mod divergence;
+mod events;
 mod input;
 mod settle;
 pub mod snapshot;
+mod stage;
 mod state;
 mod step;
 
 pub use divergence::Divergence;
-pub use input::{ExternalLoad, Inputs, LoadError};
-pub use settle::settle;
-pub use state::State;
+pub use events::{Event, Events};
+pub use input::{ExternalLoad, Inputs, LoadError, MAX_APPLIED};
+pub use settle::{SETTLE_DAMPING_NS_PER_M, SETTLE_S, settle};
+pub use state::{Configuration, State};
 pub use step::step;

@@ -1,20 +1,14 @@
 //! The plain-data record the physics thread publishes every tick. Renderer, recorder and haptic
 //! feedback read snapshots; nothing reads the simulation state directly.
+//!
+//! Frames and signs: every vector is in the world frame (z up, or along the terrain normal's world
+//! components on a slope). Poses are those at the *start* of the tick; velocities are those *over* the
+//! tick (`v⁺`, which the positions advance with and at which the implicit contact and servo forces are
+//! evaluated); forces are those acting over the tick.
 
+use super::input::MAX_APPLIED;
 use crate::math::{DVec3, Pose, Wrench};
-
-/// Number of wheels on the rover (rocker-bogie: front, middle, rear on each side).
-pub const WHEEL_COUNT: usize = 6;
-/// Number of actuated arm joints (yaw, pitch, pitch, pitch, roll).
-pub const ARM_JOINTS: usize = 5;
-/// Most external forces applied in one tick.
-pub const MAX_APPLIED: usize = 8;
-/// Number of rigid bodies: chassis, 2 rockers, 2 bogies, 6 wheels, 5 arm links, tool.
-pub const BODY_COUNT: usize = 17;
-
-/// Wheel order everywhere in coresim: left front, left middle, left rear, right front, right middle,
-/// right rear.
-pub const WHEEL_NAMES: [&str; WHEEL_COUNT] = ["lf", "lm", "lr", "rf", "rm", "rr"];
+use crate::model::layout::{ARM_JOINTS, BODY_COUNT, WHEEL_COUNT};
 
 /// Ground contact of one wheel.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -23,11 +17,15 @@ pub struct WheelContact {
     pub in_contact: bool,
     /// Contact point, m, world frame.
     pub point: DVec3,
+    /// Terrain normal at the contact (unit, out of the ground).
+    pub normal: DVec3,
     /// Ground reaction force: force of the terrain on the wheel, N, world frame.
     pub force: DVec3,
-    /// Component of `force` along the terrain normal, N.
+    /// Component of `force` along the terrain normal, N (≥ 0: the ground only pushes).
     pub normal_n: f64,
-    /// Velocity of the wheel's material point at the contact, tangential to the terrain, m/s.
+    /// Velocity of the wheel's material point at the contact, m/s, world frame.
+    pub velocity: DVec3,
+    /// The part of `velocity` tangential to the terrain (the slip velocity), m/s, world frame.
     pub slip_velocity: DVec3,
     /// True while the contact is sliding rather than sticking.
     pub slipping: bool,
@@ -51,11 +49,25 @@ pub struct Snapshot {
     pub time_s: f64,
     /// World pose of every body, indexed like `Model::bodies` (chassis first).
     pub body_poses: [Pose; BODY_COUNT],
+    /// Chassis centre-of-mass velocity, m/s, world.
+    pub chassis_velocity: DVec3,
+    /// Chassis angular velocity, rad/s, world.
+    pub chassis_angular_velocity: DVec3,
     /// Arm joint angles, rad.
     pub joint_angles: [f64; ARM_JOINTS],
+    /// Arm joint rates, rad/s.
+    pub joint_rates: [f64; ARM_JOINTS],
+    /// Suspension angles, rad: rocker differential (left rocker +, right −), left bogie, right bogie.
+    pub suspension_angles: [f64; 3],
+    /// Suspension rates, rad/s, in `suspension_angles` order.
+    pub suspension_rates: [f64; 3],
     /// Arm joint actuator torques, N·m.
     pub joint_torques: [f64; ARM_JOINTS],
-    /// Ground contact per wheel, in [`WHEEL_NAMES`] order.
+    /// Tool tip position, m, world.
+    pub tool_tip: DVec3,
+    /// Tool tip velocity, m/s, world.
+    pub tool_tip_velocity: DVec3,
+    /// Ground contact per wheel, in `layout::WHEEL_NAMES` order.
     pub wheels: [WheelContact; WHEEL_COUNT],
     /// Wrench the tool exerts on the arm at the tool mount (the 6-axis force–torque sensor), world frame,
     /// torque about the mount point. N, N·m.
@@ -63,4 +75,57 @@ pub struct Snapshot {
     /// External forces applied this tick; the first `applied_count` entries are valid.
     pub applied: [AppliedForce; MAX_APPLIED],
     pub applied_count: usize,
+}
+
+impl Snapshot {
+    /// The snapshot before any tick: every field zero, bodies at the identity.
+    pub const EMPTY: Snapshot = Snapshot {
+        tick: 0,
+        time_s: 0.0,
+        body_poses: [Pose::IDENTITY; BODY_COUNT],
+        chassis_velocity: DVec3::ZERO,
+        chassis_angular_velocity: DVec3::ZERO,
+        joint_angles: [0.0; ARM_JOINTS],
+        joint_rates: [0.0; ARM_JOINTS],
+        suspension_angles: [0.0; 3],
+        suspension_rates: [0.0; 3],
+        joint_torques: [0.0; ARM_JOINTS],
+        tool_tip: DVec3::ZERO,
+        tool_tip_velocity: DVec3::ZERO,
+        wheels: [WheelContact {
+            in_contact: false,
+            point: DVec3::ZERO,
+            normal: DVec3::ZERO,
+            force: DVec3::ZERO,
+            normal_n: 0.0,
+            velocity: DVec3::ZERO,
+            slip_velocity: DVec3::ZERO,
+            slipping: false,
+        }; WHEEL_COUNT],
+        tool_mount_wrench: Wrench {
+            force: DVec3::ZERO,
+            torque: DVec3::ZERO,
+        },
+        applied: [AppliedForce {
+            point: DVec3::ZERO,
+            wrench: Wrench {
+                force: DVec3::ZERO,
+                torque: DVec3::ZERO,
+            },
+        }; MAX_APPLIED],
+        applied_count: 0,
+    };
+
+    /// Sum of the ground reaction forces, N, world.
+    pub fn grf_sum(&self) -> DVec3 {
+        self.wheels.iter().map(|w| w.force).sum()
+    }
+
+    /// Sum of the applied external forces, N, world.
+    pub fn applied_force_sum(&self) -> DVec3 {
+        self.applied[..self.applied_count]
+            .iter()
+            .map(|a| a.wrench.force)
+            .sum()
+    }
 }

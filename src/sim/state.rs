@@ -1,22 +1,51 @@
 //! Everything that changes during a run, plus the scratch the step works in.
 
+use super::events::Events;
 use super::input::Inputs;
-use super::snapshot::{AppliedForce, BODY_COUNT, MAX_APPLIED, Snapshot, WHEEL_COUNT, WheelContact};
-use crate::contact::FrictionState;
-use crate::dynamics::{BodyJacobian, DOF_COUNT, Kinematics, Mat, NV, Vector, forward};
+use super::snapshot::Snapshot;
+use crate::contact::{FrictionLimits, FrictionState, WheelTouch};
+use crate::control::Actuation;
+use crate::dynamics::{BodyJacobian, DOF_COUNT, Kinematics, Mat, NV, Vector};
 use crate::math::{DVec3, Pose, Wrench};
 use crate::model::Model;
+use crate::model::layout::WHEEL_COUNT;
 
-/// Preallocated working memory of `step`; not part of the simulated state.
+/// A configuration of the rover: the chassis pose and the joint coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Configuration {
+    /// Chassis frame pose (origin at the chassis centre of mass), m, world.
+    pub base: Pose,
+    /// Joint coordinates, rad: differential, bogie left, bogie right, arm 1..5.
+    pub q: [f64; DOF_COUNT],
+}
+
+/// A wheel's contact as the step works on it.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct WheelWork {
+    pub jac: BodyJacobian,
+    pub touch: WheelTouch,
+    pub limits: FrictionLimits,
+}
+
+/// Preallocated working memory of `step`, passed from stage to stage; not part of the simulated state.
 #[derive(Clone, Debug)]
 pub(super) struct Scratch {
     pub kin: Kinematics,
     pub mass: Mat,
+    /// The left-hand side `M + h·D + h²·K`.
     pub system: Mat,
     pub bias: Vector,
     pub gravity_force: Vector,
+    /// Explicit generalised force `f₀` (N, N·m per coordinate).
+    pub force: Vector,
+    /// The right-hand side, then (after the solve) `v⁺`.
     pub rhs: Vector,
-    pub wheel_jac: [Option<BodyJacobian>; WHEEL_COUNT],
+    pub actuation: Actuation,
+    pub wheels: [Option<WheelWork>; WHEEL_COUNT],
+    /// Tool mount (force–torque sensor) point, m, world.
+    pub mount: DVec3,
+    /// External loads on the tool, about the mount, world.
+    pub tool_external: Wrench,
 }
 
 /// The simulated state at one tick.
@@ -35,61 +64,59 @@ pub struct State {
     pub friction: [FrictionState; WHEEL_COUNT],
     /// External loads for the next tick.
     pub inputs: Inputs,
-    /// First tick at which a wheel had slid more than the model's slip threshold.
-    pub slip_tick: Option<u64>,
-    /// Sum of the external forces applied at that tick, N, world.
-    pub slip_applied_force_n: DVec3,
-    /// First tick at which a wheel left the ground (the rover starting to tip), and which wheel.
-    pub lift: Option<(u64, usize)>,
+    /// First break-away, slip and tip.
+    pub events: Events,
     /// What the last tick published.
     pub snapshot: Snapshot,
     pub(super) scratch: Scratch,
 }
 
 impl State {
-    /// The model's initial state: at rest, arm at its set-points, wheels sunk by their static share.
+    /// The model's placement (before settling), at rest: see `runtime::prepare` for the settled start.
     pub fn new(model: &Model) -> Self {
-        let mut scratch = Scratch {
-            kin: Kinematics::default(),
-            mass: [[0.0; NV]; NV],
-            system: [[0.0; NV]; NV],
-            bias: [0.0; NV],
-            gravity_force: [0.0; NV],
-            rhs: [0.0; NV],
-            wheel_jac: [None; WHEEL_COUNT],
-        };
-        let v = [0.0; NV];
-        forward(
-            &model.tree,
-            &model.initial_base,
-            &model.initial_q,
-            &v,
-            &mut scratch.kin,
-        );
-        let mut snapshot = Snapshot {
+        Self::at(
+            model,
+            &Configuration {
+                base: model.placement,
+                q: model.placement_q,
+            },
+        )
+    }
+
+    /// At rest in configuration `c`, wheels unloaded tangentially.
+    pub fn at(model: &Model, c: &Configuration) -> Self {
+        let mut state = Self {
             tick: 0,
-            time_s: 0.0,
-            body_poses: [Pose::IDENTITY; BODY_COUNT],
-            joint_angles: [0.0; 5],
-            joint_torques: [0.0; 5],
-            wheels: [WheelContact::default(); WHEEL_COUNT],
-            tool_mount_wrench: Wrench::default(),
-            applied: [AppliedForce::default(); MAX_APPLIED],
-            applied_count: 0,
-        };
-        super::step::write_poses(model, &scratch.kin, &model.initial_q, &mut snapshot);
-        Self {
-            tick: 0,
-            base: model.initial_base,
-            q: model.initial_q,
-            v,
+            base: c.base,
+            q: c.q,
+            v: [0.0; NV],
             friction: [FrictionState::default(); WHEEL_COUNT],
             inputs: Inputs::default(),
-            slip_tick: None,
-            slip_applied_force_n: DVec3::ZERO,
-            lift: None,
-            snapshot,
-            scratch,
+            events: Events::default(),
+            snapshot: Snapshot::EMPTY,
+            scratch: Scratch {
+                kin: Kinematics::default(),
+                mass: [[0.0; NV]; NV],
+                system: [[0.0; NV]; NV],
+                bias: [0.0; NV],
+                gravity_force: [0.0; NV],
+                force: [0.0; NV],
+                rhs: [0.0; NV],
+                actuation: Actuation::default(),
+                wheels: [None; WHEEL_COUNT],
+                mount: DVec3::ZERO,
+                tool_external: Wrench::default(),
+            },
+        };
+        super::stage::publish_pose(model, &mut state);
+        state
+    }
+
+    /// The configuration now.
+    pub fn configuration(&self) -> Configuration {
+        Configuration {
+            base: self.base,
+            q: self.q,
         }
     }
 

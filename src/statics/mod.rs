@@ -3,4 +3,4 @@
 
 mod slip_limit;
 
-pub use slip_limit::{PlanarContact, SlipLimit, planar_slip_limit};
+pub use slip_limit::{DeadLoad, PlanarContact, SlipLimit, planar_slip_limit};

@@ -6,7 +6,9 @@
 //! `F_max = min over planar motions (v, ω) with u·v(p) = 1 of Σ Hᵢ·|v(rᵢ)|`,   `v(x) = v + ω ẑ × x`
 //!
 //! (the upper-bound theorem of limit analysis: the power friction can dissipate in any virtual motion
-//! bounds the power the load can put in). For a force through the centre of the contacts the minimum is a
+//! bounds the power the load can put in). A dead load G at c (the in-plane pull of gravity on a slope)
+//! puts in power too: `F_max = min Σ Hᵢ·|v(rᵢ)| − G·v(c)`, negative when the rover slides under its own
+//! weight. For a force through the centre of the contacts the minimum is a
 //! pure translation and `F_max = ΣHᵢ`; for an off-centre force (the arm at the front left) the rover
 //! fails by yawing about an instantaneous centre, and `F_max < μ·ΣNᵢ`.
 //!
@@ -22,6 +24,15 @@ pub struct PlanarContact {
     pub position: DVec2,
     /// Largest tangential force the contact can carry, N.
     pub capacity_n: f64,
+}
+
+/// A constant load the contacts carry besides the pushed one (gravity's in-plane component on a slope).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DeadLoad {
+    /// Where it acts (horizontal or in-plane projection), m.
+    pub point: DVec2,
+    /// The force, N.
+    pub force: DVec2,
 }
 
 /// Result of [`planar_slip_limit`].
@@ -61,8 +72,14 @@ fn golden_min(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> (f64, f64) {
     if fa < fb { (a, fa) } else { (b, fb) }
 }
 
-/// The slip limit of a horizontal force along `direction` applied at `point` (horizontal projections, m).
-pub fn planar_slip_limit(contacts: &[PlanarContact], point: DVec2, direction: DVec2) -> SlipLimit {
+/// The slip limit of a force along `direction` applied at `point`, with `dead` carried as well
+/// (projections into the ground plane, m).
+pub fn planar_slip_limit(
+    contacts: &[PlanarContact],
+    point: DVec2,
+    direction: DVec2,
+    dead: DeadLoad,
+) -> SlipLimit {
     let u = direction.normalize();
     let perp = u.perp();
     // v(x) = v∥·u + v⊥·perp + ω·(x.perp()), with u·v(p) = 1 fixing v∥.
@@ -76,6 +93,7 @@ pub fn planar_slip_limit(contacts: &[PlanarContact], point: DVec2, direction: DV
             .iter()
             .map(|c| c.capacity_n * v(c.position).length())
             .sum::<f64>()
+            - dead.force.dot(v(dead.point))
     };
     let inner = |w: f64| golden_min(-SEARCH_BOUND, SEARCH_BOUND, |vp| power(w, vp));
     let (w, force_n) = golden_min(-SEARCH_BOUND, SEARCH_BOUND, |w| inner(w).1);
@@ -108,17 +126,40 @@ mod tests {
 
     #[test]
     fn a_centred_force_needs_full_coulomb_friction() {
-        let l = planar_slip_limit(&square(10.0), DVec2::ZERO, DVec2::X);
+        let l = planar_slip_limit(&square(10.0), DVec2::ZERO, DVec2::X, DeadLoad::default());
         assert!((l.force_n - 20.0).abs() < 1e-6, "{l:?}");
         assert!(l.instant_center.is_none() || l.yaw_per_m.abs() < 1e-6);
     }
 
     #[test]
     fn an_offset_force_slips_earlier_by_yawing() {
-        let l = planar_slip_limit(&square(10.0), DVec2::new(0.0, 3.0), DVec2::X);
+        let l = planar_slip_limit(
+            &square(10.0),
+            DVec2::new(0.0, 3.0),
+            DVec2::X,
+            DeadLoad::default(),
+        );
         assert!(l.force_n < 20.0 && l.force_n > 5.0, "{l:?}");
         // Resisting moment balances: the limit is where friction's moment capacity runs out.
         assert!(l.instant_center.is_some());
+    }
+
+    #[test]
+    fn a_dead_load_along_the_push_lowers_the_limit_by_itself() {
+        // A centred push and a centred dead load of 5 N in the same direction: 20 N − 5 N.
+        let dead = DeadLoad {
+            point: DVec2::ZERO,
+            force: DVec2::X * 5.0,
+        };
+        let l = planar_slip_limit(&square(10.0), DVec2::ZERO, DVec2::X, dead);
+        assert!((l.force_n - 15.0).abs() < 1e-6, "{l:?}");
+        // Against the push, it raises it.
+        let against = DeadLoad {
+            force: -DVec2::X * 5.0,
+            ..dead
+        };
+        let l = planar_slip_limit(&square(10.0), DVec2::ZERO, DVec2::X, against);
+        assert!((l.force_n - 25.0).abs() < 1e-6, "{l:?}");
     }
 
     #[test]
@@ -136,7 +177,7 @@ mod tests {
             },
         ];
         let d = 5.0;
-        let l = planar_slip_limit(&contacts, DVec2::new(0.0, d), DVec2::X);
+        let l = planar_slip_limit(&contacts, DVec2::new(0.0, d), DVec2::X, DeadLoad::default());
         // Pivoting about (0, −1): the other contact at distance 2, the load at distance d + 1.
         let closed = 10.0 * 2.0 / (d + 1.0);
         assert!(

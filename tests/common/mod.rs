@@ -6,9 +6,9 @@ pub mod counting_alloc;
 use std::path::{Path, PathBuf};
 
 use coresim::math::DVec3;
-use coresim::model::{ForcePoint, Model, Push, compile};
-use coresim::runtime::{ForceSource, ScriptedPush, simulate};
-use coresim::scenario;
+use coresim::model::ForcePoint;
+use coresim::runtime::{ForceSource, Prepared, Push, ScriptedPush, prepare, simulate};
+use coresim::scenario::{self, Scenario};
 use coresim::sim::State;
 
 pub fn asset(name: &str) -> PathBuf {
@@ -17,24 +17,29 @@ pub fn asset(name: &str) -> PathBuf {
         .join(name)
 }
 
-pub fn model(name: &str) -> Model {
-    let path = asset(name);
-    let file = path.display().to_string();
-    compile(
-        &scenario::load(&path).expect("bundled scenario parses"),
-        &file,
-    )
-    .expect("bundled scenario compiles")
+/// A bundled scenario, parsed.
+pub fn scenario(name: &str) -> Scenario {
+    scenario::load(&asset(name)).expect("bundled scenario parses")
 }
 
-/// Runs `model` (with its own push and tool, if any) for `seconds` with an optional extra push, calling
-/// `observe` after each tick.
-pub fn run(model: &Model, push: Option<Push>, seconds: f64, observe: impl FnMut(&State)) -> State {
-    let mut state = State::new(model);
-    let mut sources = coresim::runtime::sources(model).expect("valid tool");
+/// A bundled scenario, prepared (compiled and settled).
+pub fn prepared(name: &str) -> Prepared {
+    prepared_from(&scenario(name), name)
+}
+
+/// A scenario edited by a test, prepared; `name` names it in errors.
+pub fn prepared_from(s: &Scenario, name: &str) -> Prepared {
+    prepare(s, name).expect("scenario compiles")
+}
+
+/// Runs `p` from its start (with its own push and tool, if any) for `seconds` with an optional extra
+/// push, calling `observe` after each tick.
+pub fn run(p: &Prepared, push: Option<Push>, seconds: f64, observe: impl FnMut(&State)) -> State {
+    let mut state = p.start.clone();
+    let mut sources = p.script.sources().expect("valid tool");
     sources.extend(push.map(|p| Box::new(ScriptedPush(p)) as Box<dyn ForceSource>));
-    let ticks = (seconds * f64::from(model.tick_rate_hz)).round() as u64;
-    simulate(model, &mut state, &mut sources, ticks, observe).expect("run completes");
+    let ticks = (seconds * f64::from(p.model.tick_rate_hz)).round() as u64;
+    simulate(&p.model, &mut state, &mut sources, ticks, observe).expect("run completes");
     state
 }
 

@@ -1,0 +1,47 @@
+//! The joint PD servo: each arm joint held at its set-point, torque-limited, with gravity compensation.
+
+use super::{Actuation, ControlInput, Controller};
+use crate::model::layout::{ARM_JOINTS, dof};
+
+/// PD about set-points plus gravity compensation, torque-limited.
+///
+/// Per joint, `τ = kp·(q* − q) − kd·q̇⁺ + g(q)` while `|τ(now)| ≤ limit`, treated implicitly: the
+/// stiffness acts on `q⁺ = q + h·q̇⁺`, so the implicit gain is `kd + h·kp`. A saturated joint applies its
+/// limit and contributes no implicit gain.
+#[derive(Clone, Copy, Debug)]
+pub struct JointPd {
+    /// Set-points, rad.
+    pub targets_rad: [f64; ARM_JOINTS],
+    /// N·m/rad.
+    pub kp: [f64; ARM_JOINTS],
+    /// N·m·s/rad.
+    pub kd: [f64; ARM_JOINTS],
+    /// N·m.
+    pub torque_limit_nm: [f64; ARM_JOINTS],
+    pub gravity_compensation: bool,
+}
+
+impl Controller for JointPd {
+    fn actuate(&self, input: &ControlInput<'_>, out: &mut Actuation) {
+        let dt = input.dt_s;
+        for j in 0..ARM_JOINTS {
+            let c = 6 + dof::ARM_0 + j;
+            let e = self.targets_rad[j] - input.q[dof::ARM_0 + j];
+            let gc = if self.gravity_compensation {
+                -input.gravity_force[c]
+            } else {
+                0.0
+            };
+            let now = self.kp[j] * e - self.kd[j] * input.v[c] + gc;
+            let limit = self.torque_limit_nm[j];
+            let (torque0, gain) = if now.abs() <= limit {
+                (self.kp[j] * e + gc, self.kd[j] + dt * self.kp[j])
+            } else {
+                (now.clamp(-limit, limit), 0.0)
+            };
+            out.torque0_nm[j] = torque0;
+            out.damping[j] = [0.0; ARM_JOINTS];
+            out.damping[j][j] = gain;
+        }
+    }
+}

@@ -1,0 +1,74 @@
+//! Arm controllers: what the arm's actuators command each tick, from the state the step has assembled.
+//!
+//! A controller returns an [`Actuation`]: an explicit torque per arm joint plus an implicit damping
+//! matrix, so the step can treat the stiff part of a servo implicitly (`τ = τ₀ − D·q̇⁺`, with `D` moved
+//! to the left-hand side of the solve, as the contact springs are). The joint PD servo is one
+//! implementation ([`JointPd`]); an operational-space controller is another kind of the same seam.
+
+mod joint_pd;
+
+pub use joint_pd::JointPd;
+
+use crate::dynamics::{Kinematics, Mat, Tree, Vector};
+use crate::model::layout::{ARM_JOINTS, DOF_COUNT};
+
+/// What a controller may read: the configuration, velocity and the dynamics assembled at it.
+pub struct ControlInput<'a> {
+    /// Tick length, s.
+    pub dt_s: f64,
+    /// Joint coordinates, rad (`State::q` order).
+    pub q: &'a [f64; DOF_COUNT],
+    /// Generalised velocity at the start of the tick (chassis m/s and rad/s, then joint rates rad/s).
+    pub v: &'a Vector,
+    /// Generalised gravity force at `q` (N, N·m per coordinate).
+    pub gravity_force: &'a Vector,
+    /// Mass matrix at `q`.
+    pub mass: &'a Mat,
+    pub kinematics: &'a Kinematics,
+    pub tree: &'a Tree,
+}
+
+/// A controller's command for one tick: `τ = torque0_nm − damping·q̇⁺` over the arm joints, where q̇⁺ are
+/// the arm joint rates at the end of the tick (solved implicitly).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Actuation {
+    /// Explicit torque per arm joint, N·m.
+    pub torque0_nm: [f64; ARM_JOINTS],
+    /// Implicit damping over the arm joint rates, N·m·s/rad (row: joint torqued, column: joint rate).
+    pub damping: [[f64; ARM_JOINTS]; ARM_JOINTS],
+}
+
+impl Actuation {
+    /// The torques at arm joint rates `rates` (rad/s), N·m.
+    pub fn torques_at(&self, rates: &[f64]) -> [f64; ARM_JOINTS] {
+        let mut out = self.torque0_nm;
+        for (j, t) in out.iter_mut().enumerate() {
+            let mut d = 0.0;
+            for (k, r) in rates.iter().enumerate() {
+                d += self.damping[j][k] * r;
+            }
+            *t -= d;
+        }
+        out
+    }
+}
+
+/// Something that commands the arm's joint torques each tick. Runs inside the step: must not allocate.
+pub trait Controller {
+    fn actuate(&self, input: &ControlInput<'_>, out: &mut Actuation);
+}
+
+/// The arm controller a model carries.
+#[derive(Clone, Debug)]
+pub enum ArmController {
+    /// Joint-space PD about fixed set-points with gravity compensation.
+    JointPd(JointPd),
+}
+
+impl Controller for ArmController {
+    fn actuate(&self, input: &ControlInput<'_>, out: &mut Actuation) {
+        match self {
+            ArmController::JointPd(c) => c.actuate(input, out),
+        }
+    }
+}

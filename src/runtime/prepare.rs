@@ -1,0 +1,59 @@
+//! The one road from a scenario to a run: compile the plant, compile the run script, settle the rover.
+//! Every caller — the CLI with its overrides, the sweep, min-mass, tests — edits the *scenario* and
+//! comes through here, so two routes to the same scenario cannot disagree.
+
+use std::path::Path;
+
+use super::script::RunScript;
+use crate::model::{Checker, Model, compile};
+use crate::scenario::{self, Scenario, ScenarioError};
+use crate::sim::{SETTLE_DAMPING_NS_PER_M, State, settle};
+
+/// A scenario made ready to run.
+#[derive(Clone, Debug)]
+pub struct Prepared {
+    /// The plant.
+    pub model: Model,
+    /// What the run does.
+    pub script: RunScript,
+    /// The settled start: at rest, loads and joint angles at equilibrium, stick springs unloaded.
+    pub start: State,
+}
+
+/// Compiles and settles `s`; `file` names it in errors.
+pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
+    let model = compile(s, file)?;
+    let script = RunScript::compile(s, file)?;
+    let settling = compile(&settling_variant(s), file)?;
+    let rest = settle(&settling).map_err(|d| {
+        Checker { file }.custom(
+            "(model)",
+            "the rover at rest",
+            &format!("cannot stand: {d}"),
+        )
+    })?;
+    let start = State::at(&model, &rest);
+    Ok(Prepared {
+        model,
+        script,
+        start,
+    })
+}
+
+/// Loads, compiles and settles a scenario file.
+pub fn prepare_file(path: &Path) -> Result<Prepared, ScenarioError> {
+    prepare(&scenario::load(path)?, &path.display().to_string())
+}
+
+/// The scenario the rover settles in: the same plant with frictionless, viscous wheel contacts (no soil),
+/// and nothing applied.
+fn settling_variant(s: &Scenario) -> Scenario {
+    let mut v = s.clone();
+    v.friction.static_mu = 0.0;
+    v.friction.dynamic_mu = 0.0;
+    v.friction.viscous_ns_per_m = SETTLE_DAMPING_NS_PER_M;
+    v.soil = None;
+    v.push = None;
+    v.tool = None;
+    v
+}

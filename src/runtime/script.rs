@@ -1,0 +1,102 @@
+//! The run script: what a run *does* to the plant — its scripted pushes, its coring tool and when that
+//! starts pressing, and how long it lasts. Compiled from the scenario beside the `Model`; `runtime`
+//! turns it into force sources.
+
+use super::force_source::{ForceSource, ScriptedPush};
+use super::tool_source::ToolSource;
+use crate::corer::{ToolParamError, ToolSpec};
+use crate::math::DVec3;
+use crate::model::{Checker, ForcePoint, Model, force_point};
+use crate::scenario::{PushSpec, Scenario, ScenarioError};
+
+/// A scripted force: zero before `start_s`, then a linear ramp to `force_n` over `ramp_s`, then held.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Push {
+    pub point: ForcePoint,
+    /// Final force, N, world.
+    pub force_n: DVec3,
+    /// s.
+    pub start_s: f64,
+    /// s (0: a step).
+    pub ramp_s: f64,
+}
+
+impl Push {
+    /// The force at time `t_s` (s), N.
+    pub fn force_at(&self, t_s: f64) -> DVec3 {
+        let x = t_s - self.start_s;
+        if x < 0.0 {
+            DVec3::ZERO
+        } else if self.ramp_s <= 0.0 || x >= self.ramp_s {
+            self.force_n
+        } else {
+            self.force_n * (x / self.ramp_s)
+        }
+    }
+}
+
+/// What a run does.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunScript {
+    /// Scripted pushes, all applied together.
+    pub pushes: Vec<Push>,
+    /// The coring tool, validated.
+    pub tool: Option<ToolSpec>,
+    /// When the tool starts pressing, s.
+    pub tool_start_s: f64,
+    /// Run length, s.
+    pub duration_s: f64,
+}
+
+impl RunScript {
+    /// The script of a parsed scenario; every field checked, errors naming `file` and the field.
+    pub fn compile(s: &Scenario, file: &str) -> Result<Self, ScenarioError> {
+        let c = Checker { file };
+        c.positive("duration_s", s.duration_s)?;
+        c.non_negative("tool_start_s", s.tool_start_s)?;
+        if let Some(tool) = &s.tool {
+            tool.validate()
+                .map_err(|e| c.custom("tool", format!("{:?}", tool.kind()), &e.to_string()))?;
+        }
+        let pushes = s
+            .push
+            .iter()
+            .map(|p| compile_push(&c, p))
+            .collect::<Result<_, _>>()?;
+        Ok(Self {
+            pushes,
+            tool: s.tool.clone(),
+            tool_start_s: s.tool_start_s,
+            duration_s: s.duration_s,
+        })
+    }
+
+    /// Ticks in `duration_s` at the model's rate.
+    pub fn ticks(&self, model: &Model) -> u64 {
+        (self.duration_s * f64::from(model.tick_rate_hz)).round() as u64
+    }
+
+    /// The force sources that carry the script out: one per push, then the tool.
+    pub fn sources(&self) -> Result<Vec<Box<dyn ForceSource>>, ToolParamError> {
+        let mut out: Vec<Box<dyn ForceSource>> = Vec::new();
+        for p in &self.pushes {
+            out.push(Box::new(ScriptedPush(*p)));
+        }
+        if let Some(spec) = &self.tool {
+            out.push(Box::new(ToolSource::new(spec, self.tool_start_s)?));
+        }
+        Ok(out)
+    }
+}
+
+fn compile_push(c: &Checker, p: &PushSpec) -> Result<Push, ScenarioError> {
+    for (i, v) in p.force_n.iter().enumerate() {
+        c.finite(&format!("push.force_n[{i}]"), *v)?;
+    }
+    Ok(Push {
+        point: force_point(c, "push.point", &p.point)?,
+        force_n: DVec3::from_array(p.force_n),
+        start_s: c.non_negative("push.start_s", p.start_s)?,
+        ramp_s: c.non_negative("push.ramp_s", p.ramp_s)?,
+    })
+}

@@ -1,0 +1,31 @@
+//! Actuation: the arm controller's command, its explicit torque on the right-hand side and its implicit
+//! damping on the left.
+
+use crate::control::{ControlInput, Controller};
+use crate::model::Model;
+use crate::model::layout::{ARM_JOINTS, dof};
+use crate::sim::State;
+
+/// Asks the model's controller for this tick's actuation and adds it to the system.
+pub fn actuate(model: &Model, state: &mut State) {
+    let sc = &mut state.scratch;
+    model.controller.actuate(
+        &ControlInput {
+            dt_s: model.dt_s,
+            q: &state.q,
+            v: &state.v,
+            gravity_force: &sc.gravity_force,
+            mass: &sc.mass,
+            kinematics: &sc.kin,
+            tree: &model.tree,
+        },
+        &mut sc.actuation,
+    );
+    let a0 = 6 + dof::ARM_0;
+    for j in 0..ARM_JOINTS {
+        sc.force[a0 + j] += sc.actuation.torque0_nm[j];
+        for k in 0..ARM_JOINTS {
+            sc.system[a0 + j][a0 + k] += model.dt_s * sc.actuation.damping[j][k];
+        }
+    }
+}

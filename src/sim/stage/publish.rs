@@ -1,0 +1,80 @@
+//! Publish: everything observable about the tick into the state's snapshot (plain data).
+
+use crate::dynamics::{BodyJacobian, DOF_COUNT, Kinematics, NV, Vector, forward};
+use crate::math::{DMat3, DVec3, Wrench};
+use crate::model::Model;
+use crate::model::layout::{ARM_JOINTS, dof};
+use crate::sim::State;
+use crate::sim::snapshot::Snapshot;
+
+/// Writes the tick's configuration (at its start), velocities `v⁺`, joint torques and the tool's
+/// force–torque sensor into the snapshot. Wheel contacts and applied loads were written by their stages.
+pub fn publish(model: &Model, state: &mut State) {
+    let sc = &state.scratch;
+    let v_new = &sc.rhs;
+    let snap = &mut state.snapshot;
+    let a0 = 6 + dof::ARM_0;
+    snap.joint_torques = sc.actuation.torques_at(&v_new[a0..a0 + ARM_JOINTS]);
+    snap.tool_mount_wrench =
+        tool_mount_wrench(model, &sc.kin, &state.v, v_new, sc.mount, sc.tool_external);
+    snap.tick = state.tick;
+    snap.time_s = state.tick as f64 * model.dt_s;
+    write_configuration(model, &sc.kin, &state.q, snap);
+    write_velocities(model, &sc.kin, v_new, snap);
+}
+
+/// The snapshot of a state that has not stepped yet: its configuration, at rest.
+pub fn publish_pose(model: &Model, state: &mut State) {
+    let sc = &mut state.scratch;
+    forward(&model.tree, &state.base, &state.q, &state.v, &mut sc.kin);
+    write_configuration(model, &sc.kin, &state.q, &mut state.snapshot);
+    write_velocities(model, &sc.kin, &state.v, &mut state.snapshot);
+}
+
+/// Body poses, joint and suspension angles, the tool tip.
+fn write_configuration(model: &Model, kin: &Kinematics, q: &[f64; DOF_COUNT], snap: &mut Snapshot) {
+    for (pose, body) in snap.body_poses.iter_mut().zip(&model.bodies) {
+        *pose = kin.pose[body.dyn_body].mul(&body.offset);
+    }
+    snap.joint_angles.copy_from_slice(&q[dof::ARM_0..]);
+    snap.suspension_angles.copy_from_slice(&q[..dof::ARM_0]);
+    snap.tool_tip = kin.pose[model.tool_dyn_body].transform_point(model.tool.tip);
+}
+
+/// Chassis, joint and tool-tip velocities at generalised velocity `v`.
+fn write_velocities(model: &Model, kin: &Kinematics, v: &Vector, snap: &mut Snapshot) {
+    snap.chassis_velocity = DVec3::new(v[0], v[1], v[2]);
+    snap.chassis_angular_velocity = DVec3::new(v[3], v[4], v[5]);
+    snap.suspension_rates.copy_from_slice(&v[6..6 + dof::ARM_0]);
+    snap.joint_rates.copy_from_slice(&v[6 + dof::ARM_0..NV]);
+    snap.tool_tip_velocity =
+        BodyJacobian::at(&model.tree, kin, model.tool_dyn_body, snap.tool_tip).velocity(v);
+}
+
+/// The wrench the tool exerts on the arm at its mount (the 6-axis force–torque sensor), from the tool's
+/// Newton–Euler equations: what holds it against gravity, inertia and the loads on it.
+fn tool_mount_wrench(
+    model: &Model,
+    kin: &Kinematics,
+    v: &Vector,
+    v_new: &Vector,
+    mount: DVec3,
+    external: Wrench,
+) -> Wrench {
+    let body = model.tool_dyn_body;
+    let pose = kin.pose[body];
+    let com = pose.transform_point(model.tool.com);
+    let jac = BodyJacobian::at(&model.tree, kin, body, com);
+    let accel = (jac.velocity(v_new) - jac.velocity(v)) / model.dt_s;
+    let omega = kin.omega[body];
+    let alpha = (jac.angular_velocity(v_new) - omega) / model.dt_s;
+    let rot = DMat3::from_quat(pose.rotation);
+    let inertia = rot * model.tool.inertia * rot.transpose();
+    let m = model.tool.mass_kg;
+    let net = model.gravity * m - accel * m;
+    Wrench {
+        force: external.force + net,
+        torque: external.torque + (com - mount).cross(net)
+            - (inertia * alpha + omega.cross(inertia * omega)),
+    }
+}

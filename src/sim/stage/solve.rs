@@ -1,0 +1,75 @@
+//! The solve: `(M + h·D + h²·K)·v⁺ = M·v + h·f₀` by Cholesky, and the check that `v⁺` is physical.
+
+use crate::dynamics::{Mat, NV, Vector, cholesky_solve};
+use crate::math::DVec3;
+use crate::model::Model;
+use crate::sim::{Divergence, State};
+
+/// Chassis speed beyond which the run is declared diverged, m/s.
+const MAX_SPEED_MPS: f64 = 50.0;
+/// Joint or body rate beyond which the run is declared diverged, rad/s.
+const MAX_RATE_RADPS: f64 = 500.0;
+/// Kinetic energy beyond which the run is declared diverged, J.
+const MAX_KINETIC_J: f64 = 1.0e4;
+
+/// Solves for `v⁺` into `scratch.rhs`; a singular system or an unphysical `v⁺` is a divergence.
+pub fn solve(model: &Model, state: &mut State) -> Result<(), Divergence> {
+    let dt = model.dt_s;
+    let sc = &mut state.scratch;
+    for r in 0..NV {
+        sc.rhs[r] = dt * sc.force[r] + (0..NV).map(|c| sc.mass[r][c] * state.v[c]).sum::<f64>();
+    }
+    let diverged = |what, value, hint| Divergence {
+        tick: state.tick,
+        time_s: state.tick as f64 * dt,
+        what,
+        value,
+        hint,
+    };
+    if !cholesky_solve(&mut sc.system, &mut sc.rhs) {
+        return Err(diverged(
+            "system matrix pivot",
+            f64::NAN,
+            "the mass matrix lost positive definiteness (check masses and inertias)",
+        ));
+    }
+    check(&sc.rhs, &sc.mass).map_err(|(what, value, hint)| diverged(what, value, hint))
+}
+
+/// Rejects a velocity that is not finite or not physical.
+fn check(v: &Vector, mass: &Mat) -> Result<(), (&'static str, f64, &'static str)> {
+    if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+        return Err((
+            "generalised velocity",
+            *x,
+            "a force or parameter is NaN or infinite",
+        ));
+    }
+    let speed = DVec3::new(v[0], v[1], v[2]).length();
+    if speed > MAX_SPEED_MPS {
+        return Err((
+            "chassis speed (m/s)",
+            speed,
+            "the rover is being flung: check applied forces and contact stiffness",
+        ));
+    }
+    if let Some(x) = v[3..].iter().find(|x| x.abs() > MAX_RATE_RADPS) {
+        return Err((
+            "angular rate (rad/s)",
+            *x,
+            "a joint or the chassis spins without bound: check gains and masses",
+        ));
+    }
+    let kinetic = 0.5
+        * (0..NV)
+            .map(|r| v[r] * (0..NV).map(|c| mass[r][c] * v[c]).sum::<f64>())
+            .sum::<f64>();
+    if kinetic > MAX_KINETIC_J {
+        return Err((
+            "kinetic energy (J)",
+            kinetic,
+            "energy is running away: reduce the tick length or stiffness",
+        ));
+    }
+    Ok(())
+}

@@ -1,0 +1,74 @@
+//! Update: the contact forces at `v⁺`, each contact's friction state, the run's events; then the
+//! positions advance with `v⁺` (semi-implicit Euler).
+
+use super::contacts::tangential_law;
+use crate::math::{DQuat, DVec3};
+use crate::model::Model;
+use crate::model::layout::WHEEL_COUNT;
+use crate::sim::State;
+use crate::sim::events::Event;
+use crate::sim::snapshot::WheelContact;
+
+/// Resolves each wheel's contact force at `v⁺`, advances its friction state and records the first
+/// break-away, slip and tip.
+pub fn update(model: &Model, state: &mut State) {
+    let law = tangential_law(model);
+    let (kn, cn, dt) = (
+        model.contact.stiffness_n_per_m,
+        model.contact.damping_ns_per_m,
+        model.dt_s,
+    );
+    let sc = &state.scratch;
+    let v_new = &sc.rhs;
+    let applied = state.snapshot.applied_force_sum();
+    let event = |wheel| Event {
+        tick: state.tick,
+        wheel,
+        applied_force_n: applied,
+    };
+    let events = &mut state.events;
+    for w in 0..WHEEL_COUNT {
+        let Some(work) = &sc.wheels[w] else {
+            state.snapshot.wheels[w] = WheelContact::default();
+            events.tip = events.tip.or(Some(event(w)));
+            continue;
+        };
+        let n = work.touch.normal;
+        let vp = work.jac.velocity(v_new);
+        let normal_n = (kn * work.touch.depth_m - (cn + dt * kn) * n.dot(vp)).max(0.0);
+        let v_t = vp - n * n.dot(vp);
+        let fr = &mut state.friction[w];
+        let f_t = fr.advance(&law, &work.limits, v_t, dt);
+        state.snapshot.wheels[w] = WheelContact {
+            in_contact: true,
+            point: work.touch.point,
+            normal: n,
+            force: n * normal_n + f_t,
+            normal_n,
+            velocity: vp,
+            slip_velocity: v_t,
+            slipping: fr.sliding,
+        };
+        if fr.sliding {
+            events.breakaway = events.breakaway.or(Some(event(w)));
+        }
+        if fr.slid_m > model.slip_threshold_m {
+            events.slip = events.slip.or(Some(event(w)));
+        }
+    }
+}
+
+/// Advances the chassis pose and the joint coordinates with `v⁺` over one tick, and takes `v⁺` as the
+/// new velocity.
+pub fn integrate(model: &Model, state: &mut State) {
+    let dt = model.dt_s;
+    let v = state.scratch.rhs;
+    state.base.position += DVec3::new(v[0], v[1], v[2]) * dt;
+    let w = DVec3::new(v[3], v[4], v[5]);
+    state.base.rotation = (DQuat::from_scaled_axis(w * dt) * state.base.rotation).normalize();
+    for (k, q) in state.q.iter_mut().enumerate() {
+        *q += dt * v[6 + k];
+    }
+    state.v = v;
+    state.tick += 1;
+}
