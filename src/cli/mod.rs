@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 mod common;
+pub use common::ScenarioOverrides;
 mod frames;
 pub mod min_mass;
 pub mod render;

@@ -19,7 +19,9 @@ pub enum MinMassError {
     NoTool,
     #[error("even {mass_kg} kg {outcome}: no mass up to the search bound cores")]
     NeverHolds { mass_kg: f64, outcome: String },
-    #[error("--resolution {0} kg: must be at least {MIN_RESOLUTION_KG} kg")]
+    #[error(
+        "--resolution {0:?} kg: must be at least {MIN_RESOLUTION_KG} kg (finer only splits rounding)"
+    )]
     Resolution(f64),
     #[error(
         "--max {max_kg} kg: must be heavier than the lightest rover that can be built ({lightest_kg:.3} kg)"
