@@ -21,7 +21,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             "must divide one second into whole nanoseconds (e.g. 500, 1000, 2000)",
         ));
     }
-    c.positive("gravity_mps2", s.gravity_mps2)?;
+    c.non_negative("gravity_mps2", s.gravity_mps2)?;
     c.positive("duration_s", s.duration_s)?;
     c.positive("slip_threshold_m", s.slip_threshold_m)?;
     c.in_range("terrain.slope_deg", s.terrain.slope_deg, 0.0, 60.0)?;

@@ -13,7 +13,7 @@ pub struct Scenario {
     pub name: String,
     /// Physics rate, Hz. Must divide one second into a whole number of nanoseconds (1000 → 1 ms ticks).
     pub tick_rate_hz: u32,
-    /// Gravitational acceleration, m/s². Mars: 3.693 (the paper's figure).
+    /// Gravitational acceleration, m/s², >= 0. Mars: 3.693 (the paper's figure); 0 is free flight.
     pub gravity_mps2: f64,
     /// Default run length, s (`coresim run --duration` overrides it).
     pub duration_s: f64,
