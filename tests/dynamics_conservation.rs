@@ -1,12 +1,62 @@
-//! exploratory
+//! What the dynamics conserves, and that a run can be saved and resumed bit for bit (issue 8, item 8).
+//!
+//! Free flight: gravity 0 (`gravity_mps2: 0.0`) and the rover lifted 3 m off the ground, so nothing
+//! outside it acts; it tumbles about a tilted axis with every joint turning. Linear momentum Σ mᵢ·v_cᵢ and
+//! angular momentum about the system's centre of mass Σ (rᵢ − c) × mᵢ·v_cᵢ + Iᵢ·ωᵢ are computed from
+//! the kinematics alone (`dynamics::forward`: each body's com, inertia, ω and the velocity of its com),
+//! not from the mass matrix whose equations they check.
+//!
+//! Measured over 10 s at the model's 1 kHz tick (max over the run of |Δ|/|initial|):
+//!
+//! | what | ΔP | ΔL | ΔT (servo off) |
+//! |---|---|---|---|
+//! | equations (M, b of `assemble`), RK4, soft PD servo | 1.3e-11 | 1.1e-11 | — |
+//! | equations, RK4, servo off | 4.4e-13 | 2.1e-13 | 3.0e-13 |
+//! | `sim::step` (linearly-implicit Euler), default servo | 3.16e-4 | 4.94e-4 | — |
+//! | `sim::step`, servo off | 3.63e-4 | 1.48e-3 | 1.078e-3 (gained) |
+//!
+//! The equations conserve momentum and energy (to the RK4 truncation, O(h⁴)): Jacobians and velocity
+//! products are right. The step's drift is its own truncation error: it evaluates the velocity-product
+//! forces b(q, v) at the start of the tick, so each tick errs by O(h²) and 10 s by O(h); the drift halves
+//! with the tick (measured ratios 2.00 for 1 → 2 → 4 kHz, for P, L and T). What the step does conserve
+//! exactly is the momentum *balance* of its floating-base rows: internal forces (the servo at its
+//! implicit gain, the differential) put nothing into them, `M(q)·(v⁺ − v) = −h·b(q, v)` to 7e-16.
 
-use coresim::dynamics::{DOF_COUNT, Kinematics, NV, Tree, Vector, assemble, cholesky_solve, forward};
+use coresim::dynamics::{
+    DOF_COUNT, Kinematics, Mat, NV, Vector, assemble, cholesky_solve, forward,
+};
 use coresim::math::{DQuat, DVec3, Pose};
-use coresim::model::{Model, compile};
+use coresim::model::{Model, compile, dof};
+use coresim::runtime::{ForceSource, ScriptedPush, ToolSource, tick_once};
 use coresim::scenario::Scenario;
-use coresim::sim::{State, step};
+use coresim::sim::snapshot::Snapshot;
+use coresim::sim::{Inputs, LoadError, State, step};
+use std::sync::{Arc, Mutex};
 
-fn free_model(rate_hz: u32, kp: [f64; 5], kd: [f64; 5]) -> Model {
+mod common;
+
+/// Simulated time of the free-flight runs, s.
+const FLIGHT_S: f64 = 10.0;
+/// The issue's bound on momentum drift of the equations of motion over 10 s, relative.
+const EQUATIONS_TOL: f64 = 1e-9;
+
+/// Servo gains: N·m/rad and N·m·s/rad per arm joint.
+type Gains = ([f64; 5], [f64; 5]);
+const SERVO_OFF: Gains = ([0.0; 5], [0.0; 5]);
+/// The Rocky 8 default gains (`ArmSpec::default`): stiff, for the implicit step only.
+const SERVO_DEFAULT: Gains = (
+    [8000.0, 8000.0, 5000.0, 2000.0, 300.0],
+    [160.0, 160.0, 80.0, 20.0, 1.0],
+);
+/// Gains soft enough for an explicit RK4 at 1 kHz (the stiffest joint at ≈ 16 rad/s); damped, so the
+/// servo's internal torques both store and dissipate energy while they move the arm.
+const SERVO_SOFT: Gains = (
+    [20.0, 20.0, 10.0, 4.0, 0.4],
+    [0.5, 0.5, 0.2, 0.05, 0.002],
+);
+
+/// Rocky 8 without gravity at `rate_hz`, with the arm servo's gains.
+fn free_model(rate_hz: u32, (kp, kd): Gains) -> Model {
     let mut s = Scenario {
         tick_rate_hz: rate_hz,
         gravity_mps2: 0.0,
@@ -14,210 +64,417 @@ fn free_model(rate_hz: u32, kp: [f64; 5], kd: [f64; 5]) -> Model {
     };
     s.arm.kp_nm_per_rad = kp;
     s.arm.kd_nms_per_rad = kd;
-    compile(&s, "free_flight (test)").expect("free-flight scenario compiles")
+    compile(&s, "free flight (test)").expect("free-flight scenario compiles")
 }
 
-fn initial_v() -> Vector {
-    [
-        0.3, -0.2, 0.4, 0.4, -0.3, 0.9, 0.5, 0.8, -0.6, 0.7, -0.5, 0.9, -1.1, 2.0,
-    ]
-}
-
-struct Totals {
-    p: DVec3,
-    l: DVec3,
-    t: f64,
-    spring: f64,
-}
-
-fn totals(model: &Model, base: &Pose, q: &[f64; DOF_COUNT], v: &Vector) -> Totals {
-    let mut kin = Kinematics::default();
-    forward(&model.tree, base, q, v, &mut kin);
-    let tree: &Tree = &model.tree;
-    let mass = tree.mass_kg();
-    let mut com = DVec3::ZERO;
-    for (i, b) in tree.bodies.iter().enumerate() {
-        com += kin.com[i] * b.mass_kg;
-    }
-    com /= mass;
-    let (mut p, mut l, mut t) = (DVec3::ZERO, DVec3::ZERO, 0.0);
-    for (i, b) in tree.bodies.iter().enumerate() {
-        let vc = kin.v_origin[i] + kin.omega[i].cross(kin.com[i] - kin.pose[i].position);
-        p += vc * b.mass_kg;
-        l += (kin.com[i] - com).cross(vc * b.mass_kg) + kin.inertia[i] * kin.omega[i];
-        t += 0.5 * b.mass_kg * vc.length_squared() + 0.5 * kin.omega[i].dot(kin.inertia[i] * kin.omega[i]);
-    }
-    let mut spring = 0.0;
-    for j in 0..5 {
-        let e = model.arm.targets_rad[j] - q[3 + j];
-        spring += 0.5 * model.arm.kp[j] * e * e;
-    }
-    Totals { p, l, t, spring }
-}
-
-fn launch(model: &Model) -> State {
+/// The model's start lifted 3 m, moving away from the ground, tumbling about a tilted axis, with every
+/// joint turning: chassis velocity (m/s), chassis angular velocity (rad/s), joint rates (rad/s).
+fn launched(model: &Model) -> State {
     let mut state = State::new(model);
     state.base.position += model.terrain.normal * 3.0;
-    state.v = initial_v();
+    state.v = [
+        0.3, -0.2, 0.4, 0.4, -0.3, 0.9, 0.5, 0.8, -0.6, 0.7, -0.5, 0.9, -1.1, 2.0,
+    ];
     state
 }
 
-fn run_step(model: &Model, seconds: f64) -> (Totals, Totals, f64, f64) {
-    let mut state = launch(model);
-    let t0 = totals(model, &state.base, &state.q, &state.v);
-    let ticks = (seconds * f64::from(model.tick_rate_hz)).round() as u64;
-    let (mut max_p, mut max_l) = (0.0f64, 0.0f64);
-    for _ in 0..ticks {
-        step(model, &mut state).expect("step");
-        assert!(state.snapshot.wheels.iter().all(|w| !w.in_contact));
-        let t = totals(model, &state.base, &state.q, &state.v);
-        max_p = max_p.max((t.p - t0.p).length() / t0.p.length());
-        max_l = max_l.max((t.l - t0.l).length() / t0.l.length());
-    }
-    (t0, totals(model, &state.base, &state.q, &state.v), max_p, max_l)
-}
-
-#[test]
-fn explore() {
-    let kp = [8000.0, 8000.0, 5000.0, 2000.0, 300.0];
-    let kd = [160.0, 160.0, 80.0, 20.0, 1.0];
-    for rate in [1000, 2000, 4000, 8000] {
-        let m = free_model(rate, kp, kd);
-        let (a, b, mp, ml) = run_step(&m, 10.0);
-        println!(
-            "servo {rate} Hz: |P0| {:.6} |L0| {:.6} dP {:.3e} dL {:.3e} max {mp:.3e} {ml:.3e} T0 {:.6} T {:.6}",
-            a.p.length(),
-            a.l.length(),
-            (b.p - a.p).length() / a.p.length(),
-            (b.l - a.l).length() / a.l.length(),
-            a.t,
-            b.t
-        );
-    }
-    for rate in [1000, 2000, 4000, 8000] {
-        let m = free_model(rate, [0.0; 5], [0.0; 5]);
-        let (a, b, mp, ml) = run_step(&m, 10.0);
-        println!(
-            "free {rate} Hz: dP {:.3e} dL {:.3e} max {mp:.3e} {ml:.3e} T0 {:.6} T {:.6} rel {:.3e}",
-            (b.p - a.p).length() / a.p.length(),
-            (b.l - a.l).length() / a.l.length(),
-            a.t,
-            b.t,
-            (b.t - a.t) / a.t
-        );
-    }
-    let _ = (DQuat::IDENTITY, NV, assemble as fn(_, _, _, _, _, _), cholesky_solve as fn(_, _) -> _);
-}
-
+/// A configuration and velocity of the tree.
 #[derive(Clone, Copy)]
-struct Cfg {
+struct Config {
     base: Pose,
     q: [f64; DOF_COUNT],
     v: Vector,
 }
 
-fn deriv(model: &Model, c: &Cfg) -> (DVec3, DQuat, [f64; DOF_COUNT], Vector) {
+impl Config {
+    fn of(state: &State) -> Self {
+        Self {
+            base: state.base,
+            q: state.q,
+            v: state.v,
+        }
+    }
+}
+
+/// Linear momentum (kg·m/s), angular momentum about the system's centre of mass (kg·m²/s) and kinetic
+/// energy (J), from the kinematics only.
+struct Totals {
+    p: DVec3,
+    l: DVec3,
+    t: f64,
+}
+
+fn totals(model: &Model, c: &Config) -> Totals {
     let mut kin = Kinematics::default();
     forward(&model.tree, &c.base, &c.q, &c.v, &mut kin);
-    let (mut m, mut b, mut g) = ([[0.0; NV]; NV], [0.0; NV], [0.0; NV]);
-    assemble(&model.tree, &kin, model.gravity, &mut m, &mut b, &mut g);
-    let mut f = b.map(|x| -x);
-    for j in 0..5 {
-        let col = 6 + 3 + j;
-        f[col] += model.arm.kp[j] * (model.arm.targets_rad[j] - c.q[3 + j]) - model.arm.kd[j] * c.v[col];
+    let bodies = &model.tree.bodies;
+    let centre = bodies
+        .iter()
+        .zip(&kin.com)
+        .map(|(b, &x)| x * b.mass_kg)
+        .sum::<DVec3>()
+        / model.tree.mass_kg();
+    let (mut p, mut l, mut t) = (DVec3::ZERO, DVec3::ZERO, 0.0);
+    for (i, b) in bodies.iter().enumerate() {
+        let (w, inertia) = (kin.omega[i], kin.inertia[i]);
+        let v_com = kin.v_origin[i] + w.cross(kin.com[i] - kin.pose[i].position);
+        p += v_com * b.mass_kg;
+        l += (kin.com[i] - centre).cross(v_com * b.mass_kg) + inertia * w;
+        t += 0.5 * (b.mass_kg * v_com.length_squared() + w.dot(inertia * w));
     }
-    assert!(cholesky_solve(&mut m, &mut f));
-    let w = DVec3::new(c.v[3], c.v[4], c.v[5]);
-    let qd = DQuat::from_xyzw(w.x, w.y, w.z, 0.0) * c.base.rotation * 0.5;
-    let mut jd = [0.0; DOF_COUNT];
-    for k in 0..DOF_COUNT {
-        jd[k] = c.v[6 + k];
-    }
-    (DVec3::new(c.v[0], c.v[1], c.v[2]), qd, jd, f)
+    Totals { p, l, t }
 }
 
-fn advance(c: &Cfg, d: &(DVec3, DQuat, [f64; DOF_COUNT], Vector), h: f64) -> Cfg {
-    let mut out = *c;
-    out.base.position += d.0 * h;
-    out.base.rotation = (c.base.rotation + d.1 * h).normalize();
-    for k in 0..DOF_COUNT {
-        out.q[k] += d.2[k] * h;
-    }
-    for k in 0..NV {
-        out.v[k] += d.3[k] * h;
-    }
-    out
+/// Largest relative drift over a run of momentum and kinetic energy.
+#[derive(Debug, Default)]
+struct Drift {
+    p: f64,
+    l: f64,
+    t: f64,
 }
 
-fn rk4(model: &Model, c: &Cfg, h: f64) -> Cfg {
-    let k1 = deriv(model, c);
-    let k2 = deriv(model, &advance(c, &k1, h / 2.0));
-    let k3 = deriv(model, &advance(c, &k2, h / 2.0));
-    let k4 = deriv(model, &advance(c, &k3, h));
-    let comb = (
-        (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) / 6.0,
-        (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (1.0 / 6.0),
-        std::array::from_fn(|k| (k1.2[k] + 2.0 * k2.2[k] + 2.0 * k3.2[k] + k4.2[k]) / 6.0),
-        std::array::from_fn(|k| (k1.3[k] + 2.0 * k2.3[k] + 2.0 * k3.3[k] + k4.3[k]) / 6.0),
+impl Drift {
+    fn record(&mut self, start: &Totals, now: &Totals) {
+        self.p = self.p.max((now.p - start.p).length() / start.p.length());
+        self.l = self.l.max((now.l - start.l).length() / start.l.length());
+        self.t = self.t.max((now.t - start.t).abs() / start.t);
+    }
+}
+
+/// Mass matrix and bias of the free tree at `c` (no gravity in these models).
+fn mass_and_bias(model: &Model, c: &Config) -> (Mat, Vector) {
+    let mut kin = Kinematics::default();
+    forward(&model.tree, &c.base, &c.q, &c.v, &mut kin);
+    let (mut m, mut bias, mut gravity_force) = ([[0.0; NV]; NV], [0.0; NV], [0.0; NV]);
+    assemble(
+        &model.tree,
+        &kin,
+        model.gravity,
+        &mut m,
+        &mut bias,
+        &mut gravity_force,
     );
-    advance(c, &comb, h)
+    (m, bias)
 }
 
-#[test]
-fn explore_rk4() {
-    for (name, kp, kd) in [
-        ("off", [0.0; 5], [0.0; 5]),
-        ("soft", [20.0, 20.0, 10.0, 4.0, 0.4], [0.5, 0.5, 0.2, 0.05, 0.002]),
-        ("default", [8000.0, 8000.0, 5000.0, 2000.0, 300.0], [160.0, 160.0, 80.0, 20.0, 1.0]),
-    ] {
-        for rate in [1000u32, 2000] {
-            let m = free_model(rate, kp, kd);
-            let s = launch(&m);
-            let mut c = Cfg { base: s.base, q: s.q, v: s.v };
-            let t0 = totals(&m, &c.base, &c.q, &c.v);
-            let (mut mp, mut ml, mut me) = (0.0f64, 0.0f64, 0.0f64);
-            for _ in 0..(10 * rate) {
-                c = rk4(&m, &c, m.dt_s);
-                let t = totals(&m, &c.base, &c.q, &c.v);
-                mp = mp.max((t.p - t0.p).length() / t0.p.length());
-                ml = ml.max((t.l - t0.l).length() / t0.l.length());
-                me = me.max(((t.t + t.spring) - (t0.t + t0.spring)).abs() / (t0.t + t0.spring));
-            }
-            println!("rk4 {name} {rate}: max dP {mp:.3e} dL {ml:.3e} dE {me:.3e}");
-        }
+/// Time derivative of a configuration under `M·v̇ = τ − b`, τ the arm's PD servo (no torque limit).
+fn derivative(model: &Model, c: &Config) -> Config {
+    let (mut m, bias) = mass_and_bias(model, c);
+    let mut accel = bias.map(|b| -b);
+    let arm = &model.arm;
+    for j in 0..5 {
+        let (k, col) = (dof::ARM_0 + j, 6 + dof::ARM_0 + j);
+        accel[col] += arm.kp[j] * (arm.targets_rad[j] - c.q[k]) - arm.kd[j] * c.v[col];
+    }
+    assert!(cholesky_solve(&mut m, &mut accel), "mass matrix is SPD");
+    let w = DVec3::new(c.v[3], c.v[4], c.v[5]);
+    // World angular velocity: q̇uat = ½·(ω, 0)·quat. Pose::rotation holds the derivative unnormalised.
+    let spin = DQuat::from_xyzw(w.x, w.y, w.z, 0.0) * c.base.rotation * 0.5;
+    Config {
+        base: Pose::new(DVec3::new(c.v[0], c.v[1], c.v[2]), spin),
+        q: std::array::from_fn(|k| c.v[6 + k]),
+        v: accel,
+    }
+}
+
+/// `c + h·d`, the rotation renormalised.
+fn moved(c: &Config, d: &Config, h: f64) -> Config {
+    Config {
+        base: Pose::new(
+            c.base.position + d.base.position * h,
+            (c.base.rotation + d.base.rotation * h).normalize(),
+        ),
+        q: std::array::from_fn(|k| c.q[k] + h * d.q[k]),
+        v: std::array::from_fn(|k| c.v[k] + h * d.v[k]),
+    }
+}
+
+/// One classical Runge–Kutta step of length `h` (s): an integrator accurate enough (O(h⁴)) that what it
+/// does not conserve is the equations' fault, not its own.
+fn rk4(model: &Model, c: &Config, h: f64) -> Config {
+    let k1 = derivative(model, c);
+    let k2 = derivative(model, &moved(c, &k1, h / 2.0));
+    let k3 = derivative(model, &moved(c, &k2, h / 2.0));
+    let k4 = derivative(model, &moved(c, &k3, h));
+    let mean = |a: DVec3, b: DVec3, c: DVec3, d: DVec3| (a + 2.0 * (b + c) + d) / 6.0;
+    let mean_f = |a: f64, b: f64, c: f64, d: f64| (a + 2.0 * (b + c) + d) / 6.0;
+    let slope = Config {
+        base: Pose::new(
+            mean(
+                k1.base.position,
+                k2.base.position,
+                k3.base.position,
+                k4.base.position,
+            ),
+            (k1.base.rotation + (k2.base.rotation + k3.base.rotation) * 2.0 + k4.base.rotation)
+                * (1.0 / 6.0),
+        ),
+        q: std::array::from_fn(|k| mean_f(k1.q[k], k2.q[k], k3.q[k], k4.q[k])),
+        v: std::array::from_fn(|k| mean_f(k1.v[k], k2.v[k], k3.v[k], k4.v[k])),
+    };
+    moved(c, &slope, h)
+}
+
+/// Drift of the equations of motion, integrated by RK4 at the model's tick for `FLIGHT_S`.
+fn equations_drift(model: &Model) -> Drift {
+    let mut c = Config::of(&launched(model));
+    let start = totals(model, &c);
+    let mut drift = Drift::default();
+    for _ in 0..ticks(model, FLIGHT_S) {
+        c = rk4(model, &c, model.dt_s);
+        drift.record(&start, &totals(model, &c));
+    }
+    drift
+}
+
+/// Drift of `sim::step` over `FLIGHT_S`, checking that nothing touches the ground.
+fn step_drift(model: &Model) -> Drift {
+    let mut state = launched(model);
+    let start = totals(model, &Config::of(&state));
+    let mut drift = Drift::default();
+    for _ in 0..ticks(model, FLIGHT_S) {
+        step(model, &mut state).expect("free flight steps");
+        assert!(
+            state.snapshot.wheels.iter().all(|w| !w.in_contact),
+            "a wheel touched the ground at tick {}",
+            state.tick
+        );
+        drift.record(&start, &totals(model, &Config::of(&state)));
+    }
+    drift
+}
+
+fn ticks(model: &Model, seconds: f64) -> u64 {
+    (seconds * f64::from(model.tick_rate_hz)).round() as u64
+}
+
+/// Drift at 1, 2 and 4 kHz.
+fn step_drift_by_rate(gains: Gains) -> [Drift; 3] {
+    [1000, 2000, 4000].map(|rate| step_drift(&free_model(rate, gains)))
+}
+
+/// Asserts that `of(drift)` halves with the tick, as a first-order integrator's global error does.
+fn assert_first_order(what: &str, drifts: &[Drift; 3], of: impl Fn(&Drift) -> f64) {
+    for pair in drifts.windows(2) {
+        let ratio = of(&pair[0]) / of(&pair[1]);
+        assert!(
+            (1.9..=2.1).contains(&ratio),
+            "{what}: drift ratio for a halved tick = {ratio:.4}, expected 2 (first order); {drifts:?}"
+        );
     }
 }
 
 #[test]
-fn explore_spring() {
-    for rate in [1000u32, 2000, 4000, 8000, 16000] {
-        let m = free_model(rate, [20.0, 20.0, 10.0, 4.0, 0.4], [0.0; 5]);
-        let mut state = launch(&m);
-        let t0 = totals(&m, &state.base, &state.q, &state.v);
-        let e0 = t0.t + t0.spring;
-        let mut me = 0.0f64;
-        let mut fin = 0.0;
-        let mut bal = 0.0f64;
-        for _ in 0..(10 * rate) {
-            let mut kin = Kinematics::default();
-            forward(&m.tree, &state.base, &state.q, &state.v, &mut kin);
-            let (mut mm, mut b, mut g) = ([[0.0; NV]; NV], [0.0; NV], [0.0; NV]);
-            assemble(&m.tree, &kin, m.gravity, &mut mm, &mut b, &mut g);
-            let v0 = state.v;
-            step(&m, &mut state).unwrap();
-            let mut num = 0.0f64;
-            let mut den = 0.0f64;
-            for r in 0..6 {
-                let lhs: f64 = (0..NV).map(|c| mm[r][c] * (state.v[c] - v0[c])).sum::<f64>() + m.dt_s * b[r];
-                let p: f64 = (0..NV).map(|c| mm[r][c] * v0[c]).sum();
-                num += lhs * lhs;
-                den += p * p;
-            }
-            bal = bal.max((num / den).sqrt());
-            let t = totals(&m, &state.base, &state.q, &state.v);
-            fin = (t.t + t.spring - e0) / e0;
-            me = me.max(fin.abs());
+fn the_equations_of_motion_conserve_momentum_in_free_flight() {
+    // The servo's torques are internal: they move the arm but not the system's momentum.
+    let drift = equations_drift(&free_model(1000, SERVO_SOFT));
+    assert!(
+        drift.p <= EQUATIONS_TOL && drift.l <= EQUATIONS_TOL,
+        "momentum drift over {FLIGHT_S} s (RK4 at 1 kHz): {drift:?}, bound {EQUATIONS_TOL:e}"
+    );
+}
+
+#[test]
+fn the_equations_of_motion_conserve_kinetic_energy_in_free_flight_without_the_servo() {
+    // A wrong gyroscopic or velocity-product term can conserve momentum yet do work; this catches it.
+    let drift = equations_drift(&free_model(1000, SERVO_OFF));
+    assert!(
+        drift.t <= EQUATIONS_TOL,
+        "kinetic energy drift over {FLIGHT_S} s (RK4 at 1 kHz): {:e}",
+        drift.t
+    );
+}
+
+#[test]
+fn the_step_changes_floating_base_momentum_only_by_the_velocity_product_impulse() {
+    // Rows 0..3 of M·v are the total linear momentum, rows 3..6 the angular momentum about the chassis
+    // origin. The step solves (M + h·D)·v⁺ = M·v + h·(τ − b), D and τ the servo's, on joint rows only:
+    // so on the floating rows M·(v⁺ − v) = −h·b exactly, whatever the servo does.
+    let model = free_model(1000, SERVO_DEFAULT);
+    let mut state = launched(&model);
+    let mut worst = 0.0f64;
+    for _ in 0..ticks(&model, FLIGHT_S) {
+        let before = Config::of(&state);
+        let (m, bias) = mass_and_bias(&model, &before);
+        step(&model, &mut state).expect("free flight steps");
+        let (mut residual, mut momentum) = (0.0, 0.0);
+        for r in 0..6 {
+            let change: f64 = (0..NV).map(|c| m[r][c] * (state.v[c] - before.v[c])).sum();
+            let p: f64 = (0..NV).map(|c| m[r][c] * before.v[c]).sum();
+            residual += (change + model.dt_s * bias[r]).powi(2);
+            momentum += p * p;
         }
-        println!("spring {rate}: E0 {e0:.6} spring0 {:.6} max dE {me:.3e} final {fin:.3e} balance {bal:.3e}", t0.spring);
+        worst = worst.max((residual / momentum).sqrt());
     }
+    assert!(
+        worst <= 1e-12,
+        "floating-base momentum balance residual, relative: {worst:e}"
+    );
+}
+
+#[test]
+fn step_momentum_drift_in_free_flight_is_bounded_and_first_order_in_the_tick() {
+    // With the Rocky 8 servo holding the arm (saturating at first): 3.16e-4 and 4.94e-4 at 1 kHz.
+    let drifts = step_drift_by_rate(SERVO_DEFAULT);
+    assert!(
+        drifts[0].p <= 3.5e-4 && drifts[0].l <= 5.5e-4,
+        "momentum drift over {FLIGHT_S} s at 1 kHz: {:?}",
+        drifts[0]
+    );
+    assert_first_order("linear momentum", &drifts, |d| d.p);
+    assert_first_order("angular momentum", &drifts, |d| d.l);
+}
+
+#[test]
+fn step_energy_drift_in_conservative_free_flight_is_bounded_and_first_order_in_the_tick() {
+    // Servo off, no gravity, no contact: T is conserved in continuous time. The step gains 1.078e-3 of
+    // it over 10 s at 1 kHz (explicit velocity products put energy in).
+    let drifts = step_drift_by_rate(SERVO_OFF);
+    assert!(
+        drifts[0].t <= 1.2e-3,
+        "kinetic energy drift over {FLIGHT_S} s at 1 kHz: {:e}",
+        drifts[0].t
+    );
+    assert_first_order("kinetic energy", &drifts, |d| d.t);
+}
+
+/// Bits of everything the dynamics integrates.
+fn state_bits(state: &State) -> Vec<u64> {
+    let b = &state.base;
+    [b.position.x, b.position.y, b.position.z]
+        .into_iter()
+        .chain(b.rotation.to_array())
+        .chain(state.q)
+        .chain(state.v)
+        .map(f64::to_bits)
+        .collect()
+}
+
+/// `ticks` more ticks from `state` with `sources`: the snapshots and the final state's bits.
+fn continue_run(
+    model: &Model,
+    state: &mut State,
+    sources: &mut [Box<dyn ForceSource>],
+    ticks: u64,
+) -> (Vec<Snapshot>, Vec<u64>) {
+    let mut snaps = Vec::new();
+    for _ in 0..ticks {
+        tick_once(model, state, sources).expect("tick");
+        snaps.push(state.snapshot);
+    }
+    (snaps, state_bits(state))
+}
+
+#[test]
+fn save_continue_restore_continue_is_bit_identical_with_a_push() {
+    // A backward push at the tool tip ramped to 150 N from 0.5 s over 2 s: the rover slips at ≈ 1.9 s,
+    // inside the continued stretch, so stick, slide and their switch are all replayed. The push is a
+    // function of time alone: the State is the whole run state.
+    let model = common::model("rocky8_flat.ron");
+    let push = common::tool_push(DVec3::new(-150.0, 20.0, 0.0));
+    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
+    let mut state = State::new(&model);
+    for _ in 0..1500 {
+        tick_once(&model, &mut state, &mut sources).expect("tick");
+    }
+    let saved = state.clone();
+    let first = continue_run(&model, &mut state, &mut sources, 1000);
+    assert!(
+        state.slip_tick.is_some_and(|t| t >= 1500),
+        "the continued stretch must include the slip; slip at {:?}",
+        state.slip_tick
+    );
+    let mut restored = saved.clone();
+    let second = continue_run(&model, &mut restored, &mut sources, 1000);
+    assert!(first.0 == second.0, "snapshots differ after restore");
+    assert_eq!(first.1, second.1, "state bits differ after restore");
+
+    // The step's scratch is not state: the saved fields written over a state with another history
+    // (and other scratch) continue the same.
+    let mut other = State::new(&model);
+    for _ in 0..700 {
+        tick_once(&model, &mut other, &mut sources).expect("tick");
+    }
+    other.tick = saved.tick;
+    other.base = saved.base;
+    other.q = saved.q;
+    other.v = saved.v;
+    other.friction = saved.friction;
+    other.inputs = saved.inputs;
+    other.slip_tick = saved.slip_tick;
+    other.slip_applied_force_n = saved.slip_applied_force_n;
+    other.lift = saved.lift;
+    other.snapshot = saved.snapshot;
+    let third = continue_run(&model, &mut other, &mut sources, 1000);
+    assert!(first.0 == third.0, "snapshots differ: scratch carried state");
+    assert_eq!(first.1, third.1, "state bits differ: scratch carried state");
+}
+
+/// A force source the test keeps a handle on, so the tool's state can be saved between ticks (a boxed
+/// trait object cannot be cloned).
+struct Shared(Arc<Mutex<ToolSource>>);
+
+impl ForceSource for Shared {
+    fn apply(
+        &mut self,
+        model: &Model,
+        time_s: f64,
+        last: &Snapshot,
+        inputs: &mut Inputs,
+    ) -> Result<(), LoadError> {
+        self.0.lock().expect("not poisoned").apply(model, time_s, last, inputs)
+    }
+}
+
+#[test]
+fn save_continue_restore_continue_is_bit_identical_with_the_tool_in_the_loop() {
+    // Honeybee rotary-friction at 155 N on the extended arm: from 0.5 s the tool presses on; the rover
+    // slides back and pulls the tool out of the hole during the continued stretch. The run state is the
+    // State *and* the tool source (drill, drive and mount state, the hole, whether it left the rock).
+    let model = common::model("rocky8_core_horizontal_rotary.ron");
+    let spec = model.corer.as_ref().expect("the scenario names a tool");
+    let tool = Arc::new(Mutex::new(
+        ToolSource::new(spec, model.tool_start_s).expect("valid tool"),
+    ));
+    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(Shared(tool.clone()))];
+    let (n, m) = (900, 2000);
+    let mut state = State::new(&model);
+    for _ in 0..n {
+        tick_once(&model, &mut state, &mut sources).expect("tick");
+    }
+    let saved = (state.clone(), tool.lock().expect("not poisoned").clone());
+    let first = continue_run(&model, &mut state, &mut sources, m);
+    let lost_rock = first.0.iter().position(|s| s.applied_count == 0);
+    assert!(
+        first.0[0].applied_count == 1 && lost_rock.is_some(),
+        "the continued stretch must core and include the tool leaving the rock"
+    );
+
+    // The State alone is not the run: with the tool as it was left at the end, the replay differs.
+    let mut state_only = saved.0.clone();
+    let stale = continue_run(&model, &mut state_only, &mut sources, m);
+    assert!(
+        stale.0 != first.0,
+        "restoring the State without the tool's state replayed the same: the test would not see it"
+    );
+
+    // State and tool restored: bit-identical.
+    let mut restored = saved.0.clone();
+    *tool.lock().expect("not poisoned") = saved.1.clone();
+    let second = continue_run(&model, &mut restored, &mut sources, m);
+    assert!(first.0 == second.0, "snapshots differ after restore");
+    assert_eq!(first.1, second.1, "state bits differ after restore");
+
+    // And both are the run the runtime's own sources give, straight through.
+    let mut straight = State::new(&model);
+    let mut runtime_sources = coresim::runtime::sources(&model).expect("valid tool");
+    for _ in 0..n {
+        tick_once(&model, &mut straight, &mut runtime_sources).expect("tick");
+    }
+    let reference = continue_run(&model, &mut straight, &mut runtime_sources, m);
+    assert!(
+        first.0 == reference.0,
+        "a run saved and restored differs from the same run straight through"
+    );
+    assert_eq!(first.1, reference.1);
 }

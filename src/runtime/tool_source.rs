@@ -16,7 +16,9 @@ pub const LOSE_ROCK_M: f64 = 0.02;
 /// this time (the tool model itself runs at its full preload), as an arm servo would load it.
 pub const PRESS_ON_S: f64 = 0.5;
 
-/// A coring tool pressed against the rock from `start_s` on.
+/// A coring tool pressed against the rock from `start_s` on. Its state (the tool model's, the hole, whether
+/// it has left the rock) is part of a run's state: cloning it saves it.
+#[derive(Clone, Debug)]
 pub struct ToolSource {
     corer: Corer,
     start_s: f64,
