@@ -1,8 +1,8 @@
 //! What the dynamics conserves, and that a run can be saved and resumed bit for bit (issue 8, item 8).
 //!
 //! Free flight: gravity 0 (`gravity_mps2: 0.0`) and the rover lifted 3 m off the ground, so nothing
-//! outside it acts; it tumbles about a tilted axis with every joint turning. Linear momentum Σ mᵢ·v_cᵢ and
-//! angular momentum about the system's centre of mass Σ (rᵢ − c) × mᵢ·v_cᵢ + Iᵢ·ωᵢ are computed from
+//! outside it acts; it tumbles about a tilted axis with every joint turning. Linear momentum
+//! Σ mᵢ·v_cᵢ and angular momentum about the system's centre of mass Σ (rᵢ − c) × mᵢ·v_cᵢ + Iᵢ·ωᵢ come from
 //! the kinematics alone (`dynamics::forward`: each body's com, inertia, ω and the velocity of its com),
 //! not from the mass matrix whose equations they check.
 //!
@@ -17,10 +17,12 @@
 //!
 //! The equations conserve momentum and energy (to the RK4 truncation, O(h⁴)): Jacobians and velocity
 //! products are right. The step's drift is its own truncation error: it evaluates the velocity-product
-//! forces b(q, v) at the start of the tick, so each tick errs by O(h²) and 10 s by O(h); the drift halves
-//! with the tick (measured ratios 2.00 for 1 → 2 → 4 kHz, for P, L and T). What the step does conserve
-//! exactly is the momentum *balance* of its floating-base rows: internal forces (the servo at its
-//! implicit gain, the differential) put nothing into them, `M(q)·(v⁺ − v) = −h·b(q, v)` to 7e-16.
+//! forces b(q, v) at the start of the tick, so each tick errs by O(h²) and 10 s by O(h); the drift
+//! halves with the tick (measured ratios 2.000–2.004 for 1 → 2 → 4 kHz, for P, L and T). What the step
+//! does conserve exactly is the momentum *balance* of its floating-base rows: internal forces (the servo
+//! at its implicit gain, the differential) put nothing into them, `M(q)·(v⁺ − v) = −h·b(q, v)` to 6e-16.
+//! So the issue's 1e-9 over 10 s is asserted of the equations; of the step, which cannot meet it at any
+//! practical tick (1e-9 would take ≈ 3 × 10⁵ times finer), its measured drift + 10 % and its order.
 
 use coresim::dynamics::{
     DOF_COUNT, Kinematics, Mat, NV, Vector, assemble, cholesky_solve, forward,
@@ -50,10 +52,7 @@ const SERVO_DEFAULT: Gains = (
 );
 /// Gains soft enough for an explicit RK4 at 1 kHz (the stiffest joint at ≈ 16 rad/s); damped, so the
 /// servo's internal torques both store and dissipate energy while they move the arm.
-const SERVO_SOFT: Gains = (
-    [20.0, 20.0, 10.0, 4.0, 0.4],
-    [0.5, 0.5, 0.2, 0.05, 0.002],
-);
+const SERVO_SOFT: Gains = ([20.0, 20.0, 10.0, 4.0, 0.4], [0.5, 0.5, 0.2, 0.05, 0.002]);
 
 /// Rocky 8 without gravity at `rate_hz`, with the arm servo's gains.
 fn free_model(rate_hz: u32, (kp, kd): Gains) -> Model {
@@ -276,7 +275,7 @@ fn the_equations_of_motion_conserve_momentum_in_free_flight() {
 
 #[test]
 fn the_equations_of_motion_conserve_kinetic_energy_in_free_flight_without_the_servo() {
-    // A wrong gyroscopic or velocity-product term can conserve momentum yet do work; this catches it.
+    // An error confined to the joint rows acts like an internal torque: momentum would stay, energy not.
     let drift = equations_drift(&free_model(1000, SERVO_OFF));
     assert!(
         drift.t <= EQUATIONS_TOL,
@@ -380,7 +379,7 @@ fn save_continue_restore_continue_is_bit_identical_with_a_push() {
     let saved = state.clone();
     let first = continue_run(&model, &mut state, &mut sources, 1000);
     assert!(
-        state.slip_tick.is_some_and(|t| t >= 1500),
+        saved.slip_tick.is_none() && state.slip_tick.is_some(),
         "the continued stretch must include the slip; slip at {:?}",
         state.slip_tick
     );
@@ -406,7 +405,10 @@ fn save_continue_restore_continue_is_bit_identical_with_a_push() {
     other.lift = saved.lift;
     other.snapshot = saved.snapshot;
     let third = continue_run(&model, &mut other, &mut sources, 1000);
-    assert!(first.0 == third.0, "snapshots differ: scratch carried state");
+    assert!(
+        first.0 == third.0,
+        "snapshots differ: scratch carried state"
+    );
     assert_eq!(first.1, third.1, "state bits differ: scratch carried state");
 }
 
@@ -422,7 +424,10 @@ impl ForceSource for Shared {
         last: &Snapshot,
         inputs: &mut Inputs,
     ) -> Result<(), LoadError> {
-        self.0.lock().expect("not poisoned").apply(model, time_s, last, inputs)
+        self.0
+            .lock()
+            .expect("not poisoned")
+            .apply(model, time_s, last, inputs)
     }
 }
 
