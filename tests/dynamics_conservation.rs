@@ -6,19 +6,20 @@
 //! the kinematics alone (`dynamics::forward`: each body's com, inertia, ω and the velocity of its com),
 //! not from the mass matrix whose equations they check.
 //!
-//! Measured over 10 s at the model's 1 kHz tick (max over the run of |Δ|/|initial|):
+//! Measured over 10 s at the model's 1 kHz tick (max over the run of |Δ|/|initial|; Δc: distance of the
+//! centre of mass from the straight line at P₀/M, over the 5.35 m that line runs):
 //!
-//! | what | ΔP | ΔL | ΔT (servo off) |
-//! |---|---|---|---|
-//! | equations (M, b of `assemble`), RK4, soft PD servo | 1.3e-11 | 1.1e-11 | — |
-//! | equations, RK4, servo off | 4.4e-13 | 2.1e-13 | 3.0e-13 |
-//! | `sim::step` (linearly-implicit Euler), default servo | 3.16e-4 | 4.94e-4 | — |
-//! | `sim::step`, servo off | 3.63e-4 | 1.48e-3 | 1.078e-3 (gained) |
+//! | what | ΔP | ΔL | Δc | ΔE |
+//! |---|---|---|---|---|
+//! | equations (M, b of `assemble`), RK4, soft damped servo | 1.3e-11 | 1.1e-11 | 7.6e-12 | dissipative |
+//! | equations, RK4, spring servo (kd = 0) | 1.3e-11 | 1.4e-11 | 2.6e-12 | 1.7e-10 |
+//! | `sim::step` (linearly-implicit Euler), default servo | 3.16e-4 | 4.94e-4 | 2.23e-4 | dissipative |
+//! | `sim::step`, servo off | 3.63e-4 | 1.48e-3 | 1.61e-4 | 1.078e-3 gained |
 //!
 //! The equations conserve momentum and energy (to the RK4 truncation, O(h⁴)): Jacobians and velocity
 //! products are right. The step's drift is its own truncation error: it evaluates the velocity-product
 //! forces b(q, v) at the start of the tick, so each tick errs by O(h²) and 10 s by O(h); the drift
-//! halves with the tick (measured ratios 2.000–2.004 for 1 → 2 → 4 kHz, for P, L and T). What the step
+//! halves with the tick (measured ratios 2.000–2.004 for 1 → 2 → 4 kHz, for P, L, c and T). What the step
 //! does conserve exactly is the momentum *balance* of its floating-base rows: internal forces (the servo
 //! at its implicit gain, the differential) put nothing into them, `M(q)·(v⁺ − v) = −h·b(q, v)` to 6e-16.
 //! So the 1e-9 over 10 s is asserted of the equations; of the step, which cannot meet it at any
@@ -53,6 +54,8 @@ const SERVO_DEFAULT: Gains = (
 /// Gains soft enough for an explicit RK4 at 1 kHz (the stiffest joint at ≈ 16 rad/s); damped, so the
 /// servo's internal torques both store and dissipate energy while they move the arm.
 const SERVO_SOFT: Gains = ([20.0, 20.0, 10.0, 4.0, 0.4], [0.5, 0.5, 0.2, 0.05, 0.002]);
+/// The soft gains without damping: each joint servo is a pure spring, conservative.
+const SERVO_SPRING: Gains = (SERVO_SOFT.0, [0.0; 5]);
 
 /// Rocky 8 without gravity at `rate_hz`, with the arm servo's gains.
 fn free_model(rate_hz: u32, (kp, kd): Gains) -> Model {
@@ -95,12 +98,14 @@ impl Config {
     }
 }
 
-/// Linear momentum (kg·m/s), angular momentum about the system's centre of mass (kg·m²/s) and kinetic
-/// energy (J), from the kinematics only.
+/// Centre of mass of the system (m, world), linear momentum (kg·m/s), angular momentum about the centre
+/// of mass (kg·m²/s), and mechanical energy: kinetic plus the servo springs' ½·kp·e² (J), from the
+/// kinematics only.
 struct Totals {
+    centre: DVec3,
     p: DVec3,
     l: DVec3,
-    t: f64,
+    e: f64,
 }
 
 fn totals(model: &Model, c: &Config) -> Totals {
@@ -113,30 +118,41 @@ fn totals(model: &Model, c: &Config) -> Totals {
         .map(|(b, &x)| x * b.mass_kg)
         .sum::<DVec3>()
         / model.tree.mass_kg();
-    let (mut p, mut l, mut t) = (DVec3::ZERO, DVec3::ZERO, 0.0);
+    let (mut p, mut l, mut e) = (DVec3::ZERO, DVec3::ZERO, 0.0);
     for (i, b) in bodies.iter().enumerate() {
         let (w, inertia) = (kin.omega[i], kin.inertia[i]);
         let v_com = kin.v_origin[i] + w.cross(kin.com[i] - kin.pose[i].position);
         p += v_com * b.mass_kg;
         l += (kin.com[i] - centre).cross(v_com * b.mass_kg) + inertia * w;
-        t += 0.5 * (b.mass_kg * v_com.length_squared() + w.dot(inertia * w));
+        e += 0.5 * (b.mass_kg * v_com.length_squared() + w.dot(inertia * w));
     }
-    Totals { p, l, t }
+    let arm = &model.arm;
+    for j in 0..5 {
+        e += 0.5 * arm.kp[j] * (arm.targets_rad[j] - c.q[dof::ARM_0 + j]).powi(2);
+    }
+    Totals { centre, p, l, e }
 }
 
-/// Largest relative drift over a run of momentum and kinetic energy.
+/// Largest relative drift over a run: of momentum, of energy, and of the centre of mass from the straight
+/// line at P₀/M it should follow (relative to the distance that line covers in the run).
 #[derive(Debug, Default)]
 struct Drift {
     p: f64,
     l: f64,
-    t: f64,
+    e: f64,
+    centre: f64,
 }
 
 impl Drift {
-    fn record(&mut self, start: &Totals, now: &Totals) {
+    fn record(&mut self, model: &Model, start: &Totals, now: &Totals, t_s: f64) {
         self.p = self.p.max((now.p - start.p).length() / start.p.length());
         self.l = self.l.max((now.l - start.l).length() / start.l.length());
-        self.t = self.t.max((now.t - start.t).abs() / start.t);
+        self.e = self.e.max((now.e - start.e).abs() / start.e);
+        let velocity = start.p / model.tree.mass_kg();
+        let off_line = now.centre - start.centre - velocity * t_s;
+        self.centre = self
+            .centre
+            .max(off_line.length() / (velocity.length() * FLIGHT_S));
     }
 }
 
@@ -219,9 +235,9 @@ fn equations_drift(model: &Model) -> Drift {
     let mut c = Config::of(&launched(model));
     let start = totals(model, &c);
     let mut drift = Drift::default();
-    for _ in 0..ticks(model, FLIGHT_S) {
+    for tick in 1..=ticks(model, FLIGHT_S) {
         c = rk4(model, &c, model.dt_s);
-        drift.record(&start, &totals(model, &c));
+        drift.record(model, &start, &totals(model, &c), tick as f64 * model.dt_s);
     }
     drift
 }
@@ -238,7 +254,8 @@ fn step_drift(model: &Model) -> Drift {
             "a wheel touched the ground at tick {}",
             state.tick
         );
-        drift.record(&start, &totals(model, &Config::of(&state)));
+        let now = totals(model, &Config::of(&state));
+        drift.record(model, &start, &now, state.time_s(model));
     }
     drift
 }
@@ -271,16 +288,23 @@ fn the_equations_of_motion_conserve_momentum_in_free_flight() {
         drift.p <= EQUATIONS_TOL && drift.l <= EQUATIONS_TOL,
         "momentum drift over {FLIGHT_S} s (RK4 at 1 kHz): {drift:?}, bound {EQUATIONS_TOL:e}"
     );
+    // Positions agree with the momentum: the centre of mass coasts along a straight line at P₀/M.
+    assert!(
+        drift.centre <= EQUATIONS_TOL,
+        "centre of mass off its straight line: {:e} of the 10 s path",
+        drift.centre
+    );
 }
 
 #[test]
-fn the_equations_of_motion_conserve_kinetic_energy_in_free_flight_without_the_servo() {
-    // An error confined to the joint rows acts like an internal torque: momentum would stay, energy not.
-    let drift = equations_drift(&free_model(1000, SERVO_OFF));
+fn the_equations_of_motion_conserve_energy_in_free_flight_with_spring_servos() {
+    // Kinetic energy plus the springs' ½·kp·e². An error confined to the joint rows acts like an
+    // internal torque: momentum would stay, energy would not.
+    let drift = equations_drift(&free_model(1000, SERVO_SPRING));
     assert!(
-        drift.t <= EQUATIONS_TOL,
-        "kinetic energy drift over {FLIGHT_S} s (RK4 at 1 kHz): {:e}",
-        drift.t
+        drift.e <= EQUATIONS_TOL,
+        "energy drift over {FLIGHT_S} s (RK4 at 1 kHz): {:e}",
+        drift.e
     );
 }
 
@@ -313,28 +337,30 @@ fn the_step_changes_floating_base_momentum_only_by_the_velocity_product_impulse(
 
 #[test]
 fn step_momentum_drift_in_free_flight_is_bounded_and_first_order_in_the_tick() {
-    // With the Rocky 8 servo holding the arm (saturating at first): 3.16e-4 and 4.94e-4 at 1 kHz.
+    // With the Rocky 8 servo holding the arm (saturating at first), at 1 kHz: P 3.16e-4, L 4.94e-4, and
+    // the centre of mass 2.23e-4 of its path (1.2 mm) off its line. Bounds: measured + 10 %.
     let drifts = step_drift_by_rate(SERVO_DEFAULT);
+    let d = &drifts[0];
     assert!(
-        drifts[0].p <= 3.5e-4 && drifts[0].l <= 5.5e-4,
-        "momentum drift over {FLIGHT_S} s at 1 kHz: {:?}",
-        drifts[0]
+        d.p <= 3.5e-4 && d.l <= 5.5e-4 && d.centre <= 2.5e-4,
+        "momentum drift over {FLIGHT_S} s at 1 kHz: {d:?}"
     );
     assert_first_order("linear momentum", &drifts, |d| d.p);
     assert_first_order("angular momentum", &drifts, |d| d.l);
+    assert_first_order("centre of mass", &drifts, |d| d.centre);
 }
 
 #[test]
 fn step_energy_drift_in_conservative_free_flight_is_bounded_and_first_order_in_the_tick() {
     // Servo off, no gravity, no contact: T is conserved in continuous time. The step gains 1.078e-3 of
-    // it over 10 s at 1 kHz (explicit velocity products put energy in).
+    // it over 10 s at 1 kHz (explicit velocity products put energy in). Bound: measured + 10 %.
     let drifts = step_drift_by_rate(SERVO_OFF);
     assert!(
-        drifts[0].t <= 1.2e-3,
+        drifts[0].e <= 1.2e-3,
         "kinetic energy drift over {FLIGHT_S} s at 1 kHz: {:e}",
-        drifts[0].t
+        drifts[0].e
     );
-    assert_first_order("kinetic energy", &drifts, |d| d.t);
+    assert_first_order("kinetic energy", &drifts, |d| d.e);
 }
 
 /// Bits of everything the dynamics integrates.
