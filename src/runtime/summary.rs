@@ -116,11 +116,11 @@ impl std::fmt::Display for Summary {
             )?;
         }
         let [x, y, z] = self.grf_sum_n;
-        writeln!(
-            f,
-            "  GRF sum ({x:.2}, {y:.2}, {z:.2}) N; vertical {:.3} % of m·g",
-            100.0 * z / self.weight_n
-        )?;
+        write!(f, "  GRF sum ({x:.2}, {y:.2}, {z:.2}) N")?;
+        if self.weight_n > 0.0 {
+            write!(f, "; vertical {:.3} % of m·g", 100.0 * z / self.weight_n)?;
+        }
+        writeln!(f)?;
         let [ax, ay, az] = self.applied_force_n;
         if ax != 0.0 || ay != 0.0 || az != 0.0 {
             writeln!(f, "  applied force ({ax:.2}, {ay:.2}, {az:.2}) N")?;
@@ -146,10 +146,12 @@ impl std::fmt::Display for Summary {
             None => writeln!(f, "  no slip")?,
         }
         if let (Some(t), Some(w)) = (self.lift_time_s, self.lifted_wheel) {
-            writeln!(
-                f,
-                "  WHEEL OFF THE GROUND: {w} at t = {t:.3} s (the rover tips)"
-            )?;
+            let why = if self.weight_n > 0.0 {
+                "the rover tips"
+            } else {
+                "no gravity holds it down"
+            };
+            writeln!(f, "  WHEEL OFF THE GROUND: {w} at t = {t:.3} s ({why})")?;
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;
