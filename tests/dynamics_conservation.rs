@@ -462,10 +462,12 @@ fn save_continue_restore_continue_is_bit_identical_with_the_tool_in_the_loop() {
     // Honeybee rotary-friction at 155 N on the extended arm: from 0.5 s the tool presses on; the rover
     // slides back and pulls the tool out of the hole during the continued stretch. The run state is the
     // State *and* the tool source (drill, drive and mount state, the hole, whether it left the rock).
-    let model = common::model("rocky8_core_horizontal_rotary.ron");
-    let spec = model.corer.as_ref().expect("the scenario names a tool");
+    let path = common::asset("rocky8_core_horizontal_rotary.ron");
+    let scenario = coresim::scenario::load(&path).expect("bundled scenario parses");
+    let model = compile(&scenario, &path.display().to_string()).expect("compiles");
+    let spec = scenario.tool.as_ref().expect("the scenario names a tool");
     let tool = Arc::new(Mutex::new(
-        ToolSource::new(spec, model.tool_start_s).expect("valid tool"),
+        ToolSource::new(spec, scenario.tool_start_s).expect("valid tool"),
     ));
     let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(Shared(tool.clone()))];
     let (n, m) = (900, 2000);
