@@ -160,11 +160,11 @@ impl std::fmt::Display for Summary {
             )?;
         }
         let [x, y, z] = self.grf_sum_n;
-        writeln!(
-            f,
-            "  GRF sum ({x:.2}, {y:.2}, {z:.2}) N; vertical {:.3} % of m·g",
-            100.0 * z / self.weight_n
-        )?;
+        write!(f, "  GRF sum ({x:.2}, {y:.2}, {z:.2}) N")?;
+        if self.weight_n > 0.0 {
+            write!(f, "; vertical {:.3} % of m·g", 100.0 * z / self.weight_n)?;
+        }
+        writeln!(f)?;
         let [ax, ay, az] = self.applied_force_n;
         if ax != 0.0 || ay != 0.0 || az != 0.0 {
             writeln!(
@@ -207,7 +207,12 @@ impl std::fmt::Display for Summary {
             (
                 "tip",
                 &self.events.tip,
-                "a wheel left the ground: the rover tips".to_string(),
+                if self.weight_n > 0.0 {
+                    "a wheel left the ground: the rover tips"
+                } else {
+                    "a wheel left the ground (no gravity holds it down)"
+                }
+                .to_string(),
             ),
         ];
         for (name, event, meaning) in rows {
