@@ -1,13 +1,13 @@
 //! Malformed scenarios are refused with the file, the line or field, and the value; never a panic.
 
-use coresim::model::compile;
+use coresim::runtime::prepare;
 use coresim::scenario::{self, ScenarioError};
 
 fn error_of(text: &str) -> String {
     let file = "bad.ron";
     match scenario::parse(text, file) {
         Err(e) => e.to_string(),
-        Ok(s) => match compile(&s, file) {
+        Ok(s) => match prepare(&s, file) {
             Err(e) => e.to_string(),
             Ok(_) => panic!("scenario was accepted:\n{text}"),
         },
@@ -86,7 +86,7 @@ fn every_bundled_scenario_loads_and_compiles() {
     for entry in std::fs::read_dir(dir).expect("assets/scenarios") {
         let path = entry.expect("entry").path();
         let s = scenario::load(&path).unwrap_or_else(|e| panic!("{e}"));
-        compile(&s, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"));
+        prepare(&s, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"));
         n += 1;
     }
     assert!(
