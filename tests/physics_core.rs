@@ -151,29 +151,16 @@ fn quasi_static_limit(p: &Prepared, below_n: f64) -> f64 {
 
 #[test]
 fn the_slip_force_matches_the_quasi_static_limit_and_is_below_mu_m_g() {
-    let p = common::prepared("rocky8_flat.ron");
-    let mu_m_g = p.model.friction.static_mu * p.model.weight_n();
-    // Bisect the simulated slip force with ramped pushes held for 2.5 s.
-    let slips = |f: f64| {
-        common::run(
-            &p,
-            Some(common::tool_push(DVec3::new(-f, 0.0, 0.0))),
-            5.0,
-            |_| {},
-        )
-        .events
-        .slip
-        .is_some()
-    };
-    let (mut lo, mut hi) = (0.7 * mu_m_g, mu_m_g);
-    assert!(!slips(lo) && slips(hi));
-    for _ in 0..10 {
-        let mid = 0.5 * (lo + hi);
-        if slips(mid) { hi = mid } else { lo = mid }
-    }
-    let sim = 0.5 * (lo + hi);
-    // The quasi-static limit over the wheel loads at the largest push that holds (as `coresim sweep`).
-    let limit = quasi_static_limit(&p, lo);
+    // Exactly the sweep's point at μ = 0.5 (`coresim sweep`'s defaults: 10 halvings of [0, 1.5·μ·m·g]
+    // over pushes ramped in over 2 s and held 2.5 s), so the README quotes one figure for this case.
+    let s = common::scenario("rocky8_flat.ron");
+    let point = coresim::experiments::slip_boundary::point(&s, "flat", 0.5, DVec3::NEG_X, 10)
+        .expect("slips");
+    let (sim, limit, mu_m_g) = (
+        point.slip_force_n,
+        point.quasi_static_n.expect("a slip, not a tip"),
+        point.mu_weight_n,
+    );
     // The push is off-centre (arm at the front left): the rover fails by yawing, below μ·m·g.
     assert!(
         limit < 0.97 * mu_m_g,
@@ -181,7 +168,8 @@ fn the_slip_force_matches_the_quasi_static_limit_and_is_below_mu_m_g() {
     );
     let err = (sim - limit).abs() / limit;
     eprintln!(
-        "slip force: sim {sim:.2} N, quasi-static {limit:.2} N ({:+.2} %), μ·m·g {mu_m_g:.2} N",
+        "slip force: sim {sim:.2} ± {:.2} N, quasi-static {limit:.2} N ({:+.2} %), μ·m·g {mu_m_g:.2} N",
+        point.resolution_n,
         100.0 * (sim - limit) / limit
     );
     assert!(
