@@ -81,7 +81,7 @@ fn horizontal_coring_holds_at_50_n_percussive_and_slips_at_the_155_n_rotary_fric
     let state = common::run(&p, None, p.script.duration_s, |_| {});
     assert!(
         state.events.slip.is_none(),
-        "50 N is below the 106 N slip limit of the extended arm"
+        "50 N is below the 105.6 N slip force of the extended arm"
     );
     assert_eq!(
         state.snapshot.applied_count, 1,
@@ -91,7 +91,7 @@ fn horizontal_coring_holds_at_50_n_percussive_and_slips_at_the_155_n_rotary_fric
     let state = common::run(&p, None, p.script.duration_s, |_| {});
     assert!(
         state.events.slip.is_some(),
-        "155 N exceeds the 106 N slip limit"
+        "155 N exceeds the 105.6 N slip force"
     );
     // The rover slid back and pulled the tool out of the hole: the tool's load is gone.
     assert_eq!(
