@@ -8,6 +8,25 @@ use crate::model::ForcePoint;
 
 /// Most external loads applied in one tick.
 pub const MAX_APPLIED: usize = 8;
+/// Most virtual-coupling springs in one tick.
+pub const MAX_SPRINGS: usize = 2;
+
+/// A spring–damper from a moving world anchor (a haptic device's proxy) to a point on the rover: the
+/// virtual coupling. The step treats it implicitly, like the contact springs, so a stiff coupling is
+/// stable at 1 kHz: over a tick of length h the force is
+/// `F = k·((a + h·ȧ) − (x + h·v⁺)) + c·(ȧ − v⁺)`, with `x`, `v⁺` the point's position and velocity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spring {
+    pub point: ForcePoint,
+    /// Anchor position at the start of the tick, m, world.
+    pub anchor_m: DVec3,
+    /// Anchor velocity over the tick, m/s, world.
+    pub anchor_velocity_mps: DVec3,
+    /// N/m (≥ 0).
+    pub stiffness_n_per_m: f64,
+    /// N·s/m (≥ 0).
+    pub damping_ns_per_m: f64,
+}
 
 /// A force and torque applied at a named point for one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,6 +43,7 @@ pub struct ExternalLoad {
 pub struct Inputs {
     loads: [ExternalLoad; MAX_APPLIED],
     count: usize,
+    springs: [Option<Spring>; MAX_SPRINGS],
     /// Generalised forces, per coordinate of the generalised velocity (N for the chassis' linear
     /// coordinates, N·m for its angular ones and the joints).
     generalized: Vector,
@@ -39,6 +59,7 @@ impl Default for Inputs {
         Self {
             loads: [zero; MAX_APPLIED],
             count: 0,
+            springs: [None; MAX_SPRINGS],
             generalized: [0.0; NV],
         }
     }
@@ -56,6 +77,14 @@ pub struct NonFiniteLoad {
     pub point: ForcePoint,
     pub force: DVec3,
     pub torque: DVec3,
+}
+
+/// Returned for a spring that is not finite, has a negative gain, or finds no free slot.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error("coupling spring at {point:?} refused: {reason}")]
+pub struct BadSpring {
+    pub point: ForcePoint,
+    pub reason: &'static str,
 }
 
 /// Returned for a generalised force on a coordinate that does not exist or that is not finite.
@@ -77,12 +106,48 @@ pub enum LoadError {
     NonFinite(#[from] NonFiniteLoad),
     #[error(transparent)]
     Generalized(#[from] BadGeneralized),
+    #[error(transparent)]
+    Spring(#[from] BadSpring),
 }
 
 impl Inputs {
     pub fn clear(&mut self) {
         self.count = 0;
         self.generalized = [0.0; NV];
+        self.springs = [None; MAX_SPRINGS];
+    }
+
+    /// Adds a coupling spring for this tick. Its force counts against the `MAX_APPLIED` loads.
+    pub fn add_spring(&mut self, spring: Spring) -> Result<(), LoadError> {
+        let refuse = |reason| BadSpring {
+            point: spring.point,
+            reason,
+        };
+        let finite = spring.anchor_m.is_finite()
+            && spring.anchor_velocity_mps.is_finite()
+            && spring.stiffness_n_per_m.is_finite()
+            && spring.damping_ns_per_m.is_finite();
+        if !finite {
+            return Err(refuse("a value is not finite").into());
+        }
+        if spring.stiffness_n_per_m < 0.0 || spring.damping_ns_per_m < 0.0 {
+            return Err(refuse("stiffness and damping must be >= 0").into());
+        }
+        if self.count + self.spring_count() >= MAX_APPLIED {
+            return Err(TooManyLoads.into());
+        }
+        let slot = self.springs.iter_mut().find(|s| s.is_none());
+        *slot.ok_or(refuse("too many springs in one tick"))? = Some(spring);
+        Ok(())
+    }
+
+    /// This tick's springs.
+    pub fn springs(&self) -> impl Iterator<Item = &Spring> {
+        self.springs.iter().flatten()
+    }
+
+    fn spring_count(&self) -> usize {
+        self.springs.iter().flatten().count()
     }
 
     /// Adds `value` to the generalised force on coordinate `index` for this tick.
@@ -109,7 +174,7 @@ impl Inputs {
             }
             .into());
         }
-        if self.count == MAX_APPLIED {
+        if self.count + self.spring_count() >= MAX_APPLIED {
             return Err(TooManyLoads.into());
         }
         self.loads[self.count] = load;

@@ -1,7 +1,7 @@
 //! Everything that changes during a run, plus the scratch the step works in.
 
 use super::events::Events;
-use super::input::Inputs;
+use super::input::{Inputs, MAX_SPRINGS};
 use super::snapshot::Snapshot;
 use crate::contact::{FrictionLimits, FrictionState, WheelTouch};
 use crate::control::Actuation;
@@ -27,6 +27,17 @@ pub(super) struct WheelWork {
     pub limits: FrictionLimits,
 }
 
+/// A coupling spring as the step works on it: its point's Jacobian, the point, the force at `v⁺ = 0` and
+/// the implicit gain `c + h·k` (N·s/m).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct SpringWork {
+    pub jac: BodyJacobian,
+    pub point: DVec3,
+    pub force0: DVec3,
+    pub gain: f64,
+    pub on_tool: bool,
+}
+
 /// Preallocated working memory of `step`, passed from stage to stage; not part of the simulated state.
 #[derive(Clone, Debug)]
 pub(super) struct Scratch {
@@ -42,6 +53,7 @@ pub(super) struct Scratch {
     pub rhs: Vector,
     pub actuation: Actuation,
     pub wheels: [Option<WheelWork>; WHEEL_COUNT],
+    pub springs: [Option<SpringWork>; MAX_SPRINGS],
     /// Tool mount (force–torque sensor) point, m, world.
     pub mount: DVec3,
     /// External loads on the tool, about the mount, world.
@@ -104,6 +116,7 @@ impl State {
                 rhs: [0.0; NV],
                 actuation: Actuation::default(),
                 wheels: [None; WHEEL_COUNT],
+                springs: [None; MAX_SPRINGS],
                 mount: DVec3::ZERO,
                 tool_external: Wrench::default(),
             },

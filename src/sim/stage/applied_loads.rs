@@ -6,6 +6,7 @@ use crate::model::body::TOOL;
 use crate::model::{ForcePoint, Model};
 use crate::sim::State;
 use crate::sim::snapshot::AppliedForce;
+use crate::sim::state::SpringWork;
 
 /// The dynamic body carrying `point` and the point's world position, m.
 pub fn locate(model: &Model, kin: &Kinematics, point: ForcePoint) -> (usize, DVec3) {
@@ -30,8 +31,16 @@ pub fn locate(model: &Model, kin: &Kinematics, point: ForcePoint) -> (usize, DVe
     }
 }
 
+fn on_tool(point: ForcePoint) -> bool {
+    matches!(
+        point,
+        ForcePoint::ToolTip | ForcePoint::Body { body: TOOL, .. }
+    )
+}
+
 /// Adds the inputs' loads to the right-hand side and records them in the snapshot; sums the loads on
-/// the tool about its mount (for the force–torque sensor).
+/// the tool about its mount (for the force–torque sensor); adds each coupling spring, its stiffness and
+/// damping on the left (its force is resolved at `v⁺` by [`resolve_springs`]).
 pub fn applied_loads(model: &Model, state: &mut State) {
     let sc = &mut state.scratch;
     sc.mount = sc.kin.pose[model.tool_dyn_body].transform_point(model.tool.mount);
@@ -44,11 +53,7 @@ pub fn applied_loads(model: &Model, state: &mut State) {
             load.torque,
             &mut sc.force,
         );
-        let on_tool = matches!(
-            load.point,
-            ForcePoint::ToolTip | ForcePoint::Body { body: TOOL, .. }
-        );
-        if on_tool {
+        if on_tool(load.point) {
             sc.tool_external.force += load.force;
             sc.tool_external.torque += (point - sc.mount).cross(load.force) + load.torque;
         }
@@ -64,5 +69,49 @@ pub fn applied_loads(model: &Model, state: &mut State) {
     let g = state.inputs.generalized();
     for k in 0..NV {
         sc.force[k] += g[k];
+    }
+    let dt = model.dt_s;
+    sc.springs = [None; crate::sim::input::MAX_SPRINGS];
+    for (slot, s) in sc.springs.iter_mut().zip(state.inputs.springs()) {
+        let (body, point) = locate(model, &sc.kin, s.point);
+        let jac = BodyJacobian::at(&model.tree, &sc.kin, body, point);
+        let (k, c) = (s.stiffness_n_per_m, s.damping_ns_per_m);
+        let gain = c + dt * k;
+        let force0 = (s.anchor_m - point) * k + s.anchor_velocity_mps * gain;
+        jac.add_wrench(force0, DVec3::ZERO, &mut sc.force);
+        for axis in DVec3::AXES {
+            jac.add_directional(axis, dt * gain, &mut sc.system);
+        }
+        *slot = Some(SpringWork {
+            jac,
+            point,
+            force0,
+            gain,
+            on_tool: on_tool(s.point),
+        });
+    }
+}
+
+/// The coupling springs' forces at `v⁺`, appended to the snapshot's applied loads (and to the tool's
+/// loads when they act on it).
+pub fn resolve_springs(state: &mut State) {
+    let sc = &mut state.scratch;
+    let snap = &mut state.snapshot;
+    snap.spring_forces = [DVec3::ZERO; crate::sim::input::MAX_SPRINGS];
+    for (i, w) in sc.springs.iter().flatten().enumerate() {
+        let force = w.force0 - w.jac.velocity(&sc.rhs) * w.gain;
+        snap.spring_forces[i] = force;
+        snap.applied[snap.applied_count] = AppliedForce {
+            point: w.point,
+            wrench: Wrench {
+                force,
+                torque: DVec3::ZERO,
+            },
+        };
+        snap.applied_count += 1;
+        if w.on_tool {
+            sc.tool_external.force += force;
+            sc.tool_external.torque += (w.point - sc.mount).cross(force);
+        }
     }
 }

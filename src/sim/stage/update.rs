@@ -9,9 +9,10 @@ use crate::sim::State;
 use crate::sim::events::Event;
 use crate::sim::snapshot::WheelContact;
 
-/// Resolves each wheel's contact force at `v⁺`, advances its friction state and records the first
-/// break-away, slip and tip.
+/// Resolves the coupling springs' and each wheel's contact force at `v⁺`, advances the friction states
+/// and records the first break-away, slip and tip.
 pub fn update(model: &Model, state: &mut State) {
+    super::resolve_springs(state);
     let law = tangential_law(model);
     let (kn, cn, dt) = (
         model.contact.stiffness_n_per_m,

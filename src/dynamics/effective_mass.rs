@@ -1,0 +1,34 @@
+//! The operational-space inertia of a point: the mass a force there "feels", `Λ = (J·A⁻¹·Jᵀ)⁻¹`
+//! (Khatib 1987, eq. 12), with `J` the point's linear-velocity Jacobian and `A` the inertia the force
+//! acts against — the mass matrix `M` with every joint free, or the tick's system matrix
+//! `M + h·D + h²·K` with the servos and contacts holding (what one tick of the step responds with).
+
+use super::linalg::{Mat, cholesky_solve};
+use super::mass::BodyJacobian;
+use super::tree::NV;
+use crate::math::{DMat3, DVec3};
+
+/// `Λ` (kg, world axes) of the point of `jac` against `a`; `None` if `a` is not positive definite or
+/// the point cannot move (a singular `J·A⁻¹·Jᵀ`).
+pub fn effective_mass(a: &Mat, jac: &BodyJacobian) -> Option<DMat3> {
+    // Rows of J (one per world axis) and A⁻¹·Jᵀ column by column.
+    let rows: [[f64; NV]; 3] = std::array::from_fn(|k| {
+        let axis = DVec3::AXES[k];
+        std::array::from_fn(|c| jac.linear[c].dot(axis))
+    });
+    let mut inv_a_jt = [[0.0; NV]; 3];
+    for k in 0..3 {
+        let mut factor = *a;
+        inv_a_jt[k] = rows[k];
+        if !cholesky_solve(&mut factor, &mut inv_a_jt[k]) {
+            return None;
+        }
+    }
+    let entry = |r: usize, c: usize| (0..NV).map(|i| rows[r][i] * inv_a_jt[c][i]).sum::<f64>();
+    let mobility = DMat3::from_cols_array_2d(&std::array::from_fn(|c| {
+        std::array::from_fn(|r| entry(r, c))
+    }));
+    let det = mobility.determinant();
+    (det.is_finite() && det.abs() > f64::EPSILON * mobility.to_cols_array().iter().map(|x| x * x).sum::<f64>().powf(1.5))
+        .then(|| mobility.inverse())
+}
