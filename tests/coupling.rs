@@ -26,7 +26,14 @@ impl ForceSource for Coupled {
     }
 }
 
-fn coupled(p: &Prepared, point: ForcePoint, anchor: DVec3, k: f64, c: f64, seconds: f64) -> Snapshot {
+fn coupled(
+    p: &Prepared,
+    point: ForcePoint,
+    anchor: DVec3,
+    k: f64,
+    c: f64,
+    seconds: f64,
+) -> Snapshot {
     let spring = Spring {
         point,
         anchor_m: anchor,
@@ -55,11 +62,17 @@ fn a_coupling_spring_at_rest_is_balanced_by_the_ground_and_pulls_by_its_stretch(
     assert!(f.x < -30.0 && f.y > 10.0, "pulls back and left: {f:?}");
     // Horizontal force balance: the spring's pull is carried by the wheels' friction.
     let (fh, gh) = (f.truncate(), grf.truncate());
-    assert!((fh + gh).length() < 0.01 * fh.length(), "spring {fh:?} vs ground {gh:?}");
+    assert!(
+        (fh + gh).length() < 0.01 * fh.length(),
+        "spring {fh:?} vs ground {gh:?}"
+    );
     // At rest the force is the spring's stretch times its stiffness.
     let x = snap.applied[snap.applied_count - 1].point;
     let stretch_force = (anchor - x) * 2.0e4;
-    assert!((f - stretch_force).length() < 1e-3 * f.length(), "{f:?} vs k·stretch {stretch_force:?}");
+    assert!(
+        (f - stretch_force).length() < 1e-3 * f.length(),
+        "{f:?} vs k·stretch {stretch_force:?}"
+    );
 }
 
 #[test]
@@ -72,9 +85,16 @@ fn a_stiff_coupling_at_the_tool_tip_is_stable_at_one_kilohertz() {
     let snap = coupled(&p, ForcePoint::ToolTip, anchor, 1.0e7, 0.0, 2.0);
     let f = snap.spring_forces[0];
     assert!(f.is_finite() && f.z > 0.0 && f.length() < 100.0, "{f:?}");
-    assert!(snap.tool_tip_velocity.length() < 1e-4, "settled: {:?}", snap.tool_tip_velocity);
+    assert!(
+        snap.tool_tip_velocity.length() < 1e-4,
+        "settled: {:?}",
+        snap.tool_tip_velocity
+    );
     let x = snap.applied[snap.applied_count - 1].point;
-    assert!(((anchor - x) * 1.0e7 - f).length() < 1e-2 * f.length(), "k·stretch");
+    assert!(
+        ((anchor - x) * 1.0e7 - f).length() < 1e-2 * f.length(),
+        "k·stretch"
+    );
 }
 
 #[test]
@@ -89,5 +109,8 @@ fn a_bad_spring_is_refused_naming_the_point() {
             damping_ns_per_m: 0.0,
         })
         .unwrap_err();
-    assert!(err.to_string().contains("ToolTip") && err.to_string().contains("not finite"), "{err}");
+    assert!(
+        err.to_string().contains("ToolTip") && err.to_string().contains("not finite"),
+        "{err}"
+    );
 }

@@ -44,6 +44,10 @@ pub struct Args {
     /// Frame size, pixels.
     #[arg(long, default_value = "640x480")]
     pub size: String,
+    /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
+    /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.
+    #[arg(long, value_name = "RUN.csv")]
+    pub replay: Option<PathBuf>,
     /// Show the live simulation in a window (paced in real time; needs the `window` cargo feature).
     #[arg(long)]
     pub window: bool,
@@ -55,7 +59,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         script,
         start,
     } = load_prepared(&args.scenario, &args.overrides)?;
-    let duration = args.duration.unwrap_or(script.duration_s);
+    let replay = match &args.replay {
+        Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
+        None => None,
+    };
+    let duration = match &replay {
+        Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
+        None => args.duration.unwrap_or(script.duration_s),
+    };
     anyhow::ensure!(
         duration.is_finite() && duration > 0.0,
         "--duration {duration}: must be > 0"
@@ -80,11 +91,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let latest = args.window.then(LatestSnapshot::default);
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
-    let ramped = script.pushes.iter().any(|p| p.ramp_s > 0.0);
+    let ramped = replay.is_none() && script.pushes.iter().any(|p| p.ramp_s > 0.0);
+    let sources = match replay {
+        Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
+        None => script.sources()?,
+    };
     let mut running = runtime::run(
         model.clone(),
         start.clone(),
-        script.sources()?,
+        sources,
         RunOptions {
             ticks,
             pacing: if args.realtime || args.window {

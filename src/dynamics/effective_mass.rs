@@ -29,6 +29,14 @@ pub fn effective_mass(a: &Mat, jac: &BodyJacobian) -> Option<DMat3> {
         std::array::from_fn(|r| entry(r, c))
     }));
     let det = mobility.determinant();
-    (det.is_finite() && det.abs() > f64::EPSILON * mobility.to_cols_array().iter().map(|x| x * x).sum::<f64>().powf(1.5))
-        .then(|| mobility.inverse())
+    (det.is_finite()
+        && det.abs()
+            > f64::EPSILON
+                * mobility
+                    .to_cols_array()
+                    .iter()
+                    .map(|x| x * x)
+                    .sum::<f64>()
+                    .powf(1.5))
+    .then(|| mobility.inverse())
 }

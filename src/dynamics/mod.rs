@@ -9,14 +9,14 @@
 //! Generalised velocity layout (`NV = 14`): chassis linear velocity (world, m/s), chassis angular velocity
 //! (world, rad/s), then the joint rates `[differential, bogie left, bogie right, arm 1..5]` (rad/s).
 
-mod kinematics;
 mod effective_mass;
+mod kinematics;
 mod linalg;
 mod mass;
 mod tree;
 
-pub use kinematics::{Kinematics, forward};
 pub use effective_mass::effective_mass;
+pub use kinematics::{Kinematics, forward};
 pub use linalg::{Mat, Vector, cholesky_solve};
 pub use mass::{BodyJacobian, assemble};
 pub use tree::{DOF_COUNT, DYN_BODY_COUNT, DynBody, NV, Tree};

@@ -95,15 +95,16 @@ pub fn run(
     mut sources: Vec<Box<dyn ForceSource>>,
     opts: RunOptions,
 ) -> Result<Running, RunError> {
-    let recorder = match &opts.record {
-        Some(path) => Some(
-            CsvRecorder::create(path).map_err(|source| RunError::Record {
-                path: path.display().to_string(),
-                source,
-            })?,
-        ),
-        None => None,
-    };
+    let recorder =
+        match &opts.record {
+            Some(path) => Some(CsvRecorder::create(path, model.clone()).map_err(|source| {
+                RunError::Record {
+                    path: path.display().to_string(),
+                    source,
+                }
+            })?),
+            None => None,
+        };
     let (tap_tx, taps) = match opts.tap_every {
         Some(_) => {
             let (tx, rx) = sync_channel(64);

@@ -4,7 +4,10 @@
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
+use super::load_columns;
+use crate::model::Model;
 use crate::model::layout::{ARM_JOINTS, JOINT_NAMES, WHEEL_NAMES, dof};
 use crate::sim::snapshot::Snapshot;
 
@@ -88,6 +91,7 @@ pub fn csv_header() -> String {
             cols.push(format!("{w}_{c}"));
         }
     }
+    cols.extend(load_columns::header());
     cols.join(",")
 }
 
@@ -95,11 +99,14 @@ pub fn csv_header() -> String {
 pub struct CsvRecorder {
     path: PathBuf,
     out: BufWriter<File>,
+    model: Arc<Model>,
+    /// The row's input fields, reused from row to row.
+    inputs: String,
 }
 
 impl CsvRecorder {
-    /// Creates (or truncates) `path` and writes the header.
-    pub fn create(path: &Path) -> std::io::Result<Self> {
+    /// Creates (or truncates) `path` and writes the header; `model` names the bodies loads act on.
+    pub fn create(path: &Path, model: Arc<Model>) -> std::io::Result<Self> {
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir)?;
         }
@@ -108,6 +115,8 @@ impl CsvRecorder {
         Ok(Self {
             path: path.to_path_buf(),
             out,
+            model,
+            inputs: String::new(),
         })
     }
 
@@ -171,7 +180,9 @@ impl CsvRecorder {
         for w in &s.wheels {
             write!(o, ",{},{},{}", w.velocity.x, w.velocity.y, w.velocity.z)?;
         }
-        writeln!(o)
+        self.inputs.clear();
+        load_columns::write_fields(&self.model, &s.inputs, &mut self.inputs);
+        writeln!(o, "{}", self.inputs)
     }
 
     /// Flushes buffered rows to disk.

@@ -39,7 +39,7 @@ pub struct ExternalLoad {
 }
 
 /// This tick's external loads (fixed capacity: no allocation).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs {
     loads: [ExternalLoad; MAX_APPLIED],
     count: usize,
@@ -49,19 +49,23 @@ pub struct Inputs {
     generalized: Vector,
 }
 
-impl Default for Inputs {
-    fn default() -> Self {
-        let zero = ExternalLoad {
+impl Inputs {
+    /// No loads.
+    pub const EMPTY: Inputs = Inputs {
+        loads: [ExternalLoad {
             point: ForcePoint::Chassis,
             force: DVec3::ZERO,
             torque: DVec3::ZERO,
-        };
-        Self {
-            loads: [zero; MAX_APPLIED],
-            count: 0,
-            springs: [None; MAX_SPRINGS],
-            generalized: [0.0; NV],
-        }
+        }; MAX_APPLIED],
+        count: 0,
+        springs: [None; MAX_SPRINGS],
+        generalized: [0.0; NV],
+    };
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Self::EMPTY
     }
 }
 

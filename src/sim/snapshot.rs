@@ -6,7 +6,7 @@
 //! tick (`v⁺`, which the positions advance with and at which the implicit contact and servo forces are
 //! evaluated); forces are those acting over the tick.
 
-use super::input::{MAX_APPLIED, MAX_SPRINGS};
+use super::input::{Inputs, MAX_APPLIED, MAX_SPRINGS};
 use crate::math::{DVec3, Pose, Wrench};
 use crate::model::layout::{ARM_JOINTS, BODY_COUNT, WHEEL_COUNT};
 
@@ -72,6 +72,9 @@ pub struct Snapshot {
     /// Wrench the tool exerts on the arm at the tool mount (the 6-axis force–torque sensor), world frame,
     /// torque about the mount point. N, N·m.
     pub tool_mount_wrench: Wrench,
+    /// The inputs applied this tick, exactly (loads with their points, coupling springs, generalised
+    /// forces): what `--replay` re-applies.
+    pub inputs: Inputs,
     /// Force of each coupling spring on the rover this tick (the order `Inputs::add_spring` was called),
     /// N, world; zero where there is none. Also among `applied`.
     pub spring_forces: [DVec3; MAX_SPRINGS],
@@ -110,6 +113,7 @@ impl Snapshot {
             force: DVec3::ZERO,
             torque: DVec3::ZERO,
         },
+        inputs: Inputs::EMPTY,
         spring_forces: [DVec3::ZERO; MAX_SPRINGS],
         applied: [AppliedForce {
             point: DVec3::ZERO,

@@ -66,6 +66,7 @@ pub fn applied_loads(model: &Model, state: &mut State) {
         };
     }
     state.snapshot.applied_count = loads.len();
+    state.snapshot.inputs = state.inputs;
     let g = state.inputs.generalized();
     for k in 0..NV {
         sc.force[k] += g[k];

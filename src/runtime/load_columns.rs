@@ -1,0 +1,183 @@
+//! The record's input columns: every load applied in a tick, exactly, so a run can be replayed bit for
+//! bit (`coresim run --replay`). One file owns the format both ways.
+//!
+//! Per load slot `i` (0..`MAX_APPLIED`): `load{i}_at` (where: `tool`, `chassis`, `wheel:NAME`, or
+//! `body:NAME:X:Y:Z` with the offset in the body's frame, m), `load{i}_f{x,y,z}_n`, `load{i}_t{x,y,z}_nm`
+//! (world). Per coupling spring `j`: `spring{j}_at`, anchor `spring{j}_a{x,y,z}_m`, anchor velocity
+//! `spring{j}_av{x,y,z}_mps`, `spring{j}_k_n_per_m`, `spring{j}_c_ns_per_m`. Then the generalised
+//! forces `gen{k}` (N or N·m per coordinate of the generalised velocity). Empty slots are empty fields.
+//! Numbers are Rust's shortest round-trip form, so parsing gives back the same bits.
+
+use std::fmt::Write as _;
+
+use crate::dynamics::NV;
+use crate::math::DVec3;
+use crate::model::layout::{WHEEL_NAMES, wheel_index};
+use crate::model::{ForcePoint, Model};
+use crate::sim::{ExternalLoad, Inputs, LoadError, MAX_APPLIED, MAX_SPRINGS, Spring};
+
+const LOAD_FIELDS: [&str; 6] = ["fx_n", "fy_n", "fz_n", "tx_nm", "ty_nm", "tz_nm"];
+const SPRING_FIELDS: [&str; 8] = [
+    "ax_m",
+    "ay_m",
+    "az_m",
+    "avx_mps",
+    "avy_mps",
+    "avz_mps",
+    "k_n_per_m",
+    "c_ns_per_m",
+];
+/// Fields per load slot and per spring slot, `_at` included.
+const PER_LOAD: usize = 1 + LOAD_FIELDS.len();
+const PER_SPRING: usize = 1 + SPRING_FIELDS.len();
+/// Number of input columns.
+pub const INPUT_COLUMNS: usize = MAX_APPLIED * PER_LOAD + MAX_SPRINGS * PER_SPRING + NV;
+
+/// The input columns' names.
+pub fn header() -> Vec<String> {
+    let mut cols = Vec::with_capacity(INPUT_COLUMNS);
+    for i in 0..MAX_APPLIED {
+        cols.push(format!("load{i}_at"));
+        cols.extend(LOAD_FIELDS.iter().map(|f| format!("load{i}_{f}")));
+    }
+    for j in 0..MAX_SPRINGS {
+        cols.push(format!("spring{j}_at"));
+        cols.extend(SPRING_FIELDS.iter().map(|f| format!("spring{j}_{f}")));
+    }
+    cols.extend((0..NV).map(|k| format!("gen{k}")));
+    cols
+}
+
+/// Where a load acts, as a field.
+pub fn point_text(model: &Model, p: ForcePoint) -> String {
+    match p {
+        ForcePoint::ToolTip => "tool".into(),
+        ForcePoint::Chassis => "chassis".into(),
+        ForcePoint::Wheel(w) => format!("wheel:{}", WHEEL_NAMES[w]),
+        ForcePoint::Body { body, offset } => format!(
+            "body:{}:{}:{}:{}",
+            model.bodies[body].name, offset.x, offset.y, offset.z
+        ),
+    }
+}
+
+/// Parses a field written by [`point_text`].
+pub fn parse_point(model: &Model, text: &str) -> Option<ForcePoint> {
+    let mut parts = text.split(':');
+    Some(match parts.next()? {
+        "tool" => ForcePoint::ToolTip,
+        "chassis" => ForcePoint::Chassis,
+        "wheel" => ForcePoint::Wheel(wheel_index(parts.next()?)?),
+        "body" => {
+            let name = parts.next()?;
+            let body = model.bodies.iter().position(|b| b.name == name)?;
+            let mut v = [0.0; 3];
+            for x in &mut v {
+                *x = parts.next()?.parse().ok()?;
+            }
+            ForcePoint::Body {
+                body,
+                offset: DVec3::from_array(v),
+            }
+        }
+        _ => return None,
+    })
+}
+
+/// Appends the input fields of `inputs` to `row` (each preceded by a comma).
+pub fn write_fields(model: &Model, inputs: &Inputs, row: &mut String) {
+    let loads = inputs.as_slice();
+    for i in 0..MAX_APPLIED {
+        match loads.get(i) {
+            Some(l) => {
+                let _ = write!(row, ",{}", point_text(model, l.point));
+                for x in l.force.to_array().iter().chain(&l.torque.to_array()) {
+                    let _ = write!(row, ",{x}");
+                }
+            }
+            None => row.push_str(&",".repeat(PER_LOAD)),
+        }
+    }
+    let mut springs = inputs.springs();
+    for _ in 0..MAX_SPRINGS {
+        match springs.next() {
+            Some(s) => {
+                let _ = write!(row, ",{}", point_text(model, s.point));
+                let values = s
+                    .anchor_m
+                    .to_array()
+                    .into_iter()
+                    .chain(s.anchor_velocity_mps.to_array())
+                    .chain([s.stiffness_n_per_m, s.damping_ns_per_m]);
+                for x in values {
+                    let _ = write!(row, ",{x}");
+                }
+            }
+            None => row.push_str(&",".repeat(PER_SPRING)),
+        }
+    }
+    for x in inputs.generalized() {
+        let _ = write!(row, ",{x}");
+    }
+}
+
+/// Why a row's input fields could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum ParseError {
+    #[error("column `{column}` = {value:?}: {reason}")]
+    Field {
+        column: String,
+        value: String,
+        reason: &'static str,
+    },
+    #[error(transparent)]
+    Refused(#[from] LoadError),
+}
+
+/// Rebuilds the inputs from the input fields `fields` (in [`header`] order).
+pub fn parse_fields(model: &Model, fields: &[&str], inputs: &mut Inputs) -> Result<(), ParseError> {
+    let names = header();
+    let bad = |i: usize, reason| ParseError::Field {
+        column: names[i].clone(),
+        value: fields[i].to_string(),
+        reason,
+    };
+    let number = |i: usize| fields[i].parse::<f64>().map_err(|_| bad(i, "not a number"));
+    let vec3 =
+        |i: usize| Ok::<_, ParseError>(DVec3::new(number(i)?, number(i + 1)?, number(i + 2)?));
+    inputs.clear();
+    for slot in 0..MAX_APPLIED {
+        let i = slot * PER_LOAD;
+        if fields[i].is_empty() {
+            continue;
+        }
+        let point = parse_point(model, fields[i]).ok_or_else(|| bad(i, "not a load point"))?;
+        inputs.push(ExternalLoad {
+            point,
+            force: vec3(i + 1)?,
+            torque: vec3(i + 4)?,
+        })?;
+    }
+    for slot in 0..MAX_SPRINGS {
+        let i = MAX_APPLIED * PER_LOAD + slot * PER_SPRING;
+        if fields[i].is_empty() {
+            continue;
+        }
+        let point = parse_point(model, fields[i]).ok_or_else(|| bad(i, "not a load point"))?;
+        inputs.add_spring(Spring {
+            point,
+            anchor_m: vec3(i + 1)?,
+            anchor_velocity_mps: vec3(i + 4)?,
+            stiffness_n_per_m: number(i + 7)?,
+            damping_ns_per_m: number(i + 8)?,
+        })?;
+    }
+    let g0 = MAX_APPLIED * PER_LOAD + MAX_SPRINGS * PER_SPRING;
+    for k in 0..NV {
+        let value = number(g0 + k)?;
+        if value != 0.0 {
+            inputs.add_generalized(k, value)?;
+        }
+    }
+    Ok(())
+}

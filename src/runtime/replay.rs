@@ -1,0 +1,112 @@
+//! Replay: the inputs of a recorded run (`--record`), re-applied tick by tick, reproduce its record bit
+//! for bit — whatever applied them: a script, the coring tool, a live device.
+
+use std::path::Path;
+
+use super::force_source::ForceSource;
+use super::load_columns::{self, INPUT_COLUMNS};
+use super::recorder::csv_header;
+use crate::model::Model;
+use crate::sim::snapshot::Snapshot;
+use crate::sim::{Inputs, LoadError};
+
+/// Why a record cannot be replayed.
+#[derive(Debug, thiserror::Error)]
+pub enum ReplayError {
+    #[error("{file}: cannot read: {source}")]
+    Io {
+        file: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error(
+        "{file}: not a coresim record of this version (its header differs from `coresim run --record`'s)"
+    )]
+    Header { file: String },
+    #[error("{file}:{line}: {reason}")]
+    Row {
+        file: String,
+        line: usize,
+        reason: String,
+    },
+}
+
+/// The inputs of every tick of a record.
+#[derive(Clone, Debug)]
+pub struct Replay {
+    first_tick: u64,
+    ticks: Vec<Inputs>,
+}
+
+impl Replay {
+    /// Reads the record at `path` for `model` (whose bodies its load points name).
+    pub fn load(path: &Path, model: &Model) -> Result<Self, ReplayError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ReplayError::Io {
+            file: file.clone(),
+            source,
+        })?;
+        let mut lines = text.lines();
+        if lines.next() != Some(csv_header().as_str()) {
+            return Err(ReplayError::Header { file });
+        }
+        let mut ticks = Vec::new();
+        let mut first_tick = 0;
+        for (n, line) in lines.enumerate() {
+            let row = |reason: String| ReplayError::Row {
+                file: file.clone(),
+                line: n + 2,
+                reason,
+            };
+            let fields: Vec<&str> = line.split(',').collect();
+            let Some(inputs_at) = fields.len().checked_sub(INPUT_COLUMNS) else {
+                return Err(row("too few columns".into()));
+            };
+            let tick: u64 = fields[0]
+                .parse()
+                .map_err(|_| row(format!("tick {:?} is not a whole number", fields[0])))?;
+            if n == 0 {
+                first_tick = tick;
+            } else if tick != first_tick + n as u64 {
+                return Err(row(format!(
+                    "tick {tick} does not follow tick {}",
+                    first_tick + n as u64 - 1
+                )));
+            }
+            let mut inputs = Inputs::default();
+            load_columns::parse_fields(model, &fields[inputs_at..], &mut inputs)
+                .map_err(|e| row(e.to_string()))?;
+            ticks.push(inputs);
+        }
+        Ok(Self { first_tick, ticks })
+    }
+
+    /// Ticks recorded.
+    pub fn len(&self) -> u64 {
+        self.ticks.len() as u64
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.ticks.is_empty()
+    }
+}
+
+impl ForceSource for Replay {
+    /// The recorded inputs of this tick; none before or after the record.
+    fn apply(
+        &mut self,
+        model: &Model,
+        time_s: f64,
+        _last: &Snapshot,
+        inputs: &mut Inputs,
+    ) -> Result<(), LoadError> {
+        let tick = (time_s / model.dt_s).round() as u64;
+        if let Some(recorded) = tick
+            .checked_sub(self.first_tick)
+            .and_then(|i| self.ticks.get(i as usize))
+        {
+            *inputs = *recorded;
+        }
+        Ok(())
+    }
+}
