@@ -427,24 +427,30 @@ fn non_finite_token(text: &str) -> Option<String> {
 /// no lift, no soil, not paced). `serde_json` writes a non-finite `f64` as `null` too: any other `null`
 /// is one.
 const OPTIONAL_KEYS: &[&str] = &[
+    "breakaway",
     "cohesion_pa",
     "critical_slope_deg",
     "diverged",
     "divergence_cause",
     "earth",
+    "failure_below",
     "friction_angle_deg",
     "horn_power_w",
+    "instant_center",
     "lift_time_s",
     "lifted_wheel",
     "mean_rpm",
     "paper_slope",
+    "quasi_static_n",
     "realtime_lag_s",
     "rock_force_n",
+    "slip",
     "slip_applied_force_n",
     "slip_time_s",
     "slope_agrees",
     "steady_state_s",
     "theta_deg",
+    "tip",
 ];
 
 /// The path of a `null` that stands for a non-finite number; strings (messages) are not numbers.

@@ -6,11 +6,10 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
-use super::common::{ScenarioOverrides, load_model, parse_size, progress_bar};
+use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
 use crate::render::Camera;
-use crate::runtime::{self, LatestSnapshot, Pacing, RunOptions, sources};
-use crate::sim::State;
+use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -45,6 +44,10 @@ pub struct Args {
     /// Frame size, pixels.
     #[arg(long, default_value = "640x480")]
     pub size: String,
+    /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
+    /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.
+    #[arg(long, value_name = "RUN.csv")]
+    pub replay: Option<PathBuf>,
     /// Show the live simulation in a window (paced in real time; needs the `window` cargo feature).
     #[arg(long)]
     pub window: bool,
@@ -54,9 +57,19 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let mut model = load_model(&args.scenario)?;
-    args.overrides.apply(&mut model)?;
-    let duration = args.duration.unwrap_or(model.duration_s);
+    let Prepared {
+        model,
+        script,
+        start,
+    } = load_prepared(&args.scenario, &args.overrides)?;
+    let replay = match &args.replay {
+        Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
+        None => None,
+    };
+    let duration = match &replay {
+        Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
+        None => args.duration.unwrap_or(script.duration_s),
+    };
     let ticks = crate::model::plausibility::run_ticks(duration, model.tick_rate_hz)
         .map_err(|reason| anyhow::anyhow!("--duration {duration}: {reason}"))?;
     let camera: Camera = args.camera.parse()?;
@@ -64,7 +77,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     super::outputs::run_plan(&args).prepare()?;
     let stop = runtime::StopFlag::on_signals()?;
     let mut frames = match &args.frames {
-        Some(dir) => Some(FrameWriter::new(dir, &model, camera, size)?),
+        Some(dir) => Some(FrameWriter::new(
+            dir,
+            &model,
+            &start.snapshot,
+            camera,
+            size,
+        )?),
         None => None,
     };
     let tap_every = match frames {
@@ -74,10 +93,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let latest = args.window.then(LatestSnapshot::default);
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
+    let ramped = replay.is_none() && script.pushes.iter().any(|p| p.ramp_s > 0.0);
+    let sources = match replay {
+        Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
+        None => script.sources()?,
+    };
     let mut running = runtime::run(
         model.clone(),
-        State::new(&model),
-        sources(&model)?,
+        start.clone(),
+        sources,
         RunOptions {
             ticks,
             pacing: if args.realtime || args.window {
@@ -109,7 +133,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             bar.set_position(snap.tick);
         }
     } else if let Some(latest) = latest {
-        super::window::show(&model, &latest, &running, camera, size)?;
+        super::window::show(&model, &start.snapshot, &latest, &running, camera, size)?;
     }
     while !running.is_finished() {
         bar.set_position(progress.load(Ordering::Relaxed));
@@ -122,6 +146,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         super::common::write_json(path, &outcome.summary)?;
     }
     println!("{}", outcome.summary);
+    if ramped && outcome.summary.slipped {
+        println!(
+            "  note: under a ramp the force at slip includes what the ramp added while the wheels slid {:.1} mm;\n        \
+             the force the rover holds (ramp, then hold) is what `coresim sweep` bisects for",
+            1e3 * outcome.summary.slip_threshold_m
+        );
+    }
     if let Some(path) = &args.record {
         println!(
             "  record: {} ({} rows)",

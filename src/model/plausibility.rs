@@ -7,7 +7,7 @@
 //! |---|---|---|
 //! | `tick_rate_hz` | ≤ [`MAX_TICK_RATE_HZ`] | each tick costs ≈ 5 µs; settling and runs grow with the rate |
 //! | `tick_rate_hz` | ≥ [`MIN_TICKS_PER_PERIOD`] ticks per period of the stiffest spring | resolve the contact modes |
-//! | `duration_s` (and `--duration`) | ≤ [`MAX_DURATION_S`], ≥ one tick | run time and record size; a 0-tick run reports nothing |
+//! | `duration_s`, `--duration` (checked by `runtime::RunScript::compile` with [`run_ticks`]) | ≤ [`MAX_DURATION_S`], ≥ one tick | run time and record size; a 0-tick run reports nothing |
 //! | `gravity_mps2` | ≤ [`MAX_GRAVITY_MPS2`] | the strongest planetary gravity, with margin |
 //! | `rover.total_mass_kg` | ≤ [`MAX_TOTAL_MASS_KG`] | ten Curiosity rovers |
 //! | `rover.wheel_radius_m` | in [[`MIN_WHEEL_RADIUS_M`], [`MAX_WHEEL_RADIUS_M`]] | planetary rover wheels |
@@ -70,7 +70,8 @@ pub fn run_ticks(duration_s: f64, tick_rate_hz: u32) -> Result<u64, String> {
     Ok(ticks as u64)
 }
 
-/// Checks the bounds in the table above. `c` names the file.
+/// Checks the plant's bounds in the table above (the duration belongs to the run script). `c` names
+/// the file.
 pub fn check(s: &Scenario, c: &Checker) -> Result<(), ScenarioError> {
     if s.tick_rate_hz > MAX_TICK_RATE_HZ {
         return Err(c.custom(
@@ -79,9 +80,6 @@ pub fn check(s: &Scenario, c: &Checker) -> Result<(), ScenarioError> {
             &format!("must be at most {MAX_TICK_RATE_HZ} Hz (each tick costs ≈ 5 µs of computing)"),
         ));
     }
-    run_ticks(s.duration_s, s.tick_rate_hz)
-        .map_err(|r| c.custom("duration_s", shown(s.duration_s), &r))?;
-
     if s.gravity_mps2 > MAX_GRAVITY_MPS2 {
         return Err(c.custom(
             "gravity_mps2",

@@ -109,13 +109,15 @@ impl OutputPlan {
         Self::default()
     }
 
-    /// A file the command reads; `what` names it in errors (e.g. "the scenario").
-    pub fn input(mut self, what: &str, path: &Path) -> Self {
-        self.entries.push(Entry {
-            flag: what.to_string(),
-            path: path.to_path_buf(),
-            role: Role::Input,
-        });
+    /// A file the command reads; `what` names it in errors (e.g. "the scenario"); `None` adds nothing.
+    pub fn input(mut self, what: &str, path: Option<&Path>) -> Self {
+        if let Some(path) = path {
+            self.entries.push(Entry {
+                flag: what.to_string(),
+                path: path.to_path_buf(),
+                role: Role::Input,
+            });
+        }
         self
     }
 

@@ -32,14 +32,9 @@ pub fn likely_cause(model: &Model, state: &State) -> String {
         ("contact.stiffness_n_per_m", model.contact.stiffness_n_per_m)
     };
     let period_s = std::f64::consts::TAU * (share_kg / k).sqrt();
-    let tool = if model.corer.is_some() {
-        ", or the tool's springs (`tool`)"
-    } else {
-        ""
-    };
     format!(
         "the applied force ({} N) is within the rover's weight ({weight:.2} N); the stiffest wheel \
-         spring, {name} = {} N/m, has a {period_s:.4} s period ({:.0} ticks){tool}, and the arm gains \
+         spring, {name} = {} N/m, has a {period_s:.4} s period ({:.0} ticks); the tool's springs (`tool`, if any) and the arm gains \
          (arm.kp_nm_per_rad, arm.kd_nms_per_rad) act on light links: check those",
         shown(applied),
         shown(k),

@@ -101,15 +101,16 @@ pub fn run(
     mut sources: Vec<Box<dyn ForceSource>>,
     opts: RunOptions,
 ) -> Result<Running, RunError> {
-    let recorder = match &opts.record {
-        Some(path) => Some(
-            CsvRecorder::create(path).map_err(|source| RunError::Record {
-                path: path.display().to_string(),
-                source,
-            })?,
-        ),
-        None => None,
-    };
+    let recorder =
+        match &opts.record {
+            Some(path) => Some(CsvRecorder::create(path, model.clone()).map_err(|source| {
+                RunError::Record {
+                    path: path.display().to_string(),
+                    source,
+                }
+            })?),
+            None => None,
+        };
     let (tap_tx, taps) = match opts.tap_every {
         Some(_) => {
             let (tx, rx) = sync_channel(64);
@@ -141,6 +142,7 @@ pub fn run(
                     (Some(tx), Some(handle))
                 }
             };
+            let start_base = state.base;
             let start = Instant::now();
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
@@ -191,6 +193,7 @@ pub fn run(
             }
             let mut summary = Summary::new(
                 &model,
+                &start_base,
                 &state,
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),

@@ -3,10 +3,14 @@
 
 use std::io::Write;
 use std::path::Path;
+use std::sync::Arc;
 
 use crate::output::PartialFile;
 
-use crate::sim::snapshot::{ARM_JOINTS, Snapshot, WHEEL_NAMES};
+use super::load_columns;
+use crate::model::Model;
+use crate::model::layout::{ARM_JOINTS, JOINT_NAMES, WHEEL_NAMES, dof};
+use crate::sim::snapshot::Snapshot;
 
 /// The CSV header, column names with units.
 pub fn csv_header() -> String {
@@ -56,6 +60,39 @@ pub fn csv_header() -> String {
     ] {
         cols.push(c.to_string());
     }
+    // Velocities over the tick (v⁺), appended so older column positions stay.
+    for c in [
+        "chassis_vx_mps",
+        "chassis_vy_mps",
+        "chassis_vz_mps",
+        "chassis_wx_radps",
+        "chassis_wy_radps",
+        "chassis_wz_radps",
+    ] {
+        cols.push(c.to_string());
+    }
+    for j in &JOINT_NAMES[..dof::ARM_0] {
+        cols.push(format!("{j}_rad"));
+    }
+    for j in JOINT_NAMES {
+        cols.push(format!("{j}_radps"));
+    }
+    for c in [
+        "tool_tip_x_m",
+        "tool_tip_y_m",
+        "tool_tip_z_m",
+        "tool_tip_vx_mps",
+        "tool_tip_vy_mps",
+        "tool_tip_vz_mps",
+    ] {
+        cols.push(c.to_string());
+    }
+    for w in WHEEL_NAMES {
+        for c in ["vx_mps", "vy_mps", "vz_mps"] {
+            cols.push(format!("{w}_{c}"));
+        }
+    }
+    cols.extend(load_columns::header());
     cols.join(",")
 }
 
@@ -63,14 +100,21 @@ pub fn csv_header() -> String {
 /// [`CsvRecorder::finish`] (see [`crate::output::partial`]).
 pub struct CsvRecorder {
     out: PartialFile,
+    model: Arc<Model>,
+    /// The row's input fields, reused from row to row.
+    inputs: String,
 }
 
 impl CsvRecorder {
-    /// Creates (or truncates) `PATH.partial` and writes the header.
-    pub fn create(path: &Path) -> std::io::Result<Self> {
+    /// Creates (or truncates) `PATH.partial` and writes the header; `model` names the bodies loads act on.
+    pub fn create(path: &Path, model: Arc<Model>) -> std::io::Result<Self> {
         let mut out = PartialFile::create(path)?;
         writeln!(out, "{}", csv_header())?;
-        Ok(Self { out })
+        Ok(Self {
+            out,
+            model,
+            inputs: String::new(),
+        })
     }
 
     /// The final path (the rows are in `PATH.partial` until [`CsvRecorder::finish`]).
@@ -117,15 +161,26 @@ impl CsvRecorder {
             )?;
         }
         let (tf, tt) = (s.tool_mount_wrench.force, s.tool_mount_wrench.torque);
-        let applied = s.applied[..s.applied_count]
-            .iter()
-            .map(|a| a.wrench.force)
-            .sum::<glam::DVec3>();
-        writeln!(
+        let applied = s.applied_force_sum();
+        write!(
             o,
             ",{},{},{},{},{},{},{},{},{}",
             tf.x, tf.y, tf.z, tt.x, tt.y, tt.z, applied.x, applied.y, applied.z
-        )
+        )?;
+        let (v, w) = (s.chassis_velocity, s.chassis_angular_velocity);
+        write!(o, ",{},{},{},{},{},{}", v.x, v.y, v.z, w.x, w.y, w.z)?;
+        let rates = s.suspension_rates.iter().chain(&s.joint_rates);
+        for x in s.suspension_angles.iter().chain(rates) {
+            write!(o, ",{x}")?;
+        }
+        let (p, v) = (s.tool_tip, s.tool_tip_velocity);
+        write!(o, ",{},{},{},{},{},{}", p.x, p.y, p.z, v.x, v.y, v.z)?;
+        for w in &s.wheels {
+            write!(o, ",{},{},{}", w.velocity.x, w.velocity.y, w.velocity.z)?;
+        }
+        self.inputs.clear();
+        load_columns::write_fields(&self.model, &s.inputs, &mut self.inputs);
+        writeln!(o, "{}", self.inputs)
     }
 
     /// Flushes buffered rows to disk and gives the file its final name.
