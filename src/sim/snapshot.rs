@@ -29,6 +29,9 @@ pub struct WheelContact {
     pub slip_velocity: DVec3,
     /// True while the contact is sliding rather than sticking.
     pub slipping: bool,
+    /// The break-away traction at this tick's normal load (μ_s·N, or the soil's H(N)), N: the contact
+    /// sticks while its tangential force stays below it.
+    pub traction_limit_n: f64,
 }
 
 /// An external force applied this tick.
@@ -108,6 +111,7 @@ impl Snapshot {
             velocity: DVec3::ZERO,
             slip_velocity: DVec3::ZERO,
             slipping: false,
+            traction_limit_n: 0.0,
         }; WHEEL_COUNT],
         tool_mount_wrench: Wrench {
             force: DVec3::ZERO,

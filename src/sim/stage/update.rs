@@ -49,6 +49,7 @@ pub fn update(model: &Model, state: &mut State) {
             velocity: vp,
             slip_velocity: v_t,
             slipping: fr.sliding,
+            traction_limit_n: work.limits.static_n,
         };
         if fr.sliding {
             events.breakaway = events.breakaway.or(Some(event(w)));
