@@ -14,6 +14,7 @@ pub mod dynamics;
 pub mod experiments;
 pub mod font;
 pub mod image_io;
+pub mod input;
 pub mod math;
 pub mod model;
 pub mod plot;

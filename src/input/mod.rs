@@ -1,0 +1,2 @@
+//! Force input: force programs, haptic devices with a virtual coupling, the UDP device link.
+pub mod program;

@@ -1,0 +1,379 @@
+//! Validation of a program file into timelines: every error names the file, the field path and the
+//! value.
+
+use super::segment::{Segment, Shape, Timeline};
+use super::spec::{LoadPointSpec, LoadSpec, SegmentSpec};
+use super::{Load, LoadPoint, PointNames};
+use crate::math::DVec3;
+use crate::scenario::ScenarioError;
+
+/// Largest force a segment may reach, N. Rocky 8 weighs 229 N on Mars and nothing coresim models
+/// pushes harder than a few hundred newtons (the Honeybee preload is 155 N, a percussive impact 200 N);
+/// 1e5 N on the 62 kg rover moves it ≈ 1.6 mm in one 1 ms tick from rest, past what the step's
+/// linearised contacts represent. A value beyond it is a typo or a unit slip (kN for N).
+pub const MAX_FORCE_N: f64 = 1.0e5;
+/// Largest torque a segment may reach, N·m: the force bound at a 0.1 m lever (the wheel radius).
+pub const MAX_TORQUE_NM: f64 = 1.0e4;
+/// Largest offset of a `Body` point from its body's origin, m: the whole rover fits in 2 m.
+pub const MAX_OFFSET_M: f64 = 10.0;
+/// Segments closer than this (s) count as touching: a seam, not a gap or an overlap.
+const SEAM_S: f64 = 1e-9;
+
+struct Ctx<'a> {
+    file: &'a str,
+    tick_s: f64,
+}
+
+impl Ctx<'_> {
+    fn invalid(&self, field: &str, value: impl std::fmt::Display, reason: &str) -> ScenarioError {
+        ScenarioError::Invalid {
+            file: self.file.to_string(),
+            field: field.to_string(),
+            value: value.to_string(),
+            reason: reason.to_string(),
+        }
+    }
+
+    fn finite(&self, field: &str, x: f64) -> Result<f64, ScenarioError> {
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(self.invalid(field, x, "must be a finite number"))
+        }
+    }
+
+    fn vector(
+        &self,
+        field: &str,
+        v: [f64; 3],
+        bound: f64,
+        unit: &str,
+    ) -> Result<DVec3, ScenarioError> {
+        let v = DVec3::from_array(v);
+        if !v.is_finite() {
+            return Err(self.invalid(field, format!("{v:?}"), "every component must be finite"));
+        }
+        if v.length() > bound {
+            return Err(self.invalid(
+                field,
+                format!("{v:?}"),
+                &format!(
+                    "magnitude {:.4e} {unit} exceeds the bound {bound:.0e} {unit}",
+                    v.length()
+                ),
+            ));
+        }
+        Ok(v)
+    }
+}
+
+/// Compiles `loads` (found at `field`, e.g. `loads` in a program file or `pushes` in a scenario).
+/// `tick_s` (s) is the physics tick: impulses are laid on its grid and frequencies must stay below
+/// its Nyquist limit.
+pub(super) fn loads(
+    loads: &[LoadSpec],
+    file: &str,
+    field: &str,
+    names: &PointNames,
+    tick_s: f64,
+) -> Result<Vec<Load>, ScenarioError> {
+    let ctx = Ctx { file, tick_s };
+    if !(tick_s.is_finite() && tick_s > 0.0) {
+        return Err(ctx.invalid("tick", tick_s, "the physics tick must be > 0 s"));
+    }
+    loads
+        .iter()
+        .enumerate()
+        .map(|(i, spec)| load(&ctx, spec, &format!("{field}[{i}]"), i, names))
+        .collect()
+}
+
+fn load(
+    ctx: &Ctx,
+    spec: &LoadSpec,
+    field: &str,
+    index: usize,
+    names: &PointNames,
+) -> Result<Load, ScenarioError> {
+    Ok(Load {
+        name: if spec.name.is_empty() {
+            format!("load {index}")
+        } else {
+            spec.name.clone()
+        },
+        point: point(ctx, &spec.point, &format!("{field}.point"), names)?,
+        frame: spec.frame,
+        force: timeline(
+            ctx,
+            &spec.force,
+            &format!("{field}.force"),
+            MAX_FORCE_N,
+            "N",
+        )?,
+        torque: timeline(
+            ctx,
+            &spec.torque,
+            &format!("{field}.torque"),
+            MAX_TORQUE_NM,
+            "N·m",
+        )?,
+    })
+}
+
+fn point(
+    ctx: &Ctx,
+    spec: &LoadPointSpec,
+    field: &str,
+    names: &PointNames,
+) -> Result<LoadPoint, ScenarioError> {
+    let find = |list: &[&str], name: &str, what: &str| {
+        list.iter().position(|n| *n == name).ok_or_else(|| {
+            ctx.invalid(
+                field,
+                format!("{spec:?}"),
+                &format!(
+                    "unknown {what} `{name}`; expected one of {}",
+                    list.join(", ")
+                ),
+            )
+        })
+    };
+    Ok(match spec {
+        LoadPointSpec::ToolTip => LoadPoint::ToolTip,
+        LoadPointSpec::Chassis => LoadPoint::Chassis,
+        LoadPointSpec::Wheel(name) => LoadPoint::Wheel(find(names.wheels, name, "wheel")?),
+        LoadPointSpec::Body { name, offset_m } => LoadPoint::Body {
+            body: find(names.bodies, name, "body")?,
+            offset_m: ctx.vector(&format!("{field}.offset_m"), *offset_m, MAX_OFFSET_M, "m")?,
+        },
+    })
+}
+
+fn timeline(
+    ctx: &Ctx,
+    specs: &[SegmentSpec],
+    field: &str,
+    bound: f64,
+    unit: &str,
+) -> Result<Timeline, ScenarioError> {
+    let mut segments: Vec<Segment> = Vec::with_capacity(specs.len());
+    for (i, spec) in specs.iter().enumerate() {
+        let field = format!("{field}[{i}]");
+        let previous = segments.last().copied();
+        let segment = segment(ctx, spec, &field, previous, bound, unit)?;
+        if let Some(p) = previous {
+            let end = p.start_s + p.duration_s;
+            if segment.start_s < end - SEAM_S {
+                return Err(ctx.invalid(
+                    &format!("{field}.start_s"),
+                    segment.start_s,
+                    &format!(
+                        "starts before the previous segment ends ({end} s): segments must be in time \
+                         order and must not overlap"
+                    ),
+                ));
+            }
+        }
+        segments.push(segment);
+    }
+    Ok(Timeline { segments })
+}
+
+/// Start and end (s) of a continuous segment: start ≥ 0, end > start, end finite unless `open`.
+fn span(
+    ctx: &Ctx,
+    field: &str,
+    start_s: f64,
+    end_s: f64,
+    open: bool,
+) -> Result<(f64, f64), ScenarioError> {
+    let start = ctx.finite(&format!("{field}.start_s"), start_s)?;
+    if start < 0.0 {
+        return Err(ctx.invalid(&format!("{field}.start_s"), start, "must be ≥ 0 s"));
+    }
+    if end_s.is_nan() || (end_s.is_infinite() && !open) {
+        return Err(ctx.invalid(&format!("{field}.end_s"), end_s, "must be a finite time, s"));
+    }
+    if end_s <= start {
+        return Err(ctx.invalid(
+            &format!("{field}.end_s"),
+            end_s,
+            &format!("must be after start_s ({start} s)"),
+        ));
+    }
+    Ok((start, end_s - start))
+}
+
+fn frequency(ctx: &Ctx, field: &str, f_hz: f64) -> Result<f64, ScenarioError> {
+    let nyquist = 0.5 / ctx.tick_s;
+    let f = ctx.finite(field, f_hz)?;
+    if f <= 0.0 || f > nyquist {
+        return Err(ctx.invalid(
+            field,
+            f,
+            &format!("must be in (0, {nyquist}] Hz (half the tick rate, above which it aliases)"),
+        ));
+    }
+    Ok(f)
+}
+
+fn segment(
+    ctx: &Ctx,
+    spec: &SegmentSpec,
+    field: &str,
+    previous: Option<Segment>,
+    bound: f64,
+    unit: &str,
+) -> Result<Segment, ScenarioError> {
+    let vector = |name: &str, v: [f64; 3]| ctx.vector(&format!("{field}.{name}"), v, bound, unit);
+    let phase = |deg: f64| {
+        ctx.finite(&format!("{field}.phase_deg"), deg)
+            .map(f64::to_radians)
+    };
+    let (start_s, duration_s, shape) = match *spec {
+        SegmentSpec::Hold { start_s, end_s } => {
+            let (start, duration) = span(ctx, field, start_s, end_s, true)?;
+            let Some(p) = previous else {
+                return Err(ctx.invalid(
+                    field,
+                    "Hold",
+                    "a Hold keeps the previous segment's end value, and there is none",
+                ));
+            };
+            (start, duration, Shape::Constant(p.end_value()))
+        }
+        SegmentSpec::Step {
+            start_s,
+            end_s,
+            value,
+        } => {
+            let (start, duration) = span(ctx, field, start_s, end_s, true)?;
+            (start, duration, Shape::Constant(vector("value", value)?))
+        }
+        SegmentSpec::Ramp {
+            start_s,
+            end_s,
+            from,
+            to,
+        } => {
+            let (start, duration) = span(ctx, field, start_s, end_s, false)?;
+            let (from, to) = (vector("from", from)?, vector("to", to)?);
+            (
+                start,
+                duration,
+                Shape::Ramp {
+                    from,
+                    delta: to - from,
+                },
+            )
+        }
+        SegmentSpec::Sine {
+            start_s,
+            end_s,
+            amplitude,
+            frequency_hz,
+            phase_deg,
+            offset,
+        } => {
+            let (start, duration) = span(ctx, field, start_s, end_s, true)?;
+            let (amplitude, offset) = (vector("amplitude", amplitude)?, vector("offset", offset)?);
+            if (amplitude.length() + offset.length()) > bound {
+                return Err(ctx.invalid(
+                    &format!("{field}.amplitude"),
+                    format!("{amplitude:?}"),
+                    &format!("with the offset the peak exceeds the bound {bound:.0e} {unit}"),
+                ));
+            }
+            let omega = std::f64::consts::TAU
+                * frequency(ctx, &format!("{field}.frequency_hz"), frequency_hz)?;
+            (
+                start,
+                duration,
+                Shape::Sine {
+                    offset,
+                    amplitude,
+                    omega,
+                    phase: phase(phase_deg)?,
+                },
+            )
+        }
+        SegmentSpec::Chirp {
+            start_s,
+            end_s,
+            amplitude,
+            f0_hz,
+            f1_hz,
+            phase_deg,
+            offset,
+        } => {
+            let (start, duration) = span(ctx, field, start_s, end_s, false)?;
+            let (amplitude, offset) = (vector("amplitude", amplitude)?, vector("offset", offset)?);
+            if (amplitude.length() + offset.length()) > bound {
+                return Err(ctx.invalid(
+                    &format!("{field}.amplitude"),
+                    format!("{amplitude:?}"),
+                    &format!("with the offset the peak exceeds the bound {bound:.0e} {unit}"),
+                ));
+            }
+            let f0 = frequency(ctx, &format!("{field}.f0_hz"), f0_hz)?;
+            let f1 = frequency(ctx, &format!("{field}.f1_hz"), f1_hz)?;
+            let shape = Shape::Chirp {
+                offset,
+                amplitude,
+                f0_hz: f0,
+                rate_hz_per_s: (f1 - f0) / duration,
+                phase: phase(phase_deg)?,
+            };
+            (start, duration, shape)
+        }
+        SegmentSpec::Impulse {
+            start_s,
+            width_s,
+            area,
+        } => {
+            let tick = ctx.tick_s;
+            let start = ctx.finite(&format!("{field}.start_s"), start_s)?;
+            if start < 0.0 {
+                return Err(ctx.invalid(&format!("{field}.start_s"), start, "must be ≥ 0 s"));
+            }
+            let width = ctx.finite(&format!("{field}.width_s"), width_s)?;
+            if width <= 0.0 {
+                return Err(ctx.invalid(&format!("{field}.width_s"), width, "must be > 0 s"));
+            }
+            let area_field = format!("{field}.area");
+            let area = ctx.vector(&area_field, area, bound, &format!("{unit}·s"))?;
+            let first_tick = (start / tick - SEAM_S / tick).ceil() as i64;
+            let ticks = ((width / tick).round() as i64).max(1);
+            let value = area / (ticks as f64 * tick);
+            if value.length() > bound {
+                return Err(ctx.invalid(
+                    &area_field,
+                    format!("{area:?}"),
+                    &format!(
+                        "over {ticks} tick(s) of {tick} s its height {:.4e} {unit} exceeds the bound \
+                         {bound:.0e} {unit}; widen it",
+                        value.length()
+                    ),
+                ));
+            }
+            let shape = Shape::Impulse {
+                value,
+                first_tick,
+                ticks,
+                tick_s: tick,
+            };
+            (first_tick as f64 * tick, ticks as f64 * tick, shape)
+        }
+    };
+    let joined = previous.is_some_and(|p| {
+        !matches!(p.shape, Shape::Impulse { .. })
+            && !matches!(shape, Shape::Impulse { .. })
+            && (start_s - (p.start_s + p.duration_s)).abs() <= SEAM_S
+    });
+    Ok(Segment {
+        start_s,
+        duration_s,
+        joined,
+        shape,
+    })
+}

@@ -1,0 +1,124 @@
+//! What a force-program file says (RON, every struct `deny_unknown_fields`). Forces in N, torques in
+//! N·m, times in s, frequencies in Hz, phases in degrees (angles in files are degrees, as in scenarios).
+
+use serde::Deserialize;
+
+/// A force program: any number of loads acting at once. File form:
+/// `Program(loads: [Load(point: ToolTip, force: [Ramp(start_s: 0.5, end_s: 5.5, to: (-130, 0, 0))])])`.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(rename = "Program", deny_unknown_fields)]
+pub struct ProgramSpec {
+    /// The loads, each with its own point, frame and timelines.
+    pub loads: Vec<LoadSpec>,
+}
+
+/// One load: a force and a torque at one point, each a timeline of segments.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(rename = "Load", deny_unknown_fields)]
+pub struct LoadSpec {
+    /// A name for reports (the `inject` timeline); empty: `load N`.
+    #[serde(default)]
+    pub name: String,
+    /// Where the load acts.
+    pub point: LoadPointSpec,
+    /// The frame its force and torque vectors are written in. Default: world.
+    #[serde(default)]
+    pub frame: Frame,
+    /// Force timeline, N; segments in time order, none overlapping. Empty: no force.
+    #[serde(default)]
+    pub force: Vec<SegmentSpec>,
+    /// Torque timeline, N·m; same rules. Empty: no torque.
+    #[serde(default)]
+    pub torque: Vec<SegmentSpec>,
+}
+
+/// Where a load acts.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+pub enum LoadPointSpec {
+    /// The tip of the coring tool.
+    ToolTip,
+    /// The chassis centre of mass.
+    Chassis,
+    /// A wheel's contact patch, by wheel name (`lf`, `lm`, `lr`, `rf`, `rm`, `rr`).
+    Wheel(String),
+    /// A point fixed to a named body, at `offset_m` (m) in that body's frame from its origin.
+    Body { name: String, offset_m: [f64; 3] },
+}
+
+/// The frame a load's vectors are written in.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+pub enum Frame {
+    /// World axes (fixed while the rover moves).
+    #[default]
+    World,
+    /// The axes of the body the point is fixed to (tool for `ToolTip`, chassis, the wheel for `Wheel`,
+    /// the named body for `Body`): the load turns with it.
+    Body,
+}
+
+fn open_end() -> f64 {
+    f64::INFINITY
+}
+
+/// One piece of a timeline, active on `[start_s, end_s)` (closed at the start, open at the end). An
+/// omitted `end_s` means "until the run ends" (only the last segment may be open). Outside every
+/// segment the channel is zero. `τ = t − start_s` below.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum SegmentSpec {
+    /// Holds the value the previous segment of this timeline ended on (its limit at its end), e.g. the
+    /// top of a ramp. Needs a previous segment.
+    Hold {
+        start_s: f64,
+        #[serde(default = "open_end")]
+        end_s: f64,
+    },
+    /// Jumps to `value` (N or N·m) and stays there.
+    Step {
+        start_s: f64,
+        #[serde(default = "open_end")]
+        end_s: f64,
+        value: [f64; 3],
+    },
+    /// Linear from `from` (default zero) at `start_s` to `to` at `end_s` (N or N·m). Needs an end.
+    Ramp {
+        start_s: f64,
+        end_s: f64,
+        #[serde(default)]
+        from: [f64; 3],
+        to: [f64; 3],
+    },
+    /// `offset + amplitude·sin(2π·frequency_hz·τ + phase)`; `amplitude` is a vector (direction and size).
+    Sine {
+        start_s: f64,
+        #[serde(default = "open_end")]
+        end_s: f64,
+        amplitude: [f64; 3],
+        frequency_hz: f64,
+        #[serde(default)]
+        phase_deg: f64,
+        #[serde(default)]
+        offset: [f64; 3],
+    },
+    /// A rectangular pulse of `area` (N·s or N·m·s) lasting `width_s`, on the tick grid: it occupies
+    /// the first tick at or after `start_s` and `round(width_s / tick)` ticks in all (at least one), at
+    /// height `area / (ticks · tick)`, so the ticks sampled deliver exactly `area`. It ends after them.
+    Impulse {
+        start_s: f64,
+        width_s: f64,
+        area: [f64; 3],
+    },
+    /// Linear chirp from `f0_hz` at `start_s` to `f1_hz` at `end_s`:
+    /// `offset + amplitude·sin(2π(f0·τ + (f1 − f0)·τ²/(2T)) + phase)`, T = end − start. Needs an end.
+    Chirp {
+        start_s: f64,
+        end_s: f64,
+        amplitude: [f64; 3],
+        f0_hz: f64,
+        f1_hz: f64,
+        #[serde(default)]
+        phase_deg: f64,
+        #[serde(default)]
+        offset: [f64; 3],
+    },
+}
