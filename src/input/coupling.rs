@@ -1,0 +1,423 @@
+//! The virtual coupling between a haptic device and a point on the rover (after SAI2's
+//! `HapticDeviceController` and CHAI3D's generic device): the device handle, scaled, rotated and offset
+//! from its workspace into the world, moves a **proxy**; a spring–damper between the proxy and the
+//! coupled point pulls the rover; the device renders the opposite force, scaled down and limited.
+//!
+//! ## How the step uses it (implicit, like the contact springs)
+//! Once per tick, before the step, [`VirtualCoupling::update`] takes the device state and the coupled
+//! point's world position and returns [`CouplingTerms`]: the anchor (proxy position `x_a` and velocity
+//! `v_a`, world), the stiffness `k` (N/m) and the damping `c` (N·s/m), isotropic. The force on the rover
+//! at the point is `F = k·(x_a − x) + c·(v_a − v)` ([`CouplingTerms::force`], the explicit form). The
+//! step treats it implicitly by evaluating it at the end-of-tick state: with the point's Jacobian `J`
+//! it adds `h·(c + h·k)·JᵀJ` to the left-hand side and `h·Jᵀ·(k·(x_a − x) + c·v_a − c·J q̇)` (its
+//! value at the start of the tick, `F(x, v)`, plus nothing else) to the right, exactly as it does for a
+//! contact spring, so a stiff coupling stays stable at 1 kHz. After the step, the force the rover
+//! actually received (`F` at the new state, or the implicit solution's) goes to
+//! [`VirtualCoupling::feedback`], which gives the device's force.
+//!
+//! ## Homing
+//! When the device is engaged (button bit 0), the proxy eases from where the handle maps onto the
+//! coupled point over `homing_s` (a smoothstep blend, tracking both as they move), with no force on
+//! either side; at the end of homing the workspace offset is fixed so the proxy sits on the point, and
+//! force is rendered from then on, starting at zero spring extension (no jump; the damping term starts
+//! with it). Releasing the button disengages at once.
+//!
+//! ## Guidance fixtures
+//! A [`Guidance`] plane or line (world) holds the proxy: the proxy is the handle's mapped point
+//! projected onto it, so the rover feels no force across the fixture from handle motion across it (the
+//! coupling still pulls the point back onto the fixture if the point leaves it); the device feels the
+//! fixture as a spring of `guidance_stiffness_n_per_m` (device side) toward it. Place the fixture
+//! through the coupled point (e.g. the tool axis through the tool tip when engaging).
+
+use super::device::{DeviceLimits, DeviceState};
+use crate::math::{DQuat, DVec3};
+
+#[cfg(test)]
+mod tests;
+
+/// Device workspace → world: `x_world = offset_m + rotation·(scale·x_device)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mapping {
+    /// World metres per device metre (> 0): 5 turns a 2 cm hand motion into 10 cm.
+    pub scale: f64,
+    /// World position of the workspace origin, m (homing adds its own correction).
+    pub offset_m: DVec3,
+    /// Orientation of the device frame in the world (unit quaternion).
+    pub rotation: DQuat,
+}
+
+impl Mapping {
+    /// A device point, m, in the world, m.
+    pub fn point(&self, device_m: DVec3) -> DVec3 {
+        self.offset_m + self.rotation * (device_m * self.scale)
+    }
+
+    /// A device velocity, m/s, in the world, m/s.
+    pub fn velocity(&self, device_mps: DVec3) -> DVec3 {
+        self.rotation * (device_mps * self.scale)
+    }
+}
+
+/// A virtual fixture the proxy is held to (world frame).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Guidance {
+    /// The plane through `point_m` (m) with normal `normal` (any length > 0).
+    Plane { point_m: DVec3, normal: DVec3 },
+    /// The line through `point_m` (m) along `direction` (any length > 0): "push only along the tool axis".
+    Line { point_m: DVec3, direction: DVec3 },
+}
+
+impl Guidance {
+    /// The point `x` (m) moved onto the fixture.
+    pub fn project(&self, x: DVec3) -> DVec3 {
+        match *self {
+            Guidance::Plane { point_m, .. } | Guidance::Line { point_m, .. } => {
+                point_m + self.project_direction(x - point_m)
+            }
+        }
+    }
+
+    /// The part of a vector along the fixture.
+    pub fn project_direction(&self, v: DVec3) -> DVec3 {
+        match *self {
+            Guidance::Plane { normal, .. } => {
+                let n = normal.normalize();
+                v - n * v.dot(n)
+            }
+            Guidance::Line { direction, .. } => {
+                let d = direction.normalize();
+                d * v.dot(d)
+            }
+        }
+    }
+}
+
+/// What a coupling is asked for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CouplingParams {
+    pub mapping: Mapping,
+    /// Spring between proxy and point, N/m (rover side).
+    pub stiffness_n_per_m: f64,
+    /// Damper between proxy and point, N·s/m (rover side).
+    pub damping_ns_per_m: f64,
+    /// Device force per rover force (≥ 0, usually < 1: a 100 N push felt as 5 N is 0.05).
+    pub force_scale: f64,
+    /// Time the proxy takes to ease onto the point after engaging, s (0: at once).
+    pub homing_s: f64,
+    /// A fixture holding the proxy, if any.
+    pub guidance: Option<Guidance>,
+    /// Stiffness of the fixture as the device renders it, N/m (device side).
+    pub guidance_stiffness_n_per_m: f64,
+}
+
+/// A coupling that cannot be built: the field, its value and why.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error("coupling `{field}` = {value}: {reason}")]
+pub struct CouplingError {
+    pub field: &'static str,
+    pub value: String,
+    pub reason: String,
+}
+
+/// This tick's coupling as the step needs it: anchor (world), stiffness and damping (isotropic).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CouplingTerms {
+    /// Proxy position, m, world.
+    pub anchor_m: DVec3,
+    /// Proxy velocity, m/s, world.
+    pub anchor_velocity_mps: DVec3,
+    /// N/m; 0 while inactive (not engaged, homing, or the link silent).
+    pub stiffness_n_per_m: f64,
+    /// N·s/m; 0 while inactive.
+    pub damping_ns_per_m: f64,
+}
+
+impl CouplingTerms {
+    /// No coupling: zero force whatever the point does.
+    pub const INACTIVE: Self = Self {
+        anchor_m: DVec3::ZERO,
+        anchor_velocity_mps: DVec3::ZERO,
+        stiffness_n_per_m: 0.0,
+        damping_ns_per_m: 0.0,
+    };
+
+    /// The explicit force on the rover, N, world, for the point at `point_m` (m) moving at
+    /// `point_velocity_mps` (m/s): `k·(x_a − x) + c·(v_a − v)`.
+    pub fn force(&self, point_m: DVec3, point_velocity_mps: DVec3) -> DVec3 {
+        (self.anchor_m - point_m) * self.stiffness_n_per_m
+            + (self.anchor_velocity_mps - point_velocity_mps) * self.damping_ns_per_m
+    }
+}
+
+/// The force for the device to render.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DeviceFeedback {
+    /// N, device frame, within the device's max force.
+    pub force_n: DVec3,
+    /// Whether the request exceeded the max force and was clipped to it.
+    pub saturated: bool,
+}
+
+/// Where the coupling is in its engage cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Phase {
+    Released,
+    /// Engaged at `since_s` (s), the proxy still easing onto the point.
+    Homing {
+        since_s: f64,
+    },
+    /// Rendering force; `correction_m` (m, world) is added to the mapped handle point.
+    Active {
+        correction_m: DVec3,
+    },
+}
+
+/// A device coupled to one rover point. Allocation-free per tick.
+#[derive(Clone, Debug)]
+pub struct VirtualCoupling {
+    params: CouplingParams,
+    limits: DeviceLimits,
+    phase: Phase,
+    /// Link gain in [0, 1] (the UDP link's silence fade), multiplying every force.
+    gain: f64,
+    terms: CouplingTerms,
+    /// Fixture spring force on the device, N, device frame (before the gain).
+    guidance_force_n: DVec3,
+}
+
+/// `smoothstep(s)` and its derivative in s, s clamped to [0, 1].
+fn smoothstep(s: f64) -> (f64, f64) {
+    let s = s.clamp(0.0, 1.0);
+    (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s))
+}
+
+impl VirtualCoupling {
+    /// Checks `params` against what the device can render: the stiffness and damping the device
+    /// feels are the rover-side values times `scale · force_scale` (a handle motion `δ` moves the
+    /// proxy `scale·δ`, the rover force `k·scale·δ`, the device force `force_scale·k·scale·δ`).
+    pub fn new(params: CouplingParams, limits: DeviceLimits) -> Result<Self, CouplingError> {
+        let err = |field, value: f64, reason: String| CouplingError {
+            field,
+            value: value.to_string(),
+            reason,
+        };
+        let p = &params;
+        let non_negative = [
+            ("stiffness_n_per_m", p.stiffness_n_per_m),
+            ("damping_ns_per_m", p.damping_ns_per_m),
+            ("force_scale", p.force_scale),
+            ("homing_s", p.homing_s),
+            ("guidance_stiffness_n_per_m", p.guidance_stiffness_n_per_m),
+        ];
+        for (field, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(err(field, v, "must be finite and ≥ 0".into()));
+            }
+        }
+        let m = &p.mapping;
+        if !(m.scale.is_finite() && m.scale > 0.0) {
+            return Err(err(
+                "mapping.scale",
+                m.scale,
+                "must be finite and > 0".into(),
+            ));
+        }
+        if !m.offset_m.is_finite() {
+            return Err(CouplingError {
+                field: "mapping.offset_m",
+                value: format!("{:?}", m.offset_m),
+                reason: "must be finite".into(),
+            });
+        }
+        if !(m.rotation.is_finite() && m.rotation.is_normalized()) {
+            return Err(CouplingError {
+                field: "mapping.rotation",
+                value: format!("{:?}", m.rotation),
+                reason: "must be a unit quaternion".into(),
+            });
+        }
+        if let Some(g) = &p.guidance {
+            check_guidance(g)?;
+        }
+        let to_device = m.scale * p.force_scale;
+        let device_k = p.stiffness_n_per_m * to_device;
+        if device_k > limits.max_stiffness_n_per_m {
+            return Err(err(
+                "stiffness_n_per_m",
+                p.stiffness_n_per_m,
+                format!(
+                    "× workspace scale {} × force scale {} = {device_k} N/m at the device, above its max \
+                     stiffness {} N/m; lower the stiffness, the scale or the force scale",
+                    m.scale, p.force_scale, limits.max_stiffness_n_per_m
+                ),
+            ));
+        }
+        let device_c = p.damping_ns_per_m * to_device;
+        if device_c > limits.max_damping_ns_per_m {
+            return Err(err(
+                "damping_ns_per_m",
+                p.damping_ns_per_m,
+                format!(
+                    "× workspace scale {} × force scale {} = {device_c} N·s/m at the device, above its \
+                     max damping {} N·s/m",
+                    m.scale, p.force_scale, limits.max_damping_ns_per_m
+                ),
+            ));
+        }
+        if p.guidance_stiffness_n_per_m > limits.max_stiffness_n_per_m {
+            return Err(err(
+                "guidance_stiffness_n_per_m",
+                p.guidance_stiffness_n_per_m,
+                format!(
+                    "above the device's max stiffness {} N/m",
+                    limits.max_stiffness_n_per_m
+                ),
+            ));
+        }
+        Ok(Self {
+            params,
+            limits,
+            phase: Phase::Released,
+            gain: 1.0,
+            terms: CouplingTerms::INACTIVE,
+            guidance_force_n: DVec3::ZERO,
+        })
+    }
+
+    /// Replaces the fixture (e.g. the tool axis through the tool tip, at engage); `None` frees it.
+    pub fn set_guidance(&mut self, guidance: Option<Guidance>) -> Result<(), CouplingError> {
+        if let Some(g) = &guidance {
+            check_guidance(g)?;
+        }
+        self.params.guidance = guidance;
+        Ok(())
+    }
+
+    /// Sets the link gain in [0, 1] (clamped; the UDP link's silence fade): every force scales by it.
+    pub fn set_gain(&mut self, gain: f64) {
+        self.gain = if gain.is_nan() {
+            0.0
+        } else {
+            gain.clamp(0.0, 1.0)
+        };
+    }
+
+    /// Whether force is being rendered (engaged, homed, link gain > 0).
+    pub fn active(&self) -> bool {
+        matches!(self.phase, Phase::Active { .. }) && self.gain > 0.0
+    }
+
+    /// Whether the proxy is still easing onto the point.
+    pub fn homing(&self) -> bool {
+        matches!(self.phase, Phase::Homing { .. })
+    }
+
+    /// This tick's terms (as last returned by [`Self::update`]).
+    pub fn terms(&self) -> CouplingTerms {
+        self.terms
+    }
+
+    /// Once per tick before the step: reads the device (`device`, its workspace frame) at `t_s` (s)
+    /// with the coupled point at `point_m` (m, world), and returns the terms for the step.
+    pub fn update(&mut self, t_s: f64, device: &DeviceState, point_m: DVec3) -> CouplingTerms {
+        let map = self.params.mapping;
+        let handle_m = map.point(device.position_m);
+        let handle_mps = map.velocity(device.velocity_mps);
+        if !device.engaged() {
+            self.phase = Phase::Released;
+        } else if self.phase == Phase::Released {
+            self.phase = Phase::Homing { since_s: t_s };
+        }
+        self.guidance_force_n = DVec3::ZERO;
+        self.terms = match self.phase {
+            Phase::Released => CouplingTerms {
+                anchor_m: handle_m,
+                anchor_velocity_mps: handle_mps,
+                ..CouplingTerms::INACTIVE
+            },
+            Phase::Homing { since_s } => {
+                let s = if self.params.homing_s > 0.0 {
+                    (t_s - since_s) / self.params.homing_s
+                } else {
+                    1.0
+                };
+                let (blend, _) = smoothstep(s);
+                if s >= 1.0 {
+                    // Homed: fix the offset so the proxy sits on the point, and start rendering.
+                    self.phase = Phase::Active {
+                        correction_m: point_m - handle_m,
+                    };
+                    self.active_terms(handle_m, handle_mps)
+                } else {
+                    CouplingTerms {
+                        anchor_m: handle_m + (point_m - handle_m) * blend,
+                        anchor_velocity_mps: handle_mps,
+                        ..CouplingTerms::INACTIVE
+                    }
+                }
+            }
+            Phase::Active { .. } => self.active_terms(handle_m, handle_mps),
+        };
+        self.terms
+    }
+
+    fn active_terms(&mut self, handle_m: DVec3, handle_mps: DVec3) -> CouplingTerms {
+        let Phase::Active { correction_m } = self.phase else {
+            return CouplingTerms::INACTIVE;
+        };
+        let free_m = handle_m + correction_m;
+        let (anchor_m, anchor_velocity_mps) = match &self.params.guidance {
+            Some(g) => {
+                let held = g.project(free_m);
+                // The fixture spring, device side: toward the fixture, per device metre off it.
+                let off_device_m = self.params.mapping.rotation.inverse() * (free_m - held)
+                    / self.params.mapping.scale;
+                self.guidance_force_n = -off_device_m * self.params.guidance_stiffness_n_per_m;
+                (held, g.project_direction(handle_mps))
+            }
+            None => (free_m, handle_mps),
+        };
+        CouplingTerms {
+            anchor_m,
+            anchor_velocity_mps,
+            stiffness_n_per_m: self.params.stiffness_n_per_m * self.gain,
+            damping_ns_per_m: self.params.damping_ns_per_m * self.gain,
+        }
+    }
+
+    /// The device's force for a rover force `rover_force_n` (N, world; what the step applied):
+    /// `−force_scale · R⁻¹ · F` plus the fixture spring, clipped to the device's max force.
+    pub fn feedback(&self, rover_force_n: DVec3) -> DeviceFeedback {
+        let reaction =
+            self.params.mapping.rotation.inverse() * rover_force_n * -self.params.force_scale;
+        let wanted = reaction + self.guidance_force_n * self.gain;
+        let max = self.limits.max_force_n;
+        let size = wanted.length();
+        if size > max {
+            DeviceFeedback {
+                force_n: wanted * (max / size),
+                saturated: true,
+            }
+        } else {
+            DeviceFeedback {
+                force_n: wanted,
+                saturated: false,
+            }
+        }
+    }
+}
+
+fn check_guidance(g: &Guidance) -> Result<(), CouplingError> {
+    let (point, axis) = match *g {
+        Guidance::Plane { point_m, normal } => (point_m, normal),
+        Guidance::Line { point_m, direction } => (point_m, direction),
+    };
+    if !(point.is_finite() && axis.is_finite() && axis.length() > 1e-12) {
+        return Err(CouplingError {
+            field: "guidance",
+            value: format!("{g:?}"),
+            reason: "needs a finite point and a finite, non-zero normal or direction".into(),
+        });
+    }
+    Ok(())
+}
