@@ -4,7 +4,7 @@
 mod batch;
 mod force_source;
 mod latest;
-mod pacing;
+pub mod pacing;
 mod physics_thread;
 mod recorder;
 mod summary;
