@@ -250,3 +250,36 @@ fn gains_beyond_the_device_are_refused_with_a_clear_error() {
         "a zero direction is refused"
     );
 }
+
+/// A 0.5 kg point (a light arm link's effective mass) on a 5·10⁶ N/m coupling at 1 kHz, h·ω = 3.2, past
+/// explicit Euler's limit h·ω < 2 (k < 4·m/h² = 2·10⁶ N/m):
+/// it gains energy every tick; the implicit form the step uses settles on the anchor.
+#[test]
+fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
+    let terms = CouplingTerms {
+        anchor_m: DVec3::new(0.0, 0.0, 0.01),
+        anchor_velocity_mps: DVec3::ZERO,
+        stiffness_n_per_m: 5.0e6,
+        damping_ns_per_m: 5.0,
+    };
+    let (m, h) = (0.5, 1e-3);
+    let (mut xe, mut ve) = (DVec3::ZERO, DVec3::ZERO);
+    let (mut xi, mut vi) = (DVec3::ZERO, DVec3::ZERO);
+    for _ in 0..100 {
+        // Explicit (semi-implicit Euler): v⁺ = v + h·F(x, v)/m.
+        ve += terms.force(xe, ve) * (h / m);
+        xe += ve * h;
+        // As the step does it: (m + h·(c + h·k))·v⁺ = m·v + h·f₀.
+        vi = (vi * m + terms.rhs_force(xi) * h) / (m + terms.implicit_coefficient(h));
+        xi += vi * h;
+    }
+    assert!(xe.length() > 1.0, "explicit diverges: {xe:?}");
+    assert!(
+        (xi - terms.anchor_m).length() < 1e-6,
+        "implicit settles on the anchor: {xi:?}"
+    );
+    // The force received over the last tick, F(x⁺, v⁺), equals f₀ − (c + h·k)·v⁺.
+    let received =
+        terms.rhs_force(xi - vi * h) - vi * (terms.damping_ns_per_m + h * terms.stiffness_n_per_m);
+    assert!((received - terms.force(xi, vi)).length() < 1e-9);
+}
