@@ -1,7 +1,7 @@
 //! The coring tool in the loop: each tick the tool model advances one tick and its load is applied at the
 //! tool tip, in the tool's current frame, as the rock's reaction on the arm.
 
-use super::force_source::{ForceSource, ScriptedPush};
+use super::force_source::ForceSource;
 use crate::corer::{Corer, ToolParamError, ToolSpec};
 use crate::math::DVec3;
 use crate::model::{ForcePoint, Model, body};
@@ -16,7 +16,9 @@ pub const LOSE_ROCK_M: f64 = 0.02;
 /// this time (the tool model itself runs at its full preload), as an arm servo would load it.
 pub const PRESS_ON_S: f64 = 0.5;
 
-/// A coring tool pressed against the rock from `start_s` on.
+/// A coring tool pressed against the rock from `start_s` on. Its state (the tool model's, the hole, whether
+/// it has left the rock) is part of a run's state: cloning it saves it.
+#[derive(Clone, Debug)]
 pub struct ToolSource {
     corer: Corer,
     start_s: f64,
@@ -71,16 +73,4 @@ impl ForceSource for ToolSource {
             torque: -x * (load.torque_nm * k),
         })
     }
-}
-
-/// The force sources a model names: its scripted push and its coring tool.
-pub fn sources(model: &Model) -> Result<Vec<Box<dyn ForceSource>>, ToolParamError> {
-    let mut out: Vec<Box<dyn ForceSource>> = Vec::new();
-    if let Some(p) = model.push {
-        out.push(Box::new(ScriptedPush(p)));
-    }
-    if let Some(spec) = &model.corer {
-        out.push(Box::new(ToolSource::new(spec, model.tool_start_s)?));
-    }
-    Ok(out)
 }
