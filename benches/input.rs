@@ -15,9 +15,12 @@ use criterion::{Criterion, criterion_group, criterion_main};
 
 fn force_input(c: &mut Criterion) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/programs/mixed.ron");
+    let model =
+        coresim::model::compile(&coresim::scenario::Scenario::default(), "default").unwrap();
+    let bodies = program::body_names(&model);
     let names = PointNames {
-        wheels: &coresim::sim::snapshot::WHEEL_NAMES,
-        bodies: &[],
+        wheels: &coresim::model::layout::WHEEL_NAMES,
+        bodies: &bodies,
     };
     let program = Program::compile(&program::load(&path).unwrap(), "mixed", &names, 1e-3).unwrap();
     c.bench_function("input_program_mixed_4_loads", |b| {

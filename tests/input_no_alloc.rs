@@ -17,9 +17,12 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn a_tick_of_force_input_does_not_allocate() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/programs/mixed.ron");
+    let model =
+        coresim::model::compile(&coresim::scenario::Scenario::default(), "default").unwrap();
+    let bodies = program::body_names(&model);
     let names = PointNames {
-        wheels: &coresim::sim::snapshot::WHEEL_NAMES,
-        bodies: &[],
+        wheels: &coresim::model::layout::WHEEL_NAMES,
+        bodies: &bodies,
     };
     let program =
         Program::compile(&program::load(&path).unwrap(), "mixed.ron", &names, 1e-3).unwrap();

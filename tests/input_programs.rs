@@ -1,26 +1,25 @@
-//! Every bundled force program parses and compiles against Rocky 8's wheel names, and the bundled
-//! ramp at the tool reproduces the README's demo push (`--push=-130,0,0 --push-start 0.5 --ramp 5`).
+//! Every bundled force program parses and compiles against Rocky 8's wheel and body names, and the
+//! bundled ramp at the tool reproduces the README's demo push (`--push=-130,0,0 --push-start 0.5
+//! --ramp 5`).
+
+mod common;
 
 use std::path::Path;
 
-use coresim::input::program::{self, LoadPoint, PointNames, Program};
+use coresim::input::program::{self, LoadPoint, PointNames, Program, body_names};
 use coresim::math::DVec3;
-use coresim::sim::snapshot::WHEEL_NAMES;
-
-/// Body names until the model's layout names its bodies (issue 8): what the bundled files may use.
-const BODIES: [&str; 1] = ["chassis"];
-
-fn names() -> PointNames<'static> {
-    PointNames {
-        wheels: &WHEEL_NAMES,
-        bodies: &BODIES,
-    }
-}
+use coresim::model::layout::WHEEL_NAMES;
 
 fn compiled(path: &Path) -> Program {
+    let model = common::prepared("rocky8_flat.ron").model;
+    let bodies = body_names(&model);
+    let names = PointNames {
+        wheels: &WHEEL_NAMES,
+        bodies: &bodies,
+    };
     let file = path.display().to_string();
     let spec = program::load(path).unwrap_or_else(|e| panic!("{e}"));
-    Program::compile(&spec, &file, &names(), 1e-3).unwrap_or_else(|e| panic!("{e}"))
+    Program::compile(&spec, &file, &names, model.dt_s).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]

@@ -18,17 +18,23 @@ pub use compile::{MAX_FORCE_N, MAX_OFFSET_M, MAX_TORQUE_NM};
 pub use spec::{Frame, LoadPointSpec, LoadSpec, ProgramSpec, SegmentSpec};
 
 use crate::math::{DVec3, Wrench};
+use crate::model::{ForcePoint, Model, layout};
 use crate::scenario::ScenarioError;
 use segment::{Segment, Shape, Timeline};
 use std::path::Path;
 
-/// Names a program's points are resolved against (the model's layout supplies them), in index order.
+/// Names a program's points are resolved against, in index order.
 #[derive(Clone, Copy, Debug)]
 pub struct PointNames<'a> {
     /// Wheel names, e.g. `["lf", "lm", "lr", "rf", "rm", "rr"]`.
     pub wheels: &'a [&'a str],
-    /// Body names, e.g. `["chassis", ..., "upper_arm", ...]`.
+    /// Body names, e.g. `["chassis", ..., "arm_elbow", ...]`.
     pub bodies: &'a [&'a str],
+}
+
+/// The body names of `model`, in `Model::bodies` order (for [`PointNames::bodies`]).
+pub fn body_names(model: &Model) -> [&'static str; layout::BODY_COUNT] {
+    std::array::from_fn(|i| model.bodies[i].name)
 }
 
 /// Where a compiled load acts (indices into the [`PointNames`] lists it was compiled against).
@@ -36,13 +42,33 @@ pub struct PointNames<'a> {
 pub enum LoadPoint {
     ToolTip,
     Chassis,
-    /// A wheel's contact patch, by wheel index.
+    /// A wheel's contact patch, by wheel index (the wiring resolves it each tick from the snapshot's
+    /// contact point; `ForcePoint::Wheel` is the wheel's centre).
     Wheel(usize),
     /// A point fixed to body `body`, `offset_m` (m) from its origin in its frame.
     Body {
         body: usize,
         offset_m: DVec3,
     },
+}
+
+impl From<ForcePoint> for LoadPoint {
+    /// The same point: a `ForcePoint::Wheel` (the wheel's centre, the origin of its body) becomes that
+    /// wheel body's origin, not its contact patch.
+    fn from(p: ForcePoint) -> Self {
+        match p {
+            ForcePoint::ToolTip => LoadPoint::ToolTip,
+            ForcePoint::Chassis => LoadPoint::Chassis,
+            ForcePoint::Wheel(w) => LoadPoint::Body {
+                body: layout::body::WHEEL_0 + w,
+                offset_m: DVec3::ZERO,
+            },
+            ForcePoint::Body { body, offset } => LoadPoint::Body {
+                body,
+                offset_m: offset,
+            },
+        }
+    }
 }
 
 /// One compiled load.
@@ -93,9 +119,10 @@ impl Program {
         compile_loads(&spec.loads, file, "loads", names, tick_s).map(|loads| Self { loads })
     }
 
-    /// The old single push as a one-load program: zero before `start_s`, a linear ramp from zero to
-    /// `force_n` (N, world) over `ramp_s` (s), then held; `ramp_s ≤ 0` is a step. Gives exactly the
-    /// values of `model::Push::force_at` (same arithmetic, same boundary tests).
+    /// The old single push (`runtime::Push`) as a one-load program: zero before `start_s`, a linear
+    /// ramp from zero to `force_n` (N, world) over `ramp_s` (s), then held; `ramp_s ≤ 0` is a step.
+    /// Gives exactly the values of `Push::force_at` (same arithmetic, same boundary tests); pass
+    /// `push.point.into()` for the point.
     pub fn from_push(point: LoadPoint, force_n: DVec3, start_s: f64, ramp_s: f64) -> Self {
         let held = Shape::Constant(force_n);
         let segments = if ramp_s > 0.0 {

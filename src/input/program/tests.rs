@@ -121,7 +121,8 @@ fn an_impulse_delivers_its_area_when_sampled_at_the_tick_rate() {
 
 #[test]
 fn the_old_push_gives_exactly_the_values_it_gave() {
-    use crate::model::{ForcePoint, Push};
+    use crate::model::ForcePoint;
+    use crate::runtime::Push;
     for (start_s, ramp_s) in [(0.5, 5.0), (0.1, 0.3), (0.0, 0.0), (1.25, 0.0), (0.7, 1e-3)] {
         let push = Push {
             point: ForcePoint::ToolTip,
@@ -129,7 +130,7 @@ fn the_old_push_gives_exactly_the_values_it_gave() {
             start_s,
             ramp_s,
         };
-        let program = Program::from_push(LoadPoint::ToolTip, push.force_n, start_s, ramp_s);
+        let program = Program::from_push(push.point.into(), push.force_n, start_s, ramp_s);
         let load = &program.loads[0];
         let boundaries = [
             start_s,
@@ -243,4 +244,26 @@ fn unknown_names_and_fields_are_refused() {
         "Program(loads: [Load(point: ToolTip,\n force: [Step(start_s: 0, valeu: (1, 0, 0))])])",
     );
     assert!(m.starts_with("p.ron:2:") && m.contains("valeu"), "{m}");
+}
+
+#[test]
+fn a_push_point_keeps_its_meaning() {
+    use crate::model::ForcePoint;
+    assert_eq!(LoadPoint::from(ForcePoint::ToolTip), LoadPoint::ToolTip);
+    // A push at a wheel acted at its centre: the wheel body's origin, not the contact patch.
+    assert_eq!(
+        LoadPoint::from(ForcePoint::Wheel(2)),
+        LoadPoint::Body {
+            body: crate::model::layout::body::WHEEL_0 + 2,
+            offset_m: DVec3::ZERO
+        }
+    );
+    let offset = DVec3::new(0.1, 0.0, 0.0);
+    assert_eq!(
+        LoadPoint::from(ForcePoint::Body { body: 12, offset }),
+        LoadPoint::Body {
+            body: 12,
+            offset_m: offset
+        }
+    );
 }
