@@ -57,8 +57,9 @@ fn main() -> anyhow::Result<()> {
         }
     }
     if let Some(ns) = args.slack_ns {
-        if let Err(e) = set_timer_slack(ns) {
-            println!("{e}");
+        match set_timer_slack(ns) {
+            Ok(()) => println!("timer slack {ns} ns"),
+            Err(e) => println!("{e}"),
         }
     }
     let period = Duration::from_secs(1) / args.rate;
