@@ -97,3 +97,31 @@ fn a_tick_of_force_input_does_not_allocate() {
         "allocations during 2000 ticks of force input"
     );
 }
+
+#[test]
+fn ticks_driven_by_the_mixed_program_do_not_allocate() {
+    let prepared = common::prepared("rocky8_flat.ron");
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/programs/mixed.ron");
+    let bodies = program::body_names(&prepared.model);
+    let names = PointNames {
+        wheels: &coresim::model::layout::WHEEL_NAMES,
+        bodies: &bodies,
+    };
+    let spec = program::load(&path).unwrap();
+    let program = Program::compile(&spec, "mixed.ron", &names, prepared.model.dt_s).unwrap();
+    let mut state = prepared.start.clone();
+    let mut sources: Vec<Box<dyn coresim::runtime::ForceSource>> =
+        vec![Box::new(coresim::runtime::ProgramSource(program))];
+    let mut most_loads = 0;
+    let (allocations, ()) = allocations_during(|| {
+        for _ in 0..5000 {
+            coresim::runtime::tick_once(&prepared.model, &mut state, &mut sources).expect("tick");
+            most_loads = most_loads.max(state.snapshot.applied_count);
+        }
+    });
+    assert!(most_loads >= 3, "several loads acted at once: {most_loads}");
+    assert_eq!(
+        allocations, 0,
+        "allocations during 5000 ticks of the mixed program"
+    );
+}

@@ -1,0 +1,72 @@
+//! A force program as a force source: each tick, every load's value at the tick's time, turned into
+//! the world frame where it is written in a body's, at its point. The seam `pushes: [...]` and
+//! `coresim inject --script` are meant to use.
+
+use super::force_source::ForceSource;
+use crate::input::program::{Frame, LoadPoint, Program};
+use crate::math::{DQuat, DVec3};
+use crate::model::{ForcePoint, Model, body};
+use crate::sim::snapshot::Snapshot;
+use crate::sim::{ExternalLoad, Inputs, LoadError};
+
+/// Applies a compiled [`Program`]. Allocation-free per tick.
+#[derive(Clone, Debug)]
+pub struct ProgramSource(pub Program);
+
+/// The step's point for `point` and the orientation of the body it is fixed to, from the last
+/// snapshot. A wheel's contact patch is the last contact point (or, in the air, the point of the
+/// wheel straight below its centre), fixed to the wheel for this tick.
+fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (ForcePoint, DQuat) {
+    let rotation = |b: usize| last.body_poses[b].rotation;
+    match point {
+        LoadPoint::ToolTip => (ForcePoint::ToolTip, rotation(body::TOOL)),
+        LoadPoint::Chassis => (ForcePoint::Chassis, rotation(body::CHASSIS)),
+        LoadPoint::Wheel(w) => {
+            let b = body::WHEEL_0 + w;
+            let pose = last.body_poses[b];
+            let contact = &last.wheels[w];
+            let world = if contact.in_contact {
+                contact.point
+            } else {
+                pose.position - DVec3::Z * model.wheels[w].radius_m
+            };
+            let offset = pose.rotation.inverse() * (world - pose.position);
+            (ForcePoint::Body { body: b, offset }, pose.rotation)
+        }
+        LoadPoint::Body { body, offset_m } => (
+            ForcePoint::Body {
+                body,
+                offset: offset_m,
+            },
+            rotation(body),
+        ),
+    }
+}
+
+impl ForceSource for ProgramSource {
+    fn apply(
+        &mut self,
+        model: &Model,
+        time_s: f64,
+        last: &Snapshot,
+        inputs: &mut Inputs,
+    ) -> Result<(), LoadError> {
+        for load in &self.0.loads {
+            let w = load.value_at(time_s);
+            if w.force == DVec3::ZERO && w.torque == DVec3::ZERO {
+                continue;
+            }
+            let (point, rotation) = resolve(model, last, load.point);
+            let (force, torque) = match load.frame {
+                Frame::World => (w.force, w.torque),
+                Frame::Body => (rotation * w.force, rotation * w.torque),
+            };
+            inputs.push(ExternalLoad {
+                point,
+                force,
+                torque,
+            })?;
+        }
+        Ok(())
+    }
+}
