@@ -52,8 +52,8 @@ fn the_bundled_ramp_program_runs_exactly_as_the_old_push() {
     let slip = a.events.slip.expect("130 N is past the 106 N slip limit");
     assert_eq!(Some(slip), b.events.slip);
     assert_eq!(
-        (a.q, a.v.clone(), a.base),
-        (b.q, b.v.clone(), b.base),
+        (a.q, a.v, a.base),
+        (b.q, b.v, b.base),
         "bit-identical state"
     );
     assert_eq!(a.snapshot, b.snapshot);
