@@ -582,3 +582,56 @@ fn a_divergence_names_the_applied_force_against_the_weight() {
         ],
     );
 }
+
+#[test]
+fn a_stop_request_ends_the_run_at_a_tick_boundary_with_the_record_whole() {
+    // What SIGINT/SIGTERM do, without a signal: the run stops between ticks, every queued row is
+    // written, the record gets its final name and the summary says it was interrupted.
+    use std::sync::Arc;
+    let dir = common::scratch("rel_stop_flag");
+    let record = dir.join("run.csv");
+    let p = common::prepared("rocky8_flat.ron");
+    let model = Arc::new(p.model);
+    let stop = coresim::runtime::StopFlag::new();
+    let total = 10_000_000;
+    let running = coresim::runtime::run(
+        model,
+        p.start,
+        Vec::new(),
+        coresim::runtime::RunOptions {
+            record: Some(record.clone()),
+            stop: Some(stop.clone()),
+            ..coresim::runtime::RunOptions::new(total)
+        },
+    )
+    .expect("start");
+    wait_for_rows_of(&coresim::output::partial_path(&record));
+    stop.request();
+    let outcome = running.join().expect("run ends cleanly");
+    assert!(outcome.summary.interrupted);
+    assert!(outcome.divergence.is_none());
+    let ticks = outcome.summary.ticks;
+    assert!(ticks > 0 && ticks < total, "{ticks} ticks");
+    let text = std::fs::read_to_string(&record).expect("record under its final name");
+    assert_eq!(
+        text.lines().count() as u64,
+        ticks + 1,
+        "header + one row per tick"
+    );
+    assert!(text.ends_with('\n'));
+}
+
+/// Waits until `path` holds a few rows.
+fn wait_for_rows_of(path: &Path) {
+    let start = Instant::now();
+    while std::fs::read(path)
+        .unwrap_or_default()
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        < 10
+    {
+        assert!(start.elapsed() < LIMIT, "no rows in {}", path.display());
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}

@@ -17,7 +17,7 @@ pub enum OutputError {
         other: String,
     },
     #[error(
-        "{flag} {path}: the folder already holds {count} entries (e.g. {example}); empty it, choose \
+        "{flag} {path}: the folder is not empty ({count} entries, e.g. {example}); empty it, choose \
          another, or pass --overwrite to replace its frames"
     )]
     NotEmpty {
