@@ -227,16 +227,14 @@ fn a_killed_run_leaves_no_finished_looking_record_and_no_older_summary() {
 #[test]
 fn sigint_and_sigterm_stop_at_a_tick_boundary_with_whole_rows_and_an_interrupted_summary() {
     // SIGINT or SIGTERM left a torn CSV row and no summary of the run.
-    for (signal, status) in [("INT", 130), ("TERM", 143)] {
+    for (signal, number, status) in [("INT", libc::SIGINT, 130), ("TERM", libc::SIGTERM, 143)] {
         let dir = common::scratch(&format!("rel_sig{signal}"));
         let (record, summary) = (dir.join("run.csv"), dir.join("summary.json"));
         let mut child = spawn_long_run(&record, &summary);
         wait_for_rows(&dir.join("run.csv.partial"), &mut child);
-        let sent = Command::new("kill")
-            .args(["-s", signal, &child.id().to_string()])
-            .status()
-            .expect("kill runs");
-        assert!(sent.success());
+        let pid = libc::pid_t::try_from(child.id()).expect("pid");
+        // SAFETY: `kill` with a live child's pid and a valid signal number has no memory effects.
+        assert_eq!(unsafe { libc::kill(pid, number) }, 0, "signal sent");
         let out = wait(child, "interrupted run", LIMIT);
         let err = stderr(&out);
         assert_eq!(out.status.code(), Some(status), "SIG{signal}: {err}");
