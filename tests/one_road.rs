@@ -14,7 +14,7 @@ use coresim::soil::{ContactAngle, SoilSpec};
 fn overrides(soil: Option<&str>) -> ScenarioOverrides {
     ScenarioOverrides {
         soil: soil.map(str::to_string),
-        push: None,
+        push: Vec::new(),
         push_at: "tool".into(),
         push_start: 0.5,
         ramp: 0.0,

@@ -7,6 +7,7 @@ use anyhow::Context;
 use crate::math::DVec3;
 use crate::model::layout::{WHEEL_NAMES, wheel_index};
 use crate::runtime::{Prepared, prepare};
+use crate::input::program::{Frame, LoadPointSpec, LoadSpec, SegmentSpec};
 use crate::scenario::{self, PointSpec, PushSpec, Scenario};
 
 /// Loads a scenario file, applies the command line's overrides to it, and prepares it.
@@ -56,52 +57,100 @@ pub fn write_json(path: &Path, value: &impl serde::Serialize) -> anyhow::Result<
     std::fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))
 }
 
-/// What `run` and `render` may change in a scenario: the ground (`--soil`) and a push (`--push` and friends).
+/// What `run` and `render` may change in a scenario: the ground (`--soil`) and the pushes (`--push` and
+/// friends).
 #[derive(Debug, clap::Args)]
 pub struct ScenarioOverrides {
     /// Replace the scenario's ground by this soil preset (VK1, VK2, PF, MER, SandyLoam).
     #[arg(long)]
     pub soil: Option<String>,
-    /// Push with this force, N, world frame, "FX,FY,FZ" (replaces the scenario's push).
-    #[arg(long, value_name = "FX,FY,FZ", allow_hyphen_values = true)]
-    pub push: Option<String>,
-    /// Where the push acts: tool (tip), chassis, or a wheel name (lf, lm, lr, rf, rm, rr).
+    /// Push with this force, N, world frame, "FX,FY,FZ" or "FX,FY,FZ@POINT" (POINT as for --push-at).
+    /// May be given several times: the pushes act together and replace the scenario's `push` and
+    /// `pushes`.
+    #[arg(long, value_name = "FX,FY,FZ[@POINT]", allow_hyphen_values = true)]
+    pub push: Vec<String>,
+    /// Where a push without "@POINT" acts: tool (tip), chassis, or a wheel name (lf, lm, lr, rf, rm, rr;
+    /// at the wheel's centre).
     #[arg(long, default_value = "tool")]
     pub push_at: String,
-    /// When the push starts, s.
+    /// When the pushes start, s.
     #[arg(long, default_value_t = 0.5)]
     pub push_start: f64,
-    /// Ramp the push linearly from zero over this long, s (0: a step).
+    /// Ramp the pushes linearly from zero over this long, s (0: a step).
     #[arg(long, default_value_t = 0.0)]
     pub ramp: f64,
 }
 
+/// A `--push-at` or "@POINT" name as a scenario point.
+fn push_point(flag: &str, name: &str) -> anyhow::Result<PointSpec> {
+    Ok(match name {
+        "tool" => PointSpec::ToolTip,
+        "chassis" => PointSpec::Chassis,
+        w => {
+            wheel_index(w).with_context(|| {
+                format!(
+                    "{flag} {w:?}: expected tool, chassis or one of {}",
+                    WHEEL_NAMES.join(", ")
+                )
+            })?;
+            PointSpec::Wheel(w.to_string())
+        }
+    })
+}
+
+/// A push as a load of a force program (`pushes`): zero, ramped over `ramp_s`, then held; a wheel push
+/// acts at the wheel's centre, as `push` does.
+fn push_as_load(p: &PushSpec, index: usize) -> LoadSpec {
+    let point = match &p.point {
+        PointSpec::ToolTip => LoadPointSpec::ToolTip,
+        PointSpec::Chassis => LoadPointSpec::Chassis,
+        PointSpec::Wheel(w) => LoadPointSpec::Body {
+            name: format!("wheel_{w}"),
+            offset_m: [0.0; 3],
+        },
+    };
+    let force = if p.ramp_s > 0.0 {
+        vec![
+            SegmentSpec::Ramp {
+                start_s: p.start_s,
+                end_s: p.start_s + p.ramp_s,
+                from: [0.0; 3],
+                to: p.force_n,
+            },
+            SegmentSpec::Hold {
+                start_s: p.start_s + p.ramp_s,
+                end_s: f64::INFINITY,
+            },
+        ]
+    } else {
+        vec![SegmentSpec::Step {
+            start_s: p.start_s,
+            end_s: f64::INFINITY,
+            value: p.force_n,
+        }]
+    };
+    LoadSpec {
+        name: format!("--push {}", index + 1),
+        point,
+        frame: Frame::World,
+        force,
+        torque: Vec::new(),
+    }
+}
+
 impl ScenarioOverrides {
-    /// Edits the scenario: `--soil` replaces its ground (keeping its `soil_contact_angle`), `--push` its
-    /// push. Flag values are checked here so errors name the flag.
+    /// Edits the scenario: `--soil` replaces its ground (keeping its `soil_contact_angle`), `--push`
+    /// its pushes (the first as `push`, the others as loads of `pushes`). Flag values are checked here
+    /// so errors name the flag.
     pub fn apply(&self, s: &mut Scenario) -> anyhow::Result<()> {
         if let Some(name) = &self.soil {
             let spec = crate::soil::SoilSpec::Preset(name.clone());
             spec.compile().with_context(|| format!("--soil {name}"))?;
             s.soil = Some(spec);
         }
-        let Some(text) = &self.push else {
+        if self.push.is_empty() {
             return Ok(());
-        };
-        let force_n = parse_vec3("--push", text)?;
-        let point = match self.push_at.as_str() {
-            "tool" => PointSpec::ToolTip,
-            "chassis" => PointSpec::Chassis,
-            w => {
-                wheel_index(w).with_context(|| {
-                    format!(
-                        "--push-at {w:?}: expected tool, chassis or one of {}",
-                        WHEEL_NAMES.join(", ")
-                    )
-                })?;
-                PointSpec::Wheel(w.to_string())
-            }
-        };
+        }
         anyhow::ensure!(
             self.push_start.is_finite() && self.push_start >= 0.0,
             "--push-start {}: must be >= 0",
@@ -112,12 +161,25 @@ impl ScenarioOverrides {
             "--ramp {}: must be >= 0",
             self.ramp
         );
-        s.push = Some(PushSpec {
-            point,
-            force_n: force_n.to_array(),
-            start_s: self.push_start,
-            ramp_s: self.ramp,
-        });
+        let mut pushes = Vec::with_capacity(self.push.len());
+        for text in &self.push {
+            let (vector, point) = match text.split_once('@') {
+                Some((v, at)) => (v, push_point("--push", at)?),
+                None => (text.as_str(), push_point("--push-at", &self.push_at)?),
+            };
+            pushes.push(PushSpec {
+                point,
+                force_n: parse_vec3("--push", vector)?.to_array(),
+                start_s: self.push_start,
+                ramp_s: self.ramp,
+            });
+        }
+        s.pushes = pushes[1..]
+            .iter()
+            .enumerate()
+            .map(|(i, p)| push_as_load(p, i + 1))
+            .collect();
+        s.push = Some(pushes.swap_remove(0));
         Ok(())
     }
 }

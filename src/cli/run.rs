@@ -91,7 +91,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let latest = args.window.then(LatestSnapshot::default);
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
-    let ramped = replay.is_none() && script.pushes.iter().any(|p| p.ramp_s > 0.0);
+    let ramped = replay.is_none() && !script.program.loads.is_empty();
     let sources = match replay {
         Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
         None => script.sources()?,
@@ -138,7 +138,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     println!("{}", outcome.summary);
     if ramped && outcome.summary.slipped {
         println!(
-            "  note: under a ramp the force at slip includes what the ramp added while the wheels slid {:.1} mm;\n        \
+            "  note: under a rising push the force at slip includes what was added while the wheels slid {:.1} mm;\n        \
              the force the rover holds (ramp, then hold) is what `coresim sweep` bisects for",
             1e3 * outcome.summary.slip_threshold_m
         );

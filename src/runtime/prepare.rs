@@ -23,7 +23,7 @@ pub struct Prepared {
 /// Compiles and settles `s`; `file` names it in errors.
 pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
     let model = compile(s, file)?;
-    let script = RunScript::compile(s, file)?;
+    let script = RunScript::compile(s, &model, file)?;
     let settling = compile(&settling_variant(s), file)?;
     let rest = settle(&settling).map_err(|d| {
         Checker { file }.custom(
@@ -54,6 +54,7 @@ fn settling_variant(s: &Scenario) -> Scenario {
     v.friction.viscous_ns_per_m = SETTLE_DAMPING_NS_PER_M;
     v.soil = None;
     v.push = None;
+    v.pushes.clear();
     v.tool = None;
     v
 }

@@ -2,12 +2,16 @@
 //! starts pressing, and how long it lasts. Compiled from the scenario beside the `Model`; `runtime`
 //! turns it into force sources.
 
-use super::force_source::{ForceSource, ScriptedPush};
+use super::force_source::ForceSource;
+use super::program_source::ProgramSource;
 use super::tool_source::ToolSource;
 use crate::corer::{ToolParamError, ToolSpec};
+use crate::input::program::{PointNames, Program, body_names, compile_loads};
 use crate::math::DVec3;
+use crate::model::layout::WHEEL_NAMES;
 use crate::model::{Checker, ForcePoint, Model, force_point};
 use crate::scenario::{PushSpec, Scenario, ScenarioError};
+use crate::sim::MAX_APPLIED;
 
 /// A scripted force: zero before `start_s`, then a linear ramp to `force_n` over `ramp_s`, then held.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,8 +42,9 @@ impl Push {
 /// What a run does.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunScript {
-    /// Scripted pushes, all applied together.
-    pub pushes: Vec<Push>,
+    /// The scripted loads, all applied together: the scenario's `push` (first, as a one-load program)
+    /// and its `pushes`.
+    pub program: Program,
     /// The coring tool, validated.
     pub tool: Option<ToolSpec>,
     /// When the tool starts pressing, s.
@@ -49,8 +54,9 @@ pub struct RunScript {
 }
 
 impl RunScript {
-    /// The script of a parsed scenario; every field checked, errors naming `file` and the field.
-    pub fn compile(s: &Scenario, file: &str) -> Result<Self, ScenarioError> {
+    /// The script of a parsed scenario for `model` (its body names and tick); every field checked,
+    /// errors naming `file` and the field.
+    pub fn compile(s: &Scenario, model: &Model, file: &str) -> Result<Self, ScenarioError> {
         let c = Checker { file };
         c.positive("duration_s", s.duration_s)?;
         c.non_negative("tool_start_s", s.tool_start_s)?;
@@ -58,13 +64,31 @@ impl RunScript {
             tool.validate()
                 .map_err(|e| c.custom("tool", format!("{:?}", tool.kind()), &e.to_string()))?;
         }
-        let pushes = s
-            .push
-            .iter()
-            .map(|p| compile_push(&c, p))
-            .collect::<Result<_, _>>()?;
+        let mut program = Program::default();
+        if let Some(p) = &s.push {
+            let p = compile_push(&c, p)?;
+            program = Program::from_push(p.point.into(), p.force_n, p.start_s, p.ramp_s);
+        }
+        let bodies = body_names(model);
+        let names = PointNames {
+            wheels: &WHEEL_NAMES,
+            bodies: &bodies,
+        };
+        program
+            .loads
+            .extend(compile_loads(&s.pushes, file, "pushes", &names, model.dt_s)?);
+        let capacity = MAX_APPLIED - usize::from(s.tool.is_some());
+        if program.loads.len() > capacity {
+            return Err(c.custom(
+                "pushes",
+                format!("{} loads", program.loads.len()),
+                &format!(
+                    "a tick carries at most {MAX_APPLIED} loads ({capacity} besides the tool)"
+                ),
+            ));
+        }
         Ok(Self {
-            pushes,
+            program,
             tool: s.tool.clone(),
             tool_start_s: s.tool_start_s,
             duration_s: s.duration_s,
@@ -76,11 +100,11 @@ impl RunScript {
         (self.duration_s * f64::from(model.tick_rate_hz)).round() as u64
     }
 
-    /// The force sources that carry the script out: one per push, then the tool.
+    /// The force sources that carry the script out: the program, then the tool.
     pub fn sources(&self) -> Result<Vec<Box<dyn ForceSource>>, ToolParamError> {
         let mut out: Vec<Box<dyn ForceSource>> = Vec::new();
-        for p in &self.pushes {
-            out.push(Box::new(ScriptedPush(*p)));
+        if !self.program.loads.is_empty() {
+            out.push(Box::new(ProgramSource(self.program.clone())));
         }
         if let Some(spec) = &self.tool {
             out.push(Box::new(ToolSource::new(spec, self.tool_start_s)?));

@@ -35,8 +35,15 @@ pub struct Scenario {
     pub tool: Option<crate::corer::ToolSpec>,
     /// When the tool starts pressing, s.
     pub tool_start_s: f64,
-    /// An optional scripted force (the command line's `--push` replaces it).
+    /// An optional scripted force: zero, a linear ramp, then held (the command line's `--push` replaces
+    /// it and `pushes`). The one-load case of `pushes`.
     pub push: Option<PushSpec>,
+    /// A force program: any number of loads at once, each a timeline of segments (hold, step, ramp, sine,
+    /// impulse, chirp) at a point (tool tip, chassis, a wheel's contact patch, any body plus an offset),
+    /// in the world or the body's frame. Same form as a `coresim inject --script` file's `loads`
+    /// (see `input::program`); e.g. `pushes: [Load(point: Chassis, force: [Step(start_s: 1.0, value:
+    /// (-20.0, 0.0, 0.0))])]`.
+    pub pushes: Vec<crate::input::program::LoadSpec>,
 }
 
 impl Default for Scenario {
@@ -57,6 +64,7 @@ impl Default for Scenario {
             tool_start_s: 0.5,
             soil_contact_angle: crate::soil::ContactAngle::default(),
             push: None,
+            pushes: Vec::new(),
         }
     }
 }
