@@ -4,10 +4,10 @@ use std::path::Path;
 
 use anyhow::Context;
 
+use crate::input::program::{Frame, LoadPointSpec, LoadSpec, SegmentSpec};
 use crate::math::DVec3;
 use crate::model::layout::{WHEEL_NAMES, wheel_index};
 use crate::runtime::{Prepared, prepare};
-use crate::input::program::{Frame, LoadPointSpec, LoadSpec, SegmentSpec};
 use crate::scenario::{self, PointSpec, PushSpec, Scenario};
 
 /// Loads a scenario file, applies the command line's overrides to it, and prepares it.

@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 mod common;
 pub use common::ScenarioOverrides;
 mod frames;
+pub mod inject;
 pub mod min_mass;
 pub mod render;
 pub mod run;
@@ -28,6 +29,8 @@ pub struct Cli {
 pub enum Command {
     /// Simulate a scenario and report ground reaction forces and slip.
     Run(run::Args),
+    /// A force-injection experiment: run a force program, report effective masses and a timeline.
+    Inject(inject::Args),
     /// Render one still of a scenario at a given time.
     Render(render::Args),
     /// The lightest rover that can core with the scenario's tool without slipping or tipping.
@@ -43,6 +46,7 @@ pub enum Command {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Run(args) => run::run(args),
+        Command::Inject(args) => inject::run(args),
         Command::Render(args) => render::run(args),
         Command::MinMass(args) => min_mass::run(args),
         Command::Sweep(args) => sweep::run(args),

@@ -9,7 +9,7 @@ use std::time::Duration;
 use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
 use crate::render::Camera;
-use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions};
+use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions, Summary};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -54,11 +54,22 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    let prepared = load_prepared(&args.scenario, &args.overrides)?;
+    execute(&args, prepared, |summary| serde_json::json!(summary))
+}
+
+/// Runs `prepared` as `args` say: prints the summary, then calls `report` with it and writes what it
+/// returns as the summary JSON (`--summary`).
+pub fn execute(
+    args: &Args,
+    prepared: Prepared,
+    report: impl FnOnce(&Summary) -> serde_json::Value,
+) -> anyhow::Result<()> {
     let Prepared {
         model,
         script,
         start,
-    } = load_prepared(&args.scenario, &args.overrides)?;
+    } = prepared;
     let replay = match &args.replay {
         Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
         None => None,
@@ -150,8 +161,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             outcome.summary.ticks
         );
     }
+    let json = report(&outcome.summary);
     if let Some(path) = &args.summary {
-        super::common::write_json(path, &outcome.summary)?;
+        super::common::write_json(path, &json)?;
         println!("  summary: {}", path.display());
     }
     if let Some(writer) = &frames {

@@ -21,7 +21,7 @@ pub use latest::LatestSnapshot;
 pub use pacing::Pacing;
 pub use physics_thread::{RunError, RunOptions, RunOutcome, Running, run};
 pub use prepare::{Prepared, prepare, prepare_file};
-pub use program_source::ProgramSource;
+pub use program_source::{ProgramSource, resolve as resolve_load_point};
 pub use recorder::{CsvRecorder, csv_header};
 pub use replay::{Replay, ReplayError};
 pub use script::{Push, RunScript};

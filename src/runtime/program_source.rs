@@ -16,7 +16,7 @@ pub struct ProgramSource(pub Program);
 /// The step's point for `point` and the orientation of the body it is fixed to, from the last
 /// snapshot. A wheel's contact patch is the last contact point (or, in the air, the point of the
 /// wheel straight below its centre), fixed to the wheel for this tick.
-fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (ForcePoint, DQuat) {
+pub fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (ForcePoint, DQuat) {
     let rotation = |b: usize| last.body_poses[b].rotation;
     match point {
         LoadPoint::ToolTip => (ForcePoint::ToolTip, rotation(body::TOOL)),

@@ -74,9 +74,9 @@ impl RunScript {
             wheels: &WHEEL_NAMES,
             bodies: &bodies,
         };
-        program
-            .loads
-            .extend(compile_loads(&s.pushes, file, "pushes", &names, model.dt_s)?);
+        program.loads.extend(compile_loads(
+            &s.pushes, file, "pushes", &names, model.dt_s,
+        )?);
         let capacity = MAX_APPLIED - usize::from(s.tool.is_some());
         if program.loads.len() > capacity {
             return Err(c.custom(

@@ -5,6 +5,7 @@
 mod divergence;
 mod events;
 mod input;
+pub mod probe;
 mod settle;
 pub mod snapshot;
 mod stage;

@@ -12,7 +12,7 @@ mod solve;
 mod update;
 
 pub(super) use actuate::actuate;
-pub(super) use applied_loads::{applied_loads, resolve_springs};
+pub(super) use applied_loads::{applied_loads, locate, resolve_springs};
 pub(super) use assemble::assemble;
 pub(super) use contacts::contacts;
 pub(super) use publish::{publish, publish_pose};

@@ -1,0 +1,42 @@
+//! Questions asked of the dynamics at a state without stepping it: the mass matrix, the matrix one tick
+//! responds with, and a point's Jacobian. Used by reports (`coresim inject`'s effective masses), never
+//! by the tick.
+
+use super::State;
+use super::stage;
+use crate::dynamics::{BodyJacobian, Mat};
+use crate::model::{ForcePoint, Model};
+
+/// The mass matrix `M` at `state`.
+pub fn mass_matrix(model: &Model, state: &State) -> Mat {
+    let mut s = state.clone();
+    stage::assemble(model, &mut s);
+    s.scratch.mass
+}
+
+/// The matrix one tick responds to a force with, `M + h·D + h²·K` at `state`: the arm's servo and the
+/// wheel contacts (normal springs, stick springs) as the step linearises them. A force `F` at a point
+/// for one tick changes its velocity by `h·J·(M + h·D + h²·K)⁻¹·Jᵀ·F`.
+pub fn tick_matrix(model: &Model, state: &State) -> Mat {
+    let mut s = state.clone();
+    s.inputs.clear();
+    stage::assemble(model, &mut s);
+    stage::actuate(model, &mut s);
+    stage::contacts(model, &mut s);
+    s.scratch.system
+}
+
+/// Where `point` is at `state`, m, world.
+pub fn point_position(model: &Model, state: &State, point: ForcePoint) -> crate::math::DVec3 {
+    let mut s = state.clone();
+    stage::assemble(model, &mut s);
+    stage::locate(model, &s.scratch.kin, point).1
+}
+
+/// The linear-velocity Jacobian of `point` at `state`.
+pub fn point_jacobian(model: &Model, state: &State, point: ForcePoint) -> BodyJacobian {
+    let mut s = state.clone();
+    stage::assemble(model, &mut s);
+    let (body, x) = stage::locate(model, &s.scratch.kin, point);
+    BodyJacobian::at(&model.tree, &s.scratch.kin, body, x)
+}
