@@ -9,7 +9,7 @@ use std::time::Duration;
 use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
 use crate::render::Camera;
-use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions};
+use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions, Summary};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -57,11 +57,22 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    let prepared = load_prepared(&args.scenario, &args.overrides)?;
+    execute(&args, prepared, |summary| serde_json::json!(summary))
+}
+
+/// Runs `prepared` as `args` say: prints the summary, then calls `report` with it and writes what it
+/// returns as the summary JSON (`--summary`).
+pub fn execute(
+    args: &Args,
+    prepared: Prepared,
+    report: impl FnOnce(&Summary) -> serde_json::Value,
+) -> anyhow::Result<()> {
     let Prepared {
         model,
         script,
         start,
-    } = load_prepared(&args.scenario, &args.overrides)?;
+    } = prepared;
     let replay = match &args.replay {
         Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
         None => None,
@@ -93,7 +104,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let latest = args.window.then(LatestSnapshot::default);
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
-    let ramped = replay.is_none() && script.pushes.iter().any(|p| p.ramp_s > 0.0);
+    let ramped = replay.is_none() && !script.program.loads.is_empty();
     let sources = match replay {
         Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
         None => script.sources()?,
@@ -142,13 +153,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     bar.finish_and_clear();
     let outcome = running.join()?;
     // Files first, then stdout: `coresim run ... | head` must not lose the summary.
+    let json = report(&outcome.summary);
     if let Some(path) = &args.summary {
-        super::common::write_json(path, &outcome.summary)?;
+        super::common::write_json(path, &json)?;
     }
     println!("{}", outcome.summary);
     if ramped && outcome.summary.slipped {
         println!(
-            "  note: under a ramp the force at slip includes what the ramp added while the wheels slid {:.1} mm;\n        \
+            "  note: under a rising push the force at slip includes what was added while the wheels slid {:.1} mm;\n        \
              the force the rover holds (ramp, then hold) is what `coresim sweep` bisects for",
             1e3 * outcome.summary.slip_threshold_m
         );
