@@ -85,7 +85,7 @@ pub fn execute(
         .map_err(|reason| anyhow::anyhow!("--duration {duration}: {reason}"))?;
     let camera: Camera = args.camera.parse()?;
     let size = parse_size(&args.size)?;
-    super::outputs::run_plan(&args).prepare()?;
+    super::outputs::run_plan(args).prepare()?;
     let stop = runtime::StopFlag::on_signals()?;
     let mut frames = match &args.frames {
         Some(dir) => Some(FrameWriter::new(
