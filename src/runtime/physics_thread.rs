@@ -3,13 +3,13 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::mpsc::{Receiver, sync_channel};
+use std::sync::mpsc::{Receiver, TrySendError, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
 use super::force_source::ForceSource;
 use super::latest::LatestSnapshot;
-use super::pacing::{Pacing, wait};
+use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
 use super::summary::Summary;
 use crate::model::Model;
@@ -141,8 +141,13 @@ pub fn run(
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
             let mut input_error = None;
+            let mut pacer = (opts.pacing == Pacing::Realtime)
+                .then(|| Pacer::new(PacerConfig::for_period(model.tick), start, state.tick));
+            let mut frames_dropped = 0u64;
             while state.tick < end_tick {
-                wait(opts.pacing, start, model.tick, state.tick);
+                if let Some(p) = pacer.as_mut() {
+                    p.wait(state.tick);
+                }
                 match tick_once(&model, &mut state, &mut sources) {
                     Ok(()) => {}
                     Err(TickError::Diverged(d)) => {
@@ -162,9 +167,23 @@ pub fn run(
                 }
                 if let (Some(tx), Some(every)) = (&tap_tx, opts.tap_every)
                     && snap.tick.is_multiple_of(every)
-                    && tx.send(*snap).is_err()
                 {
-                    break;
+                    // Paced, a slow consumer costs frames, never ticks; free-running, it is waited
+                    // for, so headless frames are all there and deterministic.
+                    let sent = if pacer.is_some() {
+                        match tx.try_send(*snap) {
+                            Err(TrySendError::Full(_)) => {
+                                frames_dropped += 1;
+                                Ok(())
+                            }
+                            other => other.map_err(|_| ()),
+                        }
+                    } else {
+                        tx.send(*snap).map_err(|_| ())
+                    };
+                    if sent.is_err() {
+                        break;
+                    }
                 }
                 if let Some(latest) = &opts.latest {
                     latest.offer(snap);
@@ -181,13 +200,15 @@ pub fn run(
             if let Some(e) = input_error {
                 return Err(e);
             }
-            let summary = Summary::new(
+            let mut summary = Summary::new(
                 &model,
                 &start_base,
                 &state,
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );
+            summary.pacing = pacer.map(|p| p.report());
+            summary.frames_dropped = frames_dropped;
             Ok(RunOutcome {
                 summary,
                 state,

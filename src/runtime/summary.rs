@@ -83,6 +83,11 @@ pub struct Summary {
     pub realtime_factor: f64,
     /// The diagnosis if the run diverged.
     pub diverged: Option<String>,
+    /// Start lateness of the paced ticks (`--realtime`, `--window`); null for a free-running run.
+    pub pacing: Option<super::pacing::PacingReport>,
+    /// Frames a paced run did not hand to a renderer that was still busy (ticks are never held back
+    /// for frames).
+    pub frames_dropped: u64,
 }
 
 impl Summary {
@@ -126,6 +131,8 @@ impl Summary {
                 f64::INFINITY
             },
             diverged,
+            pacing: None,
+            frames_dropped: 0,
         }
     }
 }
@@ -227,6 +234,16 @@ impl std::fmt::Display for Summary {
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;
+        }
+        if let Some(p) = &self.pacing {
+            writeln!(f, "  {}", p.line())?;
+        }
+        if self.frames_dropped > 0 {
+            writeln!(
+                f,
+                "  {} frames dropped: the renderer fell behind the paced physics",
+                self.frames_dropped
+            )?;
         }
         write!(
             f,
