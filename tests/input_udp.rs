@@ -151,7 +151,7 @@ fn stale_sequences_and_a_seeded_burst_of_garbage_are_dropped_and_counted() {
     assert_eq!(status.device.unwrap().position_m.x, 0.11);
     assert_eq!(
         c.received,
-        c.accepted + c.superseded + c.stale + c.short + c.wrong_magic + c.malformed,
+        c.accepted + c.stale + c.short + c.wrong_magic + c.malformed,
         "every datagram is accounted for"
     );
 }

@@ -16,6 +16,9 @@ use serde::Serialize;
 use std::io::ErrorKind;
 use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
 
+// The wire's engaged flag is the device's clutch button: the link passes the flags through as buttons.
+const _: () = assert!(super::wire::DEVICE_ENGAGED == super::device::BUTTON_ENGAGED);
+
 /// Where the link listens unless told otherwise: loopback only.
 pub const DEFAULT_BIND: &str = "127.0.0.1:47800";
 
@@ -50,9 +53,9 @@ impl Default for LinkTiming {
 pub struct LinkCounters {
     /// Datagrams read, good or bad.
     pub received: u64,
-    /// Valid datagrams that became the newest state.
+    /// Valid datagrams newer than every one before: each became the newest state.
     pub accepted: u64,
-    /// Valid datagrams overtaken by a newer one in the same poll (never applied).
+    /// Of the accepted, those overtaken by a newer one in the same poll (never applied).
     pub superseded: u64,
     /// Shorter than the format.
     pub short: u64,
