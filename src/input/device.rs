@@ -287,6 +287,19 @@ mod tests {
     }
 
     #[test]
+    fn the_bundled_trajectory_engages_pushes_and_lets_go() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/devices/push_tool.ron");
+        let spec = load_trajectory(Path::new(path)).unwrap();
+        let mut d = ScriptedDevice::new(&spec, path).unwrap();
+        assert_eq!(d.limits(), DeviceLimits::default());
+        assert!(!d.state(0.2).engaged());
+        assert!(d.state(0.6).engaged());
+        assert!(d.state(2.5).velocity_mps.x < 0.0, "pushing along −x");
+        assert_eq!(d.state(6.0).position_m, DVec3::new(-0.02, 0.0, 0.0));
+        assert!(!d.state(8.0).engaged(), "let go");
+    }
+
+    #[test]
     fn a_linear_trajectory_moves_at_constant_speed() {
         let mut d = device(
             "Trajectory(interpolation: Linear, waypoints: [
