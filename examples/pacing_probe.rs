@@ -1,7 +1,7 @@
-//! Paced lateness on this host: a bare sleep-then-spin loop with nothing in it (the host's own floor),
-//! and, with `--scenario`, coresim's tick loop paced the same way right after it in the same process
-//! (the scenario's ticks, a force program, and with `--device` the UDP device link polled and answered
-//! every tick), both measured by the pacer the physics thread is to use
+//! Paced lateness on this host: a bare sleep-then-spin loop with nothing in it (the host's own
+//! floor), and, with `--scenario`, coresim's tick loop paced the same way right after it in the
+//! same process (the scenario's ticks, a force program, and with `--device` the UDP device link
+//! polled and answered every tick), both measured by the pacer the physics thread is to use
 //! (`coresim::runtime::pacing::Pacer`). For issue 13's benchmark.
 //!
 //! ```sh
@@ -10,8 +10,8 @@
 //!      [--device udp:127.0.0.1:47800]] [--cpu N] [--rt PRIORITY] [--slack-ns NS] [--json FILE]
 //! ```
 //!
-//! Prints p50/p99/p99.9/max start lateness, late ticks and the longest late run of each loop, and the
-//! same as the summary's `pacing` JSON object. Drive `--device` with `examples/udp_device`.
+//! Prints p50/p99/p99.9/max start lateness, late ticks and the longest late run of each loop, and
+//! the same as the summary's `pacing` JSON object. Drive `--device` with `examples/udp_device`.
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};

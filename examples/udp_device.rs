@@ -1,16 +1,17 @@
-//! Reference client for coresim's UDP device link (wire format v1, `coresim::input::wire`): it plays
-//! the part of a haptic device, sending one 72-byte `CSD1` datagram per millisecond and printing the
-//! 96-byte `CSF1` force coresim sends back.
+//! Reference client for coresim's UDP device link (wire format v1, `coresim::input::wire`): it
+//! plays the part of a haptic device, sending one 72-byte `CSD1` datagram per millisecond and
+//! printing the 96-byte `CSF1` force coresim sends back.
 //!
 //! ```sh
 //! cargo run --release --example udp_device -- [udp:127.0.0.1:47800] [SECONDS]
 //! ```
 //!
-//! To bridge a real device, replace `handle()` below with your driver's calls (position and velocity
-//! in the device's workspace, m and m/s; bit 0 of the flags while the user holds the clutch) and send
-//! each reply's `force_n` (N, device frame, already within the device's limits) to the driver's
-//! set-force call. Keep the sequence increasing; coresim drops older or repeated ones, answers the
-//! address the last valid datagram came from, and fades its force to zero if you fall silent.
+//! To bridge a real device, replace `handle()` below with your driver's calls (position and
+//! velocity in the device's workspace, m and m/s; bit 0 of the flags while the user holds the
+//! clutch) and send each reply's `force_n` (N, device frame, already within the device's limits) to
+//! the driver's set-force call. Keep the sequence increasing; coresim drops older or repeated ones,
+//! answers the address the last valid datagram came from, and fades its force to zero if you fall
+//! silent.
 
 use std::net::UdpSocket;
 use std::time::{Duration, Instant};

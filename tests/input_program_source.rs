@@ -1,6 +1,6 @@
-//! A force program drives the simulation: the bundled ramp at the tool reproduces the old single push
-//! bit for bit (same slip, same state), a wheel load acts at the contact patch, and a body-frame load
-//! turns with its body.
+//! A force program drives the simulation: the bundled ramp at the tool reproduces the old single
+//! push bit for bit (same slip, same state), a wheel load acts at the contact patch, and a
+//! body-frame load turns with its body.
 
 mod common;
 

@@ -1,36 +1,37 @@
 //! The virtual coupling between a haptic device and a point on the rover (after SAI2's
-//! `HapticDeviceController` and CHAI3D's generic device): the device handle, scaled, rotated and offset
-//! from its workspace into the world, moves a **proxy**; a spring–damper between the proxy and the
-//! coupled point pulls the rover; the device renders the opposite force, scaled down and limited.
+//! `HapticDeviceController` and CHAI3D's generic device): the device handle, scaled, rotated and
+//! offset from its workspace into the world, moves a **proxy**; a spring–damper between the proxy
+//! and the coupled point pulls the rover; the device renders the opposite force, scaled down and
+//! limited.
 //!
 //! ## How the step uses it (implicit, like the contact springs)
-//! Once per tick, before the step, [`VirtualCoupling::update`] takes the device state and the coupled
-//! point's world position and returns [`CouplingTerms`]: the anchor (proxy position `x_a` and velocity
-//! `v_a`, world), the stiffness `k` (N/m) and the damping `c` (N·s/m), isotropic. The force on the rover
-//! at the point is `F = k·(x_a − x) + c·(v_a − v)` ([`CouplingTerms::force`], the explicit form). The
-//! step treats it implicitly, exactly as it treats a contact spring (`sim::step`: `(M + h·Σ(c + h·k)·JᵀJ)
-//! ·v⁺ = M·v + h·f₀`): with the point's translational Jacobian `J` it adds `h·(c + h·k)·JᵀJ` (the
-//! three axes, isotropic) to the left-hand side and `Jᵀ·f₀` to `f₀`, where
-//! `f₀ = k·(x_a − x) + c·v_a` ([`CouplingTerms::rhs_force`]: the `−c·v` part is on the left, carried by
-//! `v⁺`). A stiff coupling is then stable at 1 kHz for any `k` (a test integrates a 0.5 kg point at
-//! 5·10⁶ N/m both ways: explicit diverges, this form settles; explicit Euler would need
-//! `k < 4·m_eff/h²`, m_eff the effective mass Λ the point presents). The force the rover received over the
-//! tick is `F(x + h·v⁺, v⁺) = f₀ − (c + h·k)·J·v⁺`; give it to [`VirtualCoupling::feedback`] for the
-//! device's force.
+//! Once per tick, before the step, [`VirtualCoupling::update`] takes the device state and the
+//! coupled point's world position and returns [`CouplingTerms`]: the anchor (proxy position `x_a`
+//! and velocity `v_a`, world), the stiffness `k` (N/m) and the damping `c` (N·s/m), isotropic. The
+//! force on the rover at the point is `F = k·(x_a − x) + c·(v_a − v)` ([`CouplingTerms::force`],
+//! the explicit form). The step treats it implicitly, exactly as it treats a contact spring
+//! (`sim::step`: `(M + h·Σ(c + h·k)·JᵀJ)·v⁺ = M·v + h·f₀`): with the point's translational
+//! Jacobian `J` it adds `h·(c + h·k)·JᵀJ` (the three axes, isotropic) to the left-hand side and
+//! `Jᵀ·f₀` to `f₀`, where `f₀ = k·(x_a − x) + c·v_a` ([`CouplingTerms::rhs_force`]: the `−c·v` part
+//! is on the left, carried by `v⁺`). A stiff coupling is then stable at 1 kHz for any `k` (a test
+//! integrates a 0.5 kg point at 5·10⁶ N/m both ways: explicit diverges, this form settles; explicit
+//! Euler would need `k < 4·m_eff/h²`, m_eff the effective mass Λ the point presents). The force the
+//! rover received over the tick is `F(x + h·v⁺, v⁺) = f₀ − (c + h·k)·J·v⁺`; give it to
+//! [`VirtualCoupling::feedback`] for the device's force.
 //!
 //! ## Homing
 //! When the device is engaged (button bit 0), the proxy eases from where the handle maps onto the
 //! coupled point over `homing_s` (a smoothstep blend, tracking both as they move), with no force on
-//! either side; at the end of homing the workspace offset is fixed so the proxy sits on the point, and
-//! force is rendered from then on, starting at zero spring extension (no jump; the damping term starts
-//! with it). Releasing the button disengages at once.
+//! either side; at the end of homing the workspace offset is fixed so the proxy sits on the point,
+//! and force is rendered from then on, starting at zero spring extension (no jump; the damping term
+//! starts with it). Releasing the button disengages at once.
 //!
 //! ## Guidance fixtures
 //! A [`Guidance`] plane or line (world) holds the proxy: the proxy is the handle's mapped point
-//! projected onto it, so the rover feels no force across the fixture from handle motion across it (the
-//! coupling still pulls the point back onto the fixture if the point leaves it); the device feels the
-//! fixture as a spring of `guidance_stiffness_n_per_m` (device side) toward it. Place the fixture
-//! through the coupled point (e.g. the tool axis through the tool tip when engaging).
+//! projected onto it, so the rover feels no force across the fixture from handle motion across it
+//! (the coupling still pulls the point back onto the fixture if the point leaves it); the device
+//! feels the fixture as a spring of `guidance_stiffness_n_per_m` (device side) toward it. Place the
+//! fixture through the coupled point (e.g. the tool axis through the tool tip when engaging).
 
 use super::device::{DeviceLimits, DeviceState};
 use crate::math::{DQuat, DVec3};
@@ -66,7 +67,8 @@ impl Mapping {
 pub enum Guidance {
     /// The plane through `point_m` (m) with normal `normal` (any length > 0).
     Plane { point_m: DVec3, normal: DVec3 },
-    /// The line through `point_m` (m) along `direction` (any length > 0): "push only along the tool axis".
+    /// The line through `point_m` (m) along `direction` (any length > 0): "push only along the tool
+    /// axis".
     Line { point_m: DVec3, direction: DVec3 },
 }
 
@@ -144,8 +146,8 @@ impl CouplingTerms {
         damping_ns_per_m: 0.0,
     };
 
-    /// The part of the force known at the start of the tick, N, world: `k·(x_a − x) + c·v_a` for the
-    /// point at `point_m` (m), the `f₀` the implicit step adds (its `−c·v` term rides on `v⁺`).
+    /// The part of the force known at the start of the tick, N, world: `k·(x_a − x) + c·v_a` for
+    /// the point at `point_m` (m), the `f₀` the implicit step adds (its `−c·v` term rides on `v⁺`).
     pub fn rhs_force(&self, point_m: DVec3) -> DVec3 {
         (self.anchor_m - point_m) * self.stiffness_n_per_m
             + self.anchor_velocity_mps * self.damping_ns_per_m
@@ -309,7 +311,8 @@ impl VirtualCoupling {
         Ok(())
     }
 
-    /// Sets the link gain in [0, 1] (clamped; the UDP link's silence fade): every force scales by it.
+    /// Sets the link gain in [0, 1] (clamped; the UDP link's silence fade): every force scales by
+    /// it.
     pub fn set_gain(&mut self, gain: f64) {
         self.gain = if gain.is_nan() {
             0.0

@@ -1,7 +1,7 @@
-//! Haptic devices, after CHAI3D's `cGenericHapticDevice`: a device reports a position, a velocity and
-//! its buttons in its own workspace frame, and receives a force to render, within its limits (its
-//! "specifications": max force, max stiffness, max damping). [`ScriptedDevice`] plays a trajectory
-//! from a RON file, standing in for a person's hand in tests and scripted experiments.
+//! Haptic devices, after CHAI3D's `cGenericHapticDevice`: a device reports a position, a velocity
+//! and its buttons in its own workspace frame, and receives a force to render, within its limits
+//! (its "specifications": max force, max stiffness, max damping). [`ScriptedDevice`] plays a
+//! trajectory from a RON file, standing in for a person's hand in tests and scripted experiments.
 
 use crate::math::DVec3;
 use crate::scenario::ScenarioError;
@@ -44,8 +44,8 @@ pub struct DeviceLimits {
 
 impl Default for DeviceLimits {
     /// The order of a desktop 3-DOF device of the Force Dimension omega.3 class (12 N continuous,
-    /// 14.5 kN/m closed-loop stiffness); the damping is an illustrative stable bound, not a datasheet
-    /// figure. A real device's driver should report its own.
+    /// 14.5 kN/m closed-loop stiffness); the damping is an illustrative stable bound, not a
+    /// datasheet figure. A real device's driver should report its own.
     fn default() -> Self {
         Self {
             max_force_n: 12.0,
@@ -55,8 +55,8 @@ impl Default for DeviceLimits {
     }
 }
 
-/// A haptic device as the physics thread sees it: read once per tick, then given the force to render.
-/// Both calls run on the physics thread and must neither block nor allocate.
+/// A haptic device as the physics thread sees it: read once per tick, then given the force to
+/// render. Both calls run on the physics thread and must neither block nor allocate.
 pub trait HapticDevice: Send {
     /// Its limits.
     fn limits(&self) -> DeviceLimits;

@@ -1,11 +1,10 @@
 //! The UDP device link (wire format v1, [`super::wire`]): a non-blocking socket the physics thread
-//! polls once per tick. Each poll drains the pending datagrams (up to [`MAX_PER_POLL`]) into one fixed
-//! buffer (no allocation),
-//! keeps the newest valid one, and drops and counts the rest; [`UdpLink::reply`] answers the address of
-//! the last valid datagram. When the device falls silent for longer than `timeout_s` the link's gain
-//! fades linearly to zero over `fade_s` (the coupling multiplies its force by it: safe), and when
-//! datagrams come back it rises to one over `fade_s` again, so a device that moved while silent is not
-//! yanked.
+//! polls once per tick. Each poll drains the pending datagrams (up to [`MAX_PER_POLL`]) into one
+//! fixed buffer (no allocation), keeps the newest valid one, and drops and counts the rest;
+//! [`UdpLink::reply`] answers the address of the last valid datagram. When the device falls silent
+//! for longer than `timeout_s` the link's gain fades linearly to zero over `fade_s` (the coupling
+//! multiplies its force by it: safe), and when datagrams come back it rises to one over `fade_s`
+//! again, so a device that moved while silent is not yanked.
 //!
 //! Times are seconds on whatever monotonic clock the caller polls with (the paced physics thread's;
 //! tests pass their own), so the link itself is deterministic.
@@ -16,7 +15,8 @@ use serde::Serialize;
 use std::io::ErrorKind;
 use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
 
-// The wire's engaged flag is the device's clutch button: the link passes the flags through as buttons.
+// The wire's engaged flag is the device's clutch button: the link passes the flags through as
+// buttons.
 const _: () = assert!(super::wire::DEVICE_ENGAGED == super::device::BUTTON_ENGAGED);
 
 /// Where the link listens unless told otherwise: loopback only.
@@ -180,8 +180,8 @@ impl UdpLink {
             let (len, from) = match self.socket.recv_from(&mut self.buffer) {
                 Ok(got) => got,
                 Err(e) if e.kind() == ErrorKind::WouldBlock => break,
-                // An error queued on the socket (e.g. ICMP port unreachable): counted, read again next
-                // tick.
+                // An error queued on the socket (e.g. ICMP port unreachable): counted, read again
+                // next tick.
                 Err(_) => {
                     self.counters.receive_errors += 1;
                     break;
@@ -241,8 +241,8 @@ impl UdpLink {
         }
     }
 
-    /// Sends `feedback` to the last valid datagram's address, if any. Never blocks; a refused send is
-    /// counted, not an error (the device may have gone).
+    /// Sends `feedback` to the last valid datagram's address, if any. Never blocks; a refused send
+    /// is counted, not an error (the device may have gone).
     pub fn reply(&mut self, feedback: &FeedbackDatagram) {
         let Some(peer) = self.peer else { return };
         match self.socket.send_to(&feedback.encode(), peer) {

@@ -4,16 +4,16 @@
 //! sleep gives the CPU away for most of the period, the spin absorbs the OS's wake-up jitter.
 //!
 //! **Measure** ([`Pacer`]): each tick's start lateness (start − deadline) goes into a fixed-size
-//! histogram ([`DurationHistogram`]: p50/p99/p99.9 within 3 %, exact max), with the count of late ticks
-//! (lateness above `late_threshold`) and the longest run of consecutive late ticks; [`PacingReport`] is
-//! the summary's `pacing` object.
+//! histogram ([`DurationHistogram`]: p50/p99/p99.9 within 3 %, exact max), with the count of late
+//! ticks (lateness above `late_threshold`) and the longest run of consecutive late ticks;
+//! [`PacingReport`] is the summary's `pacing` object.
 //!
-//! **Catch up** (a haptic loop must not burst a backlog into the device): a tick that starts at most
-//! `max_behind_ticks` periods late keeps the schedule, so the ticks after it run back to back until
-//! they are on time again (a burst of at most `max_behind_ticks` extra ticks). A tick that starts later
-//! than that re-anchors the schedule at itself: the next tick is due one period after it, the missed
-//! deadlines are counted as skipped and never run, and simulated time falls behind the wall clock by
-//! `skipped_deadlines × period` (reported).
+//! **Catch up** (a haptic loop must not burst a backlog into the device): a tick that starts at
+//! most `max_behind_ticks` periods late keeps the schedule, so the ticks after it run back to back
+//! until they are on time again (a burst of at most `max_behind_ticks` extra ticks). A tick that
+//! starts later than that re-anchors the schedule at itself: the next tick is due one period after
+//! it, the missed deadlines are counted as skipped and never run, and simulated time falls behind
+//! the wall clock by `skipped_deadlines × period` (reported).
 
 mod histogram;
 mod os;
@@ -37,8 +37,8 @@ pub enum Pacing {
 /// pacing measurements for why this value on these machines).
 pub const DEFAULT_SPIN_MARGIN: Duration = Duration::from_micros(200);
 
-/// Deadline of tick `tick` for a run that started at `start` with ticks of `period`: computed from the
-/// tick count, so pacing error never accumulates.
+/// Deadline of tick `tick` for a run that started at `start` with ticks of `period`: computed from
+/// the tick count, so pacing error never accumulates.
 pub fn deadline(start: Instant, period: Duration, tick: u64) -> Instant {
     let ns = u64::try_from(period.as_nanos())
         .unwrap_or(u64::MAX)
@@ -82,8 +82,8 @@ pub struct PacerConfig {
 }
 
 impl PacerConfig {
-    /// Defaults for ticks of `period`: [`DEFAULT_SPIN_MARGIN`] (at most the period), late above 10 %
-    /// of the period (100 µs at 1 kHz, the p99 target), catch up at most 2 ticks.
+    /// Defaults for ticks of `period`: [`DEFAULT_SPIN_MARGIN`] (at most the period), late above a
+    /// tenth of the period (100 µs at 1 kHz, the p99 target), catch up at most 2 ticks.
     pub fn for_period(period: Duration) -> Self {
         Self {
             period,
@@ -287,7 +287,8 @@ mod tests {
         let report = pacer.report();
         assert_eq!(report.reanchors, 1);
         assert_eq!(report.skipped_deadlines, 10);
-        // The backlog is gone: the next tick is due a full period after this one started, not at once.
+        // The backlog is gone: the next tick is due a full period after this one started, not at
+        // once.
         assert!(pacer.deadline(1) >= before + period);
         pacer.wait(1);
         let report = pacer.report();
@@ -298,7 +299,8 @@ mod tests {
     #[test]
     fn a_small_lag_is_caught_up_by_keeping_the_schedule() {
         let period = Duration::from_millis(1);
-        // Tick 0 due 1.5 periods ago: within a five-tick allowance (room for a preempted test thread).
+        // Tick 0 due 1.5 periods ago: within a five-tick allowance (room for a preempted test
+        // thread).
         let start = Instant::now() - period * 3 / 2;
         let config = PacerConfig {
             max_behind_ticks: 5,

@@ -31,7 +31,8 @@ fn engaged(position_m: DVec3) -> DeviceState {
     }
 }
 
-/// Engages at the origin with the point at `point`, runs homing to its end, and returns the coupling.
+/// Engages at the origin with the point at `point`, runs homing to its end, and returns the
+/// coupling.
 fn homed(params: CouplingParams, point: DVec3) -> VirtualCoupling {
     let mut c = VirtualCoupling::new(params, LIMITS).expect("within the device's limits");
     let mut t = 0.0;
@@ -167,7 +168,8 @@ fn a_guidance_plane_removes_the_normal_component() {
         (rover - expected).length() < 1e-9,
         "{rover:?} vs {expected:?}"
     );
-    // The device feels the fixture: 2 cm off it at 1000 N/m pulls back 20 N, clipped to 12 N, along −z.
+    // The device feels the fixture: 2 cm off it at 1000 N/m pulls back 20 N, clipped to 12 N, along
+    // −z.
     let fb = c.feedback(DVec3::ZERO);
     assert!(
         fb.saturated && (fb.force_n - DVec3::new(0.0, 0.0, -12.0)).length() < 1e-9,
@@ -251,9 +253,9 @@ fn gains_beyond_the_device_are_refused_with_a_clear_error() {
     );
 }
 
-/// A 0.5 kg point (a light arm link's effective mass) on a 5·10⁶ N/m coupling at 1 kHz, h·ω = 3.2, past
-/// explicit Euler's limit h·ω < 2 (k < 4·m/h² = 2·10⁶ N/m):
-/// it gains energy every tick; the implicit form the step uses settles on the anchor.
+/// A 0.5 kg point (a light arm link's effective mass) on a 5·10⁶ N/m coupling at 1 kHz, h·ω = 3.2,
+/// past explicit Euler's limit h·ω < 2 (k < 4·m/h² = 2·10⁶ N/m): it gains energy every tick; the
+/// implicit form the step uses settles on the anchor.
 #[test]
 fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
     let terms = CouplingTerms {

@@ -8,8 +8,8 @@ use crate::math::DVec3;
 use crate::scenario::ScenarioError;
 
 /// Largest force a segment may reach, N. Rocky 8 weighs 229 N on Mars and nothing coresim models
-/// pushes harder than a few hundred newtons (the Honeybee preload is 155 N, a percussive impact 200 N);
-/// 1e5 N on the 62 kg rover moves it ≈ 1.6 mm in one 1 ms tick from rest, past what the step's
+/// pushes harder than a few hundred newtons (the Honeybee preload is 155 N, a percussive impact 200
+/// N); 1e5 N on the 62 kg rover moves it ≈ 1.6 mm in one 1 ms tick from rest, past what the step's
 /// linearised contacts represent. A value beyond it is a typo or a unit slip (kN for N).
 pub const MAX_FORCE_N: f64 = 1.0e5;
 /// Largest torque a segment may reach, N·m: the force bound at a 0.1 m lever (the wheel radius).

@@ -1,12 +1,13 @@
 //! Force programs: any number of loads, each a force and a torque at one point, each a timeline of
-//! segments (hold, step, ramp, sine, impulse, chirp). A file (`assets/programs/*.ron`) is parsed into a
-//! [`ProgramSpec`], then compiled against the rover's wheel and body names and the physics tick into a
-//! [`Program`], whose [`Load::value_at`] the physics thread samples once per tick without allocating.
+//! segments (hold, step, ramp, sine, impulse, chirp). A file (`assets/programs/*.ron`) is parsed
+//! into a [`ProgramSpec`], then compiled against the rover's wheel and body names and the physics
+//! tick into a [`Program`], whose [`Load::value_at`] the physics thread samples once per tick
+//! without allocating.
 //!
-//! Segment spans are half-open, `[start_s, end_s)`: at a boundary the later segment applies, and at a
-//! segment's start its value is exactly its start value (a ramp's `from`, a step's `value`). Outside
-//! every segment a channel is zero. Bounds and their reasons: [`MAX_FORCE_N`], [`MAX_TORQUE_NM`],
-//! [`MAX_OFFSET_M`].
+//! Segment spans are half-open, `[start_s, end_s)`: at a boundary the later segment applies, and at
+//! a segment's start its value is exactly its start value (a ramp's `from`, a step's `value`).
+//! Outside every segment a channel is zero. Bounds and their reasons: [`MAX_FORCE_N`],
+//! [`MAX_TORQUE_NM`], [`MAX_OFFSET_M`].
 
 mod compile;
 mod segment;
@@ -42,8 +43,8 @@ pub fn body_names(model: &Model) -> [&'static str; layout::BODY_COUNT] {
 pub enum LoadPoint {
     ToolTip,
     Chassis,
-    /// A wheel's contact patch, by wheel index (the wiring resolves it each tick from the snapshot's
-    /// contact point; `ForcePoint::Wheel` is the wheel's centre).
+    /// A wheel's contact patch, by wheel index (the wiring resolves it each tick from the
+    /// snapshot's contact point; `ForcePoint::Wheel` is the wheel's centre).
     Wheel(usize),
     /// A point fixed to body `body`, `offset_m` (m) from its origin in its frame.
     Body {
@@ -53,8 +54,8 @@ pub enum LoadPoint {
 }
 
 impl From<ForcePoint> for LoadPoint {
-    /// The same point: a `ForcePoint::Wheel` (the wheel's centre, the origin of its body) becomes that
-    /// wheel body's origin, not its contact patch.
+    /// The same point: a `ForcePoint::Wheel` (the wheel's centre, the origin of its body) becomes
+    /// that wheel body's origin, not its contact patch.
     fn from(p: ForcePoint) -> Self {
         match p {
             ForcePoint::ToolTip => LoadPoint::ToolTip,
@@ -92,8 +93,8 @@ impl Load {
         }
     }
 
-    /// When the load first acts and when it stops, s (the end is infinite for an open last segment);
-    /// `None` for a load with no segments.
+    /// When the load first acts and when it stops, s (the end is infinite for an open last
+    /// segment); `None` for a load with no segments.
     pub fn span_s(&self) -> Option<(f64, f64)> {
         match (self.force.span_s(), self.torque.span_s()) {
             (Some(a), Some(b)) => Some((a.0.min(b.0), a.1.max(b.1))),
@@ -109,7 +110,8 @@ pub struct Program {
 }
 
 impl Program {
-    /// Validates `spec` (from `file`) against the rover's `names` for a physics tick of `tick_s` (s).
+    /// Validates `spec` (from `file`) against the rover's `names` for a physics tick of `tick_s`
+    /// (s).
     pub fn compile(
         spec: &ProgramSpec,
         file: &str,
@@ -175,7 +177,8 @@ pub fn compile_loads(
     compile::loads(loads, file, field, names, tick_s)
 }
 
-/// Reads and parses a program file; syntax errors and unknown fields carry the file, line and column.
+/// Reads and parses a program file; syntax errors and unknown fields carry the file, line and
+/// column.
 pub fn load(path: &Path) -> Result<ProgramSpec, ScenarioError> {
     let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
         file: path.display().to_string(),

@@ -25,8 +25,8 @@ pub(crate) enum Shape {
         rate_hz_per_s: f64,
         phase: f64,
     },
-    /// `value` on ticks `first_tick .. first_tick + ticks` of length `tick_s` (s); a tick is the one
-    /// whose start is nearest the time asked for.
+    /// `value` on ticks `first_tick .. first_tick + ticks` of length `tick_s` (s); a tick is the
+    /// one whose start is nearest the time asked for.
     Impulse {
         value: DVec3,
         first_tick: i64,
@@ -73,7 +73,8 @@ impl Segment {
         }
     }
 
-    /// The value just before the segment's end (what a following `Hold` holds): an impulse ends at zero.
+    /// The value just before the segment's end (what a following `Hold` holds): an impulse ends at
+    /// zero.
     pub fn end_value(&self) -> DVec3 {
         match self.shape {
             Shape::Impulse { .. } => DVec3::ZERO,

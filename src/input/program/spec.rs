@@ -1,5 +1,6 @@
-//! What a force-program file says (RON, every struct `deny_unknown_fields`). Forces in N, torques in
-//! N·m, times in s, frequencies in Hz, phases in degrees (angles in files are degrees, as in scenarios).
+//! What a force-program file says (RON, every struct `deny_unknown_fields`). Forces in N, torques
+//! in N·m, times in s, frequencies in Hz, phases in degrees (angles in files are degrees, as in
+//! scenarios).
 
 use serde::Deserialize;
 
@@ -51,8 +52,8 @@ pub enum Frame {
     /// World axes (fixed while the rover moves).
     #[default]
     World,
-    /// The axes of the body the point is fixed to (tool for `ToolTip`, chassis, the wheel for `Wheel`,
-    /// the named body for `Body`): the load turns with it.
+    /// The axes of the body the point is fixed to (tool for `ToolTip`, chassis, the wheel for
+    /// `Wheel`, the named body for `Body`): the load turns with it.
     Body,
 }
 
@@ -66,8 +67,8 @@ fn open_end() -> f64 {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub enum SegmentSpec {
-    /// Holds the value the previous segment of this timeline ended on (its limit at its end), e.g. the
-    /// top of a ramp. Needs a previous segment.
+    /// Holds the value the previous segment of this timeline ended on (its limit at its end), e.g.
+    /// the top of a ramp. Needs a previous segment.
     Hold {
         start_s: f64,
         #[serde(default = "open_end")]
@@ -88,7 +89,8 @@ pub enum SegmentSpec {
         from: [f64; 3],
         to: [f64; 3],
     },
-    /// `offset + amplitude·sin(2π·frequency_hz·τ + phase)`; `amplitude` is a vector (direction and size).
+    /// `offset + amplitude·sin(2π·frequency_hz·τ + phase)`; `amplitude` is a vector (direction and
+    /// size).
     Sine {
         start_s: f64,
         #[serde(default = "open_end")]
@@ -100,16 +102,17 @@ pub enum SegmentSpec {
         #[serde(default)]
         offset: [f64; 3],
     },
-    /// A rectangular pulse of `area` (N·s or N·m·s) lasting `width_s`, on the tick grid: it occupies
-    /// the first tick at or after `start_s` and `round(width_s / tick)` ticks in all (at least one), at
-    /// height `area / (ticks · tick)`, so the ticks sampled deliver exactly `area`. It ends after them.
+    /// A rectangular pulse of `area` (N·s or N·m·s) lasting `width_s`, on the tick grid: it
+    /// occupies the first tick at or after `start_s` and `round(width_s / tick)` ticks in all (at
+    /// least one), at height `area / (ticks · tick)`, so the ticks sampled deliver exactly `area`.
+    /// It ends after them.
     Impulse {
         start_s: f64,
         width_s: f64,
         area: [f64; 3],
     },
-    /// Linear chirp from `f0_hz` at `start_s` to `f1_hz` at `end_s`:
-    /// `offset + amplitude·sin(2π(f0·τ + (f1 − f0)·τ²/(2T)) + phase)`, T = end − start. Needs an end.
+    /// Linear chirp from `f0_hz` at `start_s` to `f1_hz` at `end_s`, T = end − start:
+    /// `offset + amplitude·sin(2π(f0·τ + (f1 − f0)·τ²/(2T)) + phase)`. Needs an end.
     Chirp {
         start_s: f64,
         end_s: f64,

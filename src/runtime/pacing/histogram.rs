@@ -1,6 +1,7 @@
 //! A fixed-size log-linear histogram of durations (after HdrHistogram): recording is a few integer
 //! operations into a preallocated array (no allocation), and quantiles are within 1/32 (3.1 %) of
-//! the true value, reported as the upper edge of their bin (never optimistic). The maximum is exact.
+//! the true value, reported as the upper edge of their bin (never optimistic). The maximum is
+//! exact.
 
 use std::time::Duration;
 
