@@ -23,7 +23,7 @@ fn force_input(c: &mut Criterion) {
         bodies: &bodies,
     };
     let program = Program::compile(&program::load(&path).unwrap(), "mixed", &names, 1e-3).unwrap();
-    c.bench_function("input_program_mixed_4_loads", |b| {
+    c.bench_function("input_program_mixed_5_loads", |b| {
         let mut t = 0.0;
         b.iter(|| {
             t = (t + 1e-3) % 5.0;
