@@ -1,5 +1,6 @@
 //! The per-tick parts of force input allocate nothing: program evaluation, the scripted device, the
-//! coupling and its feedback, and the UDP link's poll and reply (counted by a global allocator).
+//! coupling and its feedback, the UDP link's poll and reply, the pacer's lateness record, and whole
+//! ticks driven by a force program (counted by a global allocator).
 
 mod common;
 
@@ -10,6 +11,7 @@ use coresim::input::program::{self, PointNames, Program};
 use coresim::input::udp::{LinkTiming, UdpLink};
 use coresim::input::wire::{DeviceDatagram, FeedbackDatagram};
 use coresim::math::{DQuat, DVec3};
+use coresim::runtime::pacing::{Pacer, PacerConfig};
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
@@ -65,10 +67,17 @@ fn a_tick_of_force_input_does_not_allocate() {
     // The counter sees allocations at all.
     assert!(allocations_during(|| vec![0u8; 16]).0 >= 1);
     let point = DVec3::new(0.5, 0.1, 0.3);
+    let period = std::time::Duration::from_millis(1);
+    let mut pacer = Pacer::new(
+        PacerConfig::for_period(period),
+        std::time::Instant::now(),
+        0,
+    );
     let (allocations, sum) = allocations_during(|| {
         let mut sum = DVec3::ZERO;
         for k in 0..2000u64 {
             let t = k as f64 * 1e-3;
+            pacer.record(std::time::Duration::from_nanos(k * 997 % 300_000));
             for load in &program.loads {
                 sum += load.value_at(t).force;
             }
@@ -92,6 +101,7 @@ fn a_tick_of_force_input_does_not_allocate() {
     assert!(coupling.active(), "the coupling was rendering");
     assert!(device.last_force_n().length() > 0.0);
     assert_eq!(link.counters().replies, 2000);
+    assert!(pacer.report().late_ticks > 0, "the lateness record ran");
     assert_eq!(
         allocations, 0,
         "allocations during 2000 ticks of force input"

@@ -229,5 +229,13 @@ fn device_addresses_parse_as_the_issue_writes_them() {
         "--device `tcp:127.0.0.1:47800`: expected udp:HOST:PORT, e.g. udp:127.0.0.1:47800"
     );
     assert!(parse_device("udp:127.0.0.1").is_err(), "a port is required");
+    let bad = LinkTiming {
+        timeout_s: f64::NAN,
+        ..LinkTiming::default()
+    };
+    let e = UdpLink::bind("127.0.0.1:0".parse().unwrap(), bad)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(e, "device link `timeout_s` = NaN s: must be finite and > 0");
     assert_eq!(coresim::input::udp::DEFAULT_BIND, "127.0.0.1:47800");
 }

@@ -95,6 +95,12 @@ pub struct LinkStatus {
 pub enum LinkError {
     #[error("--device `{value}`: {reason}")]
     Address { value: String, reason: String },
+    #[error("device link `{field}` = {value} s: must be finite and {bound}")]
+    Timing {
+        field: &'static str,
+        value: f64,
+        bound: &'static str,
+    },
     #[error("cannot open the UDP device link on {addr}: {source}")]
     Bind {
         addr: SocketAddr,
@@ -141,6 +147,21 @@ pub struct UdpLink {
 impl UdpLink {
     /// Binds a non-blocking socket on `addr` (port 0: an ephemeral port, see [`Self::local_addr`]).
     pub fn bind(addr: SocketAddr, timing: LinkTiming) -> Result<Self, LinkError> {
+        let t = &timing;
+        if !(t.timeout_s.is_finite() && t.timeout_s > 0.0) {
+            return Err(LinkError::Timing {
+                field: "timeout_s",
+                value: t.timeout_s,
+                bound: "> 0",
+            });
+        }
+        if !(t.fade_s.is_finite() && t.fade_s >= 0.0) {
+            return Err(LinkError::Timing {
+                field: "fade_s",
+                value: t.fade_s,
+                bound: "≥ 0",
+            });
+        }
         let bind = |source| LinkError::Bind { addr, source };
         let socket = UdpSocket::bind(addr).map_err(bind)?;
         socket.set_nonblocking(true).map_err(bind)?;
