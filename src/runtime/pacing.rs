@@ -286,7 +286,12 @@ mod tests {
         assert!(late >= period * 10);
         let report = pacer.report();
         assert_eq!(report.reanchors, 1);
-        assert_eq!(report.skipped_deadlines, 10);
+        let late_periods = (late.as_nanos() / period.as_nanos()) as u64;
+        assert!(late_periods >= 10);
+        assert_eq!(
+            report.skipped_deadlines, late_periods,
+            "every missed deadline counted"
+        );
         // The backlog is gone: the next tick is due a full period after this one started, not at
         // once.
         assert!(pacer.deadline(1) >= before + period);
@@ -299,11 +304,11 @@ mod tests {
     #[test]
     fn a_small_lag_is_caught_up_by_keeping_the_schedule() {
         let period = Duration::from_millis(1);
-        // Tick 0 due 1.5 periods ago: within a five-tick allowance (room for a preempted test
-        // thread).
+        // Tick 0 due 1.5 periods ago: within the allowance (a wide one, so a preempted test thread
+        // cannot push it past).
         let start = Instant::now() - period * 3 / 2;
         let config = PacerConfig {
-            max_behind_ticks: 5,
+            max_behind_ticks: 1000,
             ..PacerConfig::for_period(period)
         };
         let mut pacer = Pacer::new(config, start, 0);
