@@ -198,15 +198,14 @@ pub struct VirtualCoupling {
     phase: Phase,
     /// Link gain in [0, 1] (the UDP link's silence fade), multiplying every force.
     gain: f64,
-    terms: CouplingTerms,
     /// Fixture spring force on the device, N, device frame (before the gain).
     guidance_force_n: DVec3,
 }
 
-/// `smoothstep(s)` and its derivative in s, s clamped to [0, 1].
-fn smoothstep(s: f64) -> (f64, f64) {
+/// `smoothstep(s) = 3s² − 2s³`, s clamped to [0, 1].
+fn smoothstep(s: f64) -> f64 {
     let s = s.clamp(0.0, 1.0);
-    (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s))
+    s * s * (3.0 - 2.0 * s)
 }
 
 impl VirtualCoupling {
@@ -297,7 +296,6 @@ impl VirtualCoupling {
             limits,
             phase: Phase::Released,
             gain: 1.0,
-            terms: CouplingTerms::INACTIVE,
             guidance_force_n: DVec3::ZERO,
         })
     }
@@ -331,11 +329,6 @@ impl VirtualCoupling {
         matches!(self.phase, Phase::Homing { .. })
     }
 
-    /// This tick's terms (as last returned by [`Self::update`]).
-    pub fn terms(&self) -> CouplingTerms {
-        self.terms
-    }
-
     /// Once per tick before the step: reads the device (`device`, its workspace frame) at `t_s` (s)
     /// with the coupled point at `point_m` (m, world), and returns the terms for the step.
     pub fn update(&mut self, t_s: f64, device: &DeviceState, point_m: DVec3) -> CouplingTerms {
@@ -348,7 +341,7 @@ impl VirtualCoupling {
             self.phase = Phase::Homing { since_s: t_s };
         }
         self.guidance_force_n = DVec3::ZERO;
-        self.terms = match self.phase {
+        match self.phase {
             Phase::Released => CouplingTerms {
                 anchor_m: handle_m,
                 anchor_velocity_mps: handle_mps,
@@ -360,7 +353,7 @@ impl VirtualCoupling {
                 } else {
                     1.0
                 };
-                let (blend, _) = smoothstep(s);
+                let blend = smoothstep(s);
                 if s >= 1.0 {
                     // Homed: fix the offset so the proxy sits on the point, and start rendering.
                     self.phase = Phase::Active {
@@ -376,8 +369,7 @@ impl VirtualCoupling {
                 }
             }
             Phase::Active { .. } => self.active_terms(handle_m, handle_mps),
-        };
-        self.terms
+        }
     }
 
     fn active_terms(&mut self, handle_m: DVec3, handle_mps: DVec3) -> CouplingTerms {

@@ -213,10 +213,6 @@ impl Pacer {
         }
     }
 
-    pub fn histogram(&self) -> &DurationHistogram {
-        &self.lateness
-    }
-
     /// The figures so far.
     pub fn report(&self) -> PacingReport {
         let h = &self.lateness;

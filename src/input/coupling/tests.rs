@@ -184,12 +184,21 @@ fn a_guidance_plane_removes_the_normal_component() {
 fn a_line_fixture_keeps_only_the_component_along_it() {
     let point = DVec3::new(1.4, 0.2, 0.5);
     let axis = DVec3::new(1.0, 1.0, 0.0);
-    let mut p = params();
-    p.guidance = Some(Guidance::Line {
+    // Set on engage, as the wiring does for the tool axis.
+    let mut c = homed(params(), point);
+    let zero = Guidance::Line {
+        point_m: point,
+        direction: DVec3::ZERO,
+    };
+    assert!(
+        c.set_guidance(Some(zero)).is_err(),
+        "a zero direction is refused"
+    );
+    c.set_guidance(Some(Guidance::Line {
         point_m: point,
         direction: axis,
-    });
-    let mut c = homed(p, point);
+    }))
+    .unwrap();
     let terms = c.update(1.0, &engaged(DVec3::new(0.01, -0.02, 0.005)), point);
     let rover = terms.force(point, DVec3::ZERO);
     assert!(
