@@ -36,8 +36,11 @@
 use super::device::{DeviceLimits, DeviceState};
 use crate::math::{DQuat, DVec3};
 
+mod spec;
 #[cfg(test)]
 mod tests;
+
+pub use spec::{CouplingSpec, GuidanceSpec};
 
 /// Device workspace → world: `x_world = offset_m + rotation·(scale·x_device)`.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,5 +1,6 @@
 use super::*;
 use crate::input::device::BUTTON_ENGAGED;
+use crate::input::program::LoadPoint;
 
 const LIMITS: DeviceLimits = DeviceLimits {
     max_force_n: 12.0,
@@ -293,4 +294,59 @@ fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
     let received =
         terms.rhs_force(xi - vi * h) - vi * (terms.damping_ns_per_m + h * terms.stiffness_n_per_m);
     assert!((received - terms.force(xi, vi)).length() < 1e-9);
+}
+
+fn from_file(text: &str) -> Result<(LoadPoint, VirtualCoupling), crate::scenario::ScenarioError> {
+    let spec: CouplingSpec = ron::Options::default().from_str(text).expect("parses");
+    let wheels = ["lf", "lm", "lr", "rf", "rm", "rr"];
+    let bodies = ["chassis", "arm_elbow", "tool"];
+    let names = crate::input::program::PointNames {
+        wheels: &wheels,
+        bodies: &bodies,
+    };
+    spec.compile("c.ron", "device.coupling", &names, LIMITS)
+}
+
+#[test]
+fn a_coupling_file_states_only_what_it_changes_and_bad_values_name_the_field() {
+    let (point, _) = from_file("Coupling()").expect("the defaults fit the default device");
+    assert_eq!(point, LoadPoint::ToolTip);
+    let (point, _) = from_file("Coupling(point: Wheel(\"rf\"), guidance: Some(Line(point_m: (0, 0, 0), direction: (1, 0, 0))))").unwrap();
+    assert_eq!(point, LoadPoint::Wheel(3));
+    // The device frame turned 90° about z: the device's +x moves the proxy along world +y.
+    let (_, mut turned) =
+        from_file("Coupling(workspace_rotation_deg: (0, 0, 90), homing_s: 0)").unwrap();
+    let handle = engaged(DVec3::new(0.01, 0.0, 0.0));
+    turned.update(0.0, &engaged(DVec3::ZERO), DVec3::ZERO);
+    let f = turned
+        .update(0.001, &handle, DVec3::ZERO)
+        .force(DVec3::ZERO, DVec3::ZERO);
+    assert!(
+        (f - DVec3::new(0.0, 0.01 * 5.0 * 2000.0, 0.0)).length() < 1e-9,
+        "{f:?}"
+    );
+    let e = from_file("Coupling(stiffness_n_per_m: 40000)")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with(
+            "c.ron: field `device.coupling.stiffness_n_per_m` = 40000: × workspace scale 5 × force \
+             scale 0.1 = 20000 N/m at the device, above its max stiffness 14500 N/m"
+        ),
+        "{e}"
+    );
+    let e = from_file("Coupling(workspace_scale: -1)")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("field `device.coupling.workspace_scale` = -1: must be finite and > 0"),
+        "{e}"
+    );
+    let e = from_file("Coupling(point: Body(name: \"forearm\", offset_m: (0, 0, 0)))")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("field `device.coupling.point`") && e.contains("unknown body `forearm`"),
+        "{e}"
+    );
 }

@@ -120,6 +120,21 @@ fn load(
     })
 }
 
+/// Resolves a point on its own (a device coupling's); errors name `file` and `field`.
+pub(super) fn resolve_point(
+    spec: &LoadPointSpec,
+    file: &str,
+    field: &str,
+    names: &PointNames,
+) -> Result<LoadPoint, ScenarioError> {
+    // A point never reads the tick.
+    let ctx = Ctx {
+        file,
+        tick_s: f64::NAN,
+    };
+    point(&ctx, spec, field, names)
+}
+
 fn point(
     ctx: &Ctx,
     spec: &LoadPointSpec,

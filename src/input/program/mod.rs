@@ -177,6 +177,17 @@ pub fn compile_loads(
     compile::loads(loads, file, field, names, tick_s)
 }
 
+/// Resolves one point (as a device coupling names it) against `names`; errors name `file` and
+/// `field`.
+pub fn resolve_point(
+    spec: &LoadPointSpec,
+    file: &str,
+    field: &str,
+    names: &PointNames,
+) -> Result<LoadPoint, ScenarioError> {
+    compile::resolve_point(spec, file, field, names)
+}
+
 /// Reads and parses a program file; syntax errors and unknown fields carry the file, line and
 /// column.
 pub fn load(path: &Path) -> Result<ProgramSpec, ScenarioError> {
