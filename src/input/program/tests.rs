@@ -267,3 +267,25 @@ fn a_push_point_keeps_its_meaning() {
         }
     );
 }
+
+#[test]
+fn no_gap_opens_at_a_seam_whatever_the_rounding() {
+    // 0.1 + 0.2 is not 0.3 in binary: a file may write a seam one way on one side and the other way
+    // on the other. Within 1 ns the segments touch, and no time near the seam falls between them.
+    let load = one("Program(loads: [Load(point: Chassis, force: [
+            Ramp(start_s: 0.1, end_s: 0.3, from: (1, 0, 0), to: (2, 0, 0)),
+            Step(start_s: 0.30000000000000004, end_s: 0.7, value: (2, 0, 0)),
+            Hold(start_s: 0.7),
+        ])])");
+    for seam in [0.3_f64, 0.30000000000000004, 0.7] {
+        let mut t = seam;
+        for _ in 0..50 {
+            t = t.next_down();
+        }
+        for _ in 0..100 {
+            let fx = load.value_at(t).force.x;
+            assert!((1.99..=2.0).contains(&fx), "t = {t:e}: {fx}");
+            t = t.next_up();
+        }
+    }
+}
