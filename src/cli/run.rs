@@ -9,7 +9,7 @@ use std::time::Duration;
 use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
 use crate::render::Camera;
-use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions};
+use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions, Summary};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -44,18 +44,40 @@ pub struct Args {
     /// Frame size, pixels.
     #[arg(long, default_value = "640x480")]
     pub size: String,
+    /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
+    /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.
+    #[arg(long, value_name = "RUN.csv")]
+    pub replay: Option<PathBuf>,
     /// Show the live simulation in a window (paced in real time; needs the `window` cargo feature).
     #[arg(long)]
     pub window: bool,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    let prepared = load_prepared(&args.scenario, &args.overrides)?;
+    execute(&args, prepared, |summary| serde_json::json!(summary))
+}
+
+/// Runs `prepared` as `args` say: prints the summary, then calls `report` with it and writes what it
+/// returns as the summary JSON (`--summary`).
+pub fn execute(
+    args: &Args,
+    prepared: Prepared,
+    report: impl FnOnce(&Summary) -> serde_json::Value,
+) -> anyhow::Result<()> {
     let Prepared {
         model,
         script,
         start,
-    } = load_prepared(&args.scenario, &args.overrides)?;
-    let duration = args.duration.unwrap_or(script.duration_s);
+    } = prepared;
+    let replay = match &args.replay {
+        Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
+        None => None,
+    };
+    let duration = match &replay {
+        Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
+        None => args.duration.unwrap_or(script.duration_s),
+    };
     anyhow::ensure!(
         duration.is_finite() && duration > 0.0,
         "--duration {duration}: must be > 0"
@@ -80,11 +102,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let latest = args.window.then(LatestSnapshot::default);
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
-    let ramped = script.pushes.iter().any(|p| p.ramp_s > 0.0);
+    let ramped = replay.is_none() && !script.program.loads.is_empty();
+    let sources = match replay {
+        Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
+        None => script.sources()?,
+    };
     let mut running = runtime::run(
         model.clone(),
         start.clone(),
-        script.sources()?,
+        sources,
         RunOptions {
             ticks,
             pacing: if args.realtime || args.window {
@@ -123,7 +149,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     println!("{}", outcome.summary);
     if ramped && outcome.summary.slipped {
         println!(
-            "  note: under a ramp the force at slip includes what the ramp added while the wheels slid {:.1} mm;\n        \
+            "  note: under a rising push the force at slip includes what was added while the wheels slid {:.1} mm;\n        \
              the force the rover holds (ramp, then hold) is what `coresim sweep` bisects for",
             1e3 * outcome.summary.slip_threshold_m
         );
@@ -135,8 +161,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             outcome.summary.ticks
         );
     }
+    let json = report(&outcome.summary);
     if let Some(path) = &args.summary {
-        super::common::write_json(path, &outcome.summary)?;
+        super::common::write_json(path, &json)?;
         println!("  summary: {}", path.display());
     }
     if let Some(writer) = &frames {
