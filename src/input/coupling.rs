@@ -35,6 +35,8 @@
 
 use super::device::{DeviceLimits, DeviceState};
 use crate::math::{DQuat, DVec3};
+use crate::model::ForcePoint;
+use crate::sim::Spring;
 
 mod spec;
 #[cfg(test)]
@@ -148,6 +150,17 @@ impl CouplingTerms {
         stiffness_n_per_m: 0.0,
         damping_ns_per_m: 0.0,
     };
+
+    /// These terms as the step's implicit coupling spring at `point` (`Inputs::add_spring`).
+    pub fn spring(&self, point: ForcePoint) -> Spring {
+        Spring {
+            point,
+            anchor_m: self.anchor_m,
+            anchor_velocity_mps: self.anchor_velocity_mps,
+            stiffness_n_per_m: self.stiffness_n_per_m,
+            damping_ns_per_m: self.damping_ns_per_m,
+        }
+    }
 
     /// The part of the force known at the start of the tick, N, world: `k·(x_a − x) + c·v_a` for
     /// the point at `point_m` (m), the `f₀` the implicit step adds (its `−c·v` term rides on `v⁺`).
