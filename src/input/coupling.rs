@@ -1,42 +1,48 @@
 //! The virtual coupling between a haptic device and a point on the rover (after SAI2's
-//! `HapticDeviceController` and CHAI3D's generic device): the device handle, scaled, rotated and offset
-//! from its workspace into the world, moves a **proxy**; a spring–damper between the proxy and the
-//! coupled point pulls the rover; the device renders the opposite force, scaled down and limited.
+//! `HapticDeviceController` and CHAI3D's generic device): the device handle, scaled, rotated and
+//! offset from its workspace into the world, moves a **proxy**; a spring–damper between the proxy
+//! and the coupled point pulls the rover; the device renders the opposite force, scaled down and
+//! limited.
 //!
 //! ## How the step uses it (implicit, like the contact springs)
-//! Once per tick, before the step, [`VirtualCoupling::update`] takes the device state and the coupled
-//! point's world position and returns [`CouplingTerms`]: the anchor (proxy position `x_a` and velocity
-//! `v_a`, world), the stiffness `k` (N/m) and the damping `c` (N·s/m), isotropic. The force on the rover
-//! at the point is `F = k·(x_a − x) + c·(v_a − v)` ([`CouplingTerms::force`], the explicit form). The
-//! step treats it implicitly, exactly as it treats a contact spring (`sim::step`: `(M + h·Σ(c + h·k)·JᵀJ)
-//! ·v⁺ = M·v + h·f₀`): with the point's translational Jacobian `J` it adds `h·(c + h·k)·JᵀJ` (the
-//! three axes, isotropic) to the left-hand side and `Jᵀ·f₀` to `f₀`, where
-//! `f₀ = k·(x_a − x) + c·v_a` ([`CouplingTerms::rhs_force`]: the `−c·v` part is on the left, carried by
-//! `v⁺`). A stiff coupling is then stable at 1 kHz for any `k` (a test integrates a 0.5 kg point at
-//! 5·10⁶ N/m both ways: explicit diverges, this form settles; explicit Euler would need
-//! `k < 4·m_eff/h²`, m_eff the effective mass Λ the point presents). The force the rover received over the
-//! tick is `F(x + h·v⁺, v⁺) = f₀ − (c + h·k)·J·v⁺`; give it to [`VirtualCoupling::feedback`] for the
-//! device's force.
+//! Once per tick, before the step, [`VirtualCoupling::update`] takes the device state and the
+//! coupled point's world position and returns [`CouplingTerms`]: the anchor (proxy position `x_a`
+//! and velocity `v_a`, world), the stiffness `k` (N/m) and the damping `c` (N·s/m), isotropic. The
+//! force on the rover at the point is `F = k·(x_a − x) + c·(v_a − v)` ([`CouplingTerms::force`],
+//! the explicit form). The step treats it implicitly, exactly as it treats a contact spring
+//! (`sim::step`: `(M + h·Σ(c + h·k)·JᵀJ)·v⁺ = M·v + h·f₀`): with the point's translational
+//! Jacobian `J` it adds `h·(c + h·k)·JᵀJ` (the three axes, isotropic) to the left-hand side and
+//! `Jᵀ·f₀` to `f₀`, where `f₀ = k·(x_a − x) + c·v_a` ([`CouplingTerms::rhs_force`]: the `−c·v` part
+//! is on the left, carried by `v⁺`). A stiff coupling is then stable at 1 kHz for any `k` (a test
+//! integrates a 0.5 kg point at 5·10⁶ N/m both ways: explicit diverges, this form settles; explicit
+//! Euler would need `k < 4·m_eff/h²`, m_eff the effective mass Λ the point presents). The force the
+//! rover received over the tick is `F(x + h·v⁺, v⁺) = f₀ − (c + h·k)·J·v⁺`; give it to
+//! [`VirtualCoupling::feedback`] for the device's force.
 //!
 //! ## Homing
 //! When the device is engaged (button bit 0), the proxy eases from where the handle maps onto the
 //! coupled point over `homing_s` (a smoothstep blend, tracking both as they move), with no force on
-//! either side; at the end of homing the workspace offset is fixed so the proxy sits on the point, and
-//! force is rendered from then on, starting at zero spring extension (no jump; the damping term starts
-//! with it). Releasing the button disengages at once.
+//! either side; at the end of homing the workspace offset is fixed so the proxy sits on the point,
+//! and force is rendered from then on, starting at zero spring extension (no jump; the damping term
+//! starts with it). Releasing the button disengages at once.
 //!
 //! ## Guidance fixtures
 //! A [`Guidance`] plane or line (world) holds the proxy: the proxy is the handle's mapped point
-//! projected onto it, so the rover feels no force across the fixture from handle motion across it (the
-//! coupling still pulls the point back onto the fixture if the point leaves it); the device feels the
-//! fixture as a spring of `guidance_stiffness_n_per_m` (device side) toward it. Place the fixture
-//! through the coupled point (e.g. the tool axis through the tool tip when engaging).
+//! projected onto it, so the rover feels no force across the fixture from handle motion across it
+//! (the coupling still pulls the point back onto the fixture if the point leaves it); the device
+//! feels the fixture as a spring of `guidance_stiffness_n_per_m` (device side) toward it. Place the
+//! fixture through the coupled point (e.g. the tool axis through the tool tip when engaging).
 
 use super::device::{DeviceLimits, DeviceState};
 use crate::math::{DQuat, DVec3};
+use crate::model::ForcePoint;
+use crate::sim::Spring;
 
+mod spec;
 #[cfg(test)]
 mod tests;
+
+pub use spec::{CouplingSpec, GuidanceSpec};
 
 /// Device workspace → world: `x_world = offset_m + rotation·(scale·x_device)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,7 +72,8 @@ impl Mapping {
 pub enum Guidance {
     /// The plane through `point_m` (m) with normal `normal` (any length > 0).
     Plane { point_m: DVec3, normal: DVec3 },
-    /// The line through `point_m` (m) along `direction` (any length > 0): "push only along the tool axis".
+    /// The line through `point_m` (m) along `direction` (any length > 0): "push only along the tool
+    /// axis".
     Line { point_m: DVec3, direction: DVec3 },
 }
 
@@ -144,8 +151,19 @@ impl CouplingTerms {
         damping_ns_per_m: 0.0,
     };
 
-    /// The part of the force known at the start of the tick, N, world: `k·(x_a − x) + c·v_a` for the
-    /// point at `point_m` (m), the `f₀` the implicit step adds (its `−c·v` term rides on `v⁺`).
+    /// These terms as the step's implicit coupling spring at `point` (`Inputs::add_spring`).
+    pub fn spring(&self, point: ForcePoint) -> Spring {
+        Spring {
+            point,
+            anchor_m: self.anchor_m,
+            anchor_velocity_mps: self.anchor_velocity_mps,
+            stiffness_n_per_m: self.stiffness_n_per_m,
+            damping_ns_per_m: self.damping_ns_per_m,
+        }
+    }
+
+    /// The part of the force known at the start of the tick, N, world: `k·(x_a − x) + c·v_a` for
+    /// the point at `point_m` (m), the `f₀` the implicit step adds (its `−c·v` term rides on `v⁺`).
     pub fn rhs_force(&self, point_m: DVec3) -> DVec3 {
         (self.anchor_m - point_m) * self.stiffness_n_per_m
             + self.anchor_velocity_mps * self.damping_ns_per_m
@@ -196,15 +214,14 @@ pub struct VirtualCoupling {
     phase: Phase,
     /// Link gain in [0, 1] (the UDP link's silence fade), multiplying every force.
     gain: f64,
-    terms: CouplingTerms,
     /// Fixture spring force on the device, N, device frame (before the gain).
     guidance_force_n: DVec3,
 }
 
-/// `smoothstep(s)` and its derivative in s, s clamped to [0, 1].
-fn smoothstep(s: f64) -> (f64, f64) {
+/// `smoothstep(s) = 3s² − 2s³`, s clamped to [0, 1].
+fn smoothstep(s: f64) -> f64 {
     let s = s.clamp(0.0, 1.0);
-    (s * s * (3.0 - 2.0 * s), 6.0 * s * (1.0 - s))
+    s * s * (3.0 - 2.0 * s)
 }
 
 impl VirtualCoupling {
@@ -295,7 +312,6 @@ impl VirtualCoupling {
             limits,
             phase: Phase::Released,
             gain: 1.0,
-            terms: CouplingTerms::INACTIVE,
             guidance_force_n: DVec3::ZERO,
         })
     }
@@ -309,7 +325,8 @@ impl VirtualCoupling {
         Ok(())
     }
 
-    /// Sets the link gain in [0, 1] (clamped; the UDP link's silence fade): every force scales by it.
+    /// Sets the link gain in [0, 1] (clamped; the UDP link's silence fade): every force scales by
+    /// it.
     pub fn set_gain(&mut self, gain: f64) {
         self.gain = if gain.is_nan() {
             0.0
@@ -328,11 +345,6 @@ impl VirtualCoupling {
         matches!(self.phase, Phase::Homing { .. })
     }
 
-    /// This tick's terms (as last returned by [`Self::update`]).
-    pub fn terms(&self) -> CouplingTerms {
-        self.terms
-    }
-
     /// Once per tick before the step: reads the device (`device`, its workspace frame) at `t_s` (s)
     /// with the coupled point at `point_m` (m, world), and returns the terms for the step.
     pub fn update(&mut self, t_s: f64, device: &DeviceState, point_m: DVec3) -> CouplingTerms {
@@ -345,7 +357,7 @@ impl VirtualCoupling {
             self.phase = Phase::Homing { since_s: t_s };
         }
         self.guidance_force_n = DVec3::ZERO;
-        self.terms = match self.phase {
+        match self.phase {
             Phase::Released => CouplingTerms {
                 anchor_m: handle_m,
                 anchor_velocity_mps: handle_mps,
@@ -357,7 +369,7 @@ impl VirtualCoupling {
                 } else {
                     1.0
                 };
-                let (blend, _) = smoothstep(s);
+                let blend = smoothstep(s);
                 if s >= 1.0 {
                     // Homed: fix the offset so the proxy sits on the point, and start rendering.
                     self.phase = Phase::Active {
@@ -373,8 +385,7 @@ impl VirtualCoupling {
                 }
             }
             Phase::Active { .. } => self.active_terms(handle_m, handle_mps),
-        };
-        self.terms
+        }
     }
 
     fn active_terms(&mut self, handle_m: DVec3, handle_mps: DVec3) -> CouplingTerms {

@@ -1,11 +1,10 @@
 //! The UDP device link (wire format v1, [`super::wire`]): a non-blocking socket the physics thread
-//! polls once per tick. Each poll drains the pending datagrams (up to [`MAX_PER_POLL`]) into one fixed
-//! buffer (no allocation),
-//! keeps the newest valid one, and drops and counts the rest; [`UdpLink::reply`] answers the address of
-//! the last valid datagram. When the device falls silent for longer than `timeout_s` the link's gain
-//! fades linearly to zero over `fade_s` (the coupling multiplies its force by it: safe), and when
-//! datagrams come back it rises to one over `fade_s` again, so a device that moved while silent is not
-//! yanked.
+//! polls once per tick. Each poll drains the pending datagrams (up to [`MAX_PER_POLL`]) into one
+//! fixed buffer (no allocation), keeps the newest valid one, and drops and counts the rest;
+//! [`UdpLink::reply`] answers the address of the last valid datagram. When the device falls silent
+//! for longer than `timeout_s` the link's gain fades linearly to zero over `fade_s` (the coupling
+//! multiplies its force by it: safe), and when datagrams come back it rises to one over `fade_s`
+//! again, so a device that moved while silent is not yanked.
 //!
 //! Times are seconds on whatever monotonic clock the caller polls with (the paced physics thread's;
 //! tests pass their own), so the link itself is deterministic.
@@ -15,6 +14,10 @@ use super::wire::{DEVICE_LEN, DeviceDatagram, FeedbackDatagram, WireError};
 use serde::Serialize;
 use std::io::ErrorKind;
 use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
+
+// The wire's engaged flag is the device's clutch button: the link passes the flags through as
+// buttons.
+const _: () = assert!(super::wire::DEVICE_ENGAGED == super::device::BUTTON_ENGAGED);
 
 /// Where the link listens unless told otherwise: loopback only.
 pub const DEFAULT_BIND: &str = "127.0.0.1:47800";
@@ -50,9 +53,9 @@ impl Default for LinkTiming {
 pub struct LinkCounters {
     /// Datagrams read, good or bad.
     pub received: u64,
-    /// Valid datagrams that became the newest state.
+    /// Valid datagrams newer than every one before: each became the newest state.
     pub accepted: u64,
-    /// Valid datagrams overtaken by a newer one in the same poll (never applied).
+    /// Of the accepted, those overtaken by a newer one in the same poll (never applied).
     pub superseded: u64,
     /// Shorter than the format.
     pub short: u64,
@@ -92,6 +95,12 @@ pub struct LinkStatus {
 pub enum LinkError {
     #[error("--device `{value}`: {reason}")]
     Address { value: String, reason: String },
+    #[error("device link `{field}` = {value} s: must be finite and {bound}")]
+    Timing {
+        field: &'static str,
+        value: f64,
+        bound: &'static str,
+    },
     #[error("cannot open the UDP device link on {addr}: {source}")]
     Bind {
         addr: SocketAddr,
@@ -138,6 +147,21 @@ pub struct UdpLink {
 impl UdpLink {
     /// Binds a non-blocking socket on `addr` (port 0: an ephemeral port, see [`Self::local_addr`]).
     pub fn bind(addr: SocketAddr, timing: LinkTiming) -> Result<Self, LinkError> {
+        let t = &timing;
+        if !(t.timeout_s.is_finite() && t.timeout_s > 0.0) {
+            return Err(LinkError::Timing {
+                field: "timeout_s",
+                value: t.timeout_s,
+                bound: "> 0",
+            });
+        }
+        if !(t.fade_s.is_finite() && t.fade_s >= 0.0) {
+            return Err(LinkError::Timing {
+                field: "fade_s",
+                value: t.fade_s,
+                bound: "≥ 0",
+            });
+        }
         let bind = |source| LinkError::Bind { addr, source };
         let socket = UdpSocket::bind(addr).map_err(bind)?;
         socket.set_nonblocking(true).map_err(bind)?;
@@ -177,8 +201,8 @@ impl UdpLink {
             let (len, from) = match self.socket.recv_from(&mut self.buffer) {
                 Ok(got) => got,
                 Err(e) if e.kind() == ErrorKind::WouldBlock => break,
-                // An error queued on the socket (e.g. ICMP port unreachable): counted, read again next
-                // tick.
+                // An error queued on the socket (e.g. ICMP port unreachable): counted, read again
+                // next tick.
                 Err(_) => {
                     self.counters.receive_errors += 1;
                     break;
@@ -238,8 +262,8 @@ impl UdpLink {
         }
     }
 
-    /// Sends `feedback` to the last valid datagram's address, if any. Never blocks; a refused send is
-    /// counted, not an error (the device may have gone).
+    /// Sends `feedback` to the last valid datagram's address, if any. Never blocks; a refused send
+    /// is counted, not an error (the device may have gone).
     pub fn reply(&mut self, feedback: &FeedbackDatagram) {
         let Some(peer) = self.peer else { return };
         match self.socket.send_to(&feedback.encode(), peer) {
