@@ -442,7 +442,7 @@ const OPTIONAL_KEYS: &[&str] = &[
     "mean_rpm",
     "paper_slope",
     "quasi_static_n",
-    "realtime_lag_s",
+    "pacing",
     "rock_force_n",
     "slip",
     "slip_applied_force_n",

@@ -151,7 +151,7 @@ fn stale_sequences_and_a_seeded_burst_of_garbage_are_dropped_and_counted() {
     assert_eq!(status.device.unwrap().position_m.x, 0.11);
     assert_eq!(
         c.received,
-        c.accepted + c.superseded + c.stale + c.short + c.wrong_magic + c.malformed,
+        c.accepted + c.stale + c.short + c.wrong_magic + c.malformed,
         "every datagram is accounted for"
     );
 }
@@ -229,5 +229,13 @@ fn device_addresses_parse_as_the_issue_writes_them() {
         "--device `tcp:127.0.0.1:47800`: expected udp:HOST:PORT, e.g. udp:127.0.0.1:47800"
     );
     assert!(parse_device("udp:127.0.0.1").is_err(), "a port is required");
+    let bad = LinkTiming {
+        timeout_s: f64::NAN,
+        ..LinkTiming::default()
+    };
+    let e = UdpLink::bind("127.0.0.1:0".parse().unwrap(), bad)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(e, "device link `timeout_s` = NaN s: must be finite and > 0");
     assert_eq!(coresim::input::udp::DEFAULT_BIND, "127.0.0.1:47800");
 }

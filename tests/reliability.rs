@@ -447,10 +447,16 @@ fn a_zero_tick_run_is_an_error() {
 
 #[test]
 fn a_realtime_run_that_falls_behind_says_so_and_fails() {
-    // `--realtime` falling behind ended with exit 0. Rendering every tick on the CPU adapter takes
-    // several ms per 1 ms tick, so this run cannot keep up.
+    // `--realtime` falling behind ended with exit 0. At 20 kHz with the ultrasonic tool at its finest
+    // sub-step and every tick recorded, a free run on this 2-core machine takes ≈ 2 s per simulated
+    // second, so the paced run cannot keep up.
     let dir = common::scratch("rel_realtime");
-    let scenario = common::asset("rocky8_flat.ron");
+    let scenario = write(
+        &dir,
+        "slow.ron",
+        "(tick_rate_hz: 20000, tool: Some(Ultrasonic((max_substep_s: 1e-7, mount: Some(())))), \
+         tool_start_s: 0.0)",
+    );
     let summary = dir.join("summary.json");
     let out = coresim(&[
         "run",
@@ -458,20 +464,21 @@ fn a_realtime_run_that_falls_behind_says_so_and_fails() {
         "--duration",
         "0.3",
         "--realtime",
-        "--frames",
-        s(&dir.join("frames")),
-        "--fps",
-        "1000",
-        "--size",
-        "320x240",
+        "--record",
+        s(&dir.join("run.csv")),
         "--summary",
         s(&summary),
     ]);
-    assert_refused(&out, &["--realtime", "fell behind"]);
+    assert_refused(&out, &["--realtime", "fell behind", "deadlines skipped"]);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
-    let lag = json["realtime_lag_s"].as_f64().expect("lag recorded");
-    assert!(lag > coresim::runtime::REALTIME_LAG_LIMIT_S, "lag {lag} s");
+    let skipped = json["pacing"]["skipped_deadlines"]
+        .as_f64()
+        .expect("pacing recorded");
+    assert!(
+        skipped / 20_000.0 > coresim::runtime::REALTIME_LAG_LIMIT_S,
+        "{skipped} deadlines skipped"
+    );
 }
 
 #[test]

@@ -202,14 +202,15 @@ pub fn execute(
         return Err(anyhow::anyhow!("{d}; likely cause: {cause}")
             .context("the run stopped early; everything before the divergence was recorded"));
     }
-    if let Some(lag) = outcome
-        .summary
-        .realtime_lag_s
-        .filter(|l| *l > runtime::REALTIME_LAG_LIMIT_S)
-    {
-        anyhow::bail!(
-            "--realtime: the physics fell behind the wall clock by up to {lag:.3} s (more than {} s); \
-             the run took {:.3} s for {:.3} s of simulated time",
+    if let Some(p) = &outcome.summary.pacing {
+        // The pacer re-anchors rather than burst a backlog: every deadline it skipped is a tick of
+        // simulated time the run fell behind the wall clock.
+        let behind_s = p.skipped_deadlines as f64 * model.dt_s;
+        anyhow::ensure!(
+            behind_s <= runtime::REALTIME_LAG_LIMIT_S,
+            "--realtime: the physics fell behind the wall clock by {behind_s:.3} s ({} deadlines \
+             skipped; more than {} s): the run took {:.3} s for {:.3} s of simulated time",
+            p.skipped_deadlines,
             runtime::REALTIME_LAG_LIMIT_S,
             outcome.summary.wall_s,
             outcome.summary.sim_time_s

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::mpsc::{Receiver, sync_channel};
+use std::sync::mpsc::{Receiver, TrySendError, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
@@ -11,7 +11,7 @@ use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
 use super::interrupt::StopFlag;
 use super::latest::LatestSnapshot;
-use super::pacing::{Pacing, wait};
+use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
 use super::summary::Summary;
 use crate::model::Model;
@@ -147,12 +147,16 @@ pub fn run(
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
             let mut input_error = None;
-            let mut late = std::time::Duration::ZERO;
+            let mut pacer = (opts.pacing == Pacing::Realtime)
+                .then(|| Pacer::new(PacerConfig::for_period(model.tick), start, state.tick));
+            let mut frames_dropped = 0u64;
             while state.tick < end_tick {
                 if opts.stop.as_ref().is_some_and(StopFlag::requested) {
                     break;
                 }
-                late = late.max(wait(opts.pacing, start, model.tick, state.tick));
+                if let Some(p) = pacer.as_mut() {
+                    p.wait(state.tick);
+                }
                 match tick_once(&model, &mut state, &mut sources) {
                     Ok(()) => {}
                     Err(TickError::Diverged(d)) => {
@@ -172,9 +176,23 @@ pub fn run(
                 }
                 if let (Some(tx), Some(every)) = (&tap_tx, opts.tap_every)
                     && snap.tick.is_multiple_of(every)
-                    && tx.send(*snap).is_err()
                 {
-                    break;
+                    // Paced, a slow consumer costs frames, never ticks; free-running, it is waited
+                    // for, so headless frames are all there and deterministic.
+                    let sent = if pacer.is_some() {
+                        match tx.try_send(*snap) {
+                            Err(TrySendError::Full(_)) => {
+                                frames_dropped += 1;
+                                Ok(())
+                            }
+                            other => other.map_err(|_| ()),
+                        }
+                    } else {
+                        tx.send(*snap).map_err(|_| ())
+                    };
+                    if sent.is_err() {
+                        break;
+                    }
                 }
                 if let Some(latest) = &opts.latest {
                     latest.offer(snap);
@@ -202,8 +220,8 @@ pub fn run(
                 && state.tick < end_tick
                 && opts.stop.as_ref().is_some_and(StopFlag::requested);
             summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
-            summary.realtime_lag_s =
-                (opts.pacing == Pacing::Realtime).then_some(late.as_secs_f64());
+            summary.pacing = pacer.map(|p| p.report());
+            summary.frames_dropped = frames_dropped;
             Ok(RunOutcome {
                 summary,
                 state,

@@ -87,8 +87,11 @@ pub struct Summary {
     pub divergence_cause: Option<String>,
     /// Whether a signal (SIGINT, SIGTERM) stopped the run before its end; `ticks` says where.
     pub interrupted: bool,
-    /// Paced runs: the most a tick started behind its wall-clock deadline, s (`None`: not paced).
-    pub realtime_lag_s: Option<f64>,
+    /// Start lateness of the paced ticks (`--realtime`, `--window`); null for a free-running run.
+    pub pacing: Option<super::pacing::PacingReport>,
+    /// Frames a paced run did not hand to a renderer that was still busy (ticks are never held back
+    /// for frames).
+    pub frames_dropped: u64,
 }
 
 impl Summary {
@@ -134,7 +137,8 @@ impl Summary {
             diverged,
             divergence_cause: None,
             interrupted: false,
-            realtime_lag_s: None,
+            pacing: None,
+            frames_dropped: 0,
         }
     }
 }
@@ -242,6 +246,16 @@ impl std::fmt::Display for Summary {
         }
         if self.interrupted {
             writeln!(f, "  INTERRUPTED at t = {:.3} s", self.sim_time_s)?;
+        }
+        if let Some(p) = &self.pacing {
+            writeln!(f, "  {}", p.line())?;
+        }
+        if self.frames_dropped > 0 {
+            writeln!(
+                f,
+                "  {} frames dropped: the renderer fell behind the paced physics",
+                self.frames_dropped
+            )?;
         }
         write!(
             f,

@@ -1,5 +1,6 @@
 use super::*;
 use crate::input::device::BUTTON_ENGAGED;
+use crate::input::program::LoadPoint;
 
 const LIMITS: DeviceLimits = DeviceLimits {
     max_force_n: 12.0,
@@ -31,7 +32,8 @@ fn engaged(position_m: DVec3) -> DeviceState {
     }
 }
 
-/// Engages at the origin with the point at `point`, runs homing to its end, and returns the coupling.
+/// Engages at the origin with the point at `point`, runs homing to its end, and returns the
+/// coupling.
 fn homed(params: CouplingParams, point: DVec3) -> VirtualCoupling {
     let mut c = VirtualCoupling::new(params, LIMITS).expect("within the device's limits");
     let mut t = 0.0;
@@ -167,7 +169,8 @@ fn a_guidance_plane_removes_the_normal_component() {
         (rover - expected).length() < 1e-9,
         "{rover:?} vs {expected:?}"
     );
-    // The device feels the fixture: 2 cm off it at 1000 N/m pulls back 20 N, clipped to 12 N, along −z.
+    // The device feels the fixture: 2 cm off it at 1000 N/m pulls back 20 N, clipped to 12 N, along
+    // −z.
     let fb = c.feedback(DVec3::ZERO);
     assert!(
         fb.saturated && (fb.force_n - DVec3::new(0.0, 0.0, -12.0)).length() < 1e-9,
@@ -182,12 +185,21 @@ fn a_guidance_plane_removes_the_normal_component() {
 fn a_line_fixture_keeps_only_the_component_along_it() {
     let point = DVec3::new(1.4, 0.2, 0.5);
     let axis = DVec3::new(1.0, 1.0, 0.0);
-    let mut p = params();
-    p.guidance = Some(Guidance::Line {
+    // Set on engage, as the wiring does for the tool axis.
+    let mut c = homed(params(), point);
+    let zero = Guidance::Line {
+        point_m: point,
+        direction: DVec3::ZERO,
+    };
+    assert!(
+        c.set_guidance(Some(zero)).is_err(),
+        "a zero direction is refused"
+    );
+    c.set_guidance(Some(Guidance::Line {
         point_m: point,
         direction: axis,
-    });
-    let mut c = homed(p, point);
+    }))
+    .unwrap();
     let terms = c.update(1.0, &engaged(DVec3::new(0.01, -0.02, 0.005)), point);
     let rover = terms.force(point, DVec3::ZERO);
     assert!(
@@ -251,9 +263,9 @@ fn gains_beyond_the_device_are_refused_with_a_clear_error() {
     );
 }
 
-/// A 0.5 kg point (a light arm link's effective mass) on a 5·10⁶ N/m coupling at 1 kHz, h·ω = 3.2, past
-/// explicit Euler's limit h·ω < 2 (k < 4·m/h² = 2·10⁶ N/m):
-/// it gains energy every tick; the implicit form the step uses settles on the anchor.
+/// A 0.5 kg point (a light arm link's effective mass) on a 5·10⁶ N/m coupling at 1 kHz, h·ω = 3.2,
+/// past explicit Euler's limit h·ω < 2 (k < 4·m/h² = 2·10⁶ N/m): it gains energy every tick; the
+/// implicit form the step uses settles on the anchor.
 #[test]
 fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
     let terms = CouplingTerms {
@@ -282,4 +294,59 @@ fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
     let received =
         terms.rhs_force(xi - vi * h) - vi * (terms.damping_ns_per_m + h * terms.stiffness_n_per_m);
     assert!((received - terms.force(xi, vi)).length() < 1e-9);
+}
+
+fn from_file(text: &str) -> Result<(LoadPoint, VirtualCoupling), crate::scenario::ScenarioError> {
+    let spec: CouplingSpec = ron::Options::default().from_str(text).expect("parses");
+    let wheels = ["lf", "lm", "lr", "rf", "rm", "rr"];
+    let bodies = ["chassis", "arm_elbow", "tool"];
+    let names = crate::input::program::PointNames {
+        wheels: &wheels,
+        bodies: &bodies,
+    };
+    spec.compile("c.ron", "device.coupling", &names, LIMITS)
+}
+
+#[test]
+fn a_coupling_file_states_only_what_it_changes_and_bad_values_name_the_field() {
+    let (point, _) = from_file("Coupling()").expect("the defaults fit the default device");
+    assert_eq!(point, LoadPoint::ToolTip);
+    let (point, _) = from_file("Coupling(point: Wheel(\"rf\"), guidance: Some(Line(point_m: (0, 0, 0), direction: (1, 0, 0))))").unwrap();
+    assert_eq!(point, LoadPoint::Wheel(3));
+    // The device frame turned 90° about z: the device's +x moves the proxy along world +y.
+    let (_, mut turned) =
+        from_file("Coupling(workspace_rotation_deg: (0, 0, 90), homing_s: 0)").unwrap();
+    let handle = engaged(DVec3::new(0.01, 0.0, 0.0));
+    turned.update(0.0, &engaged(DVec3::ZERO), DVec3::ZERO);
+    let f = turned
+        .update(0.001, &handle, DVec3::ZERO)
+        .force(DVec3::ZERO, DVec3::ZERO);
+    assert!(
+        (f - DVec3::new(0.0, 0.01 * 5.0 * 2000.0, 0.0)).length() < 1e-9,
+        "{f:?}"
+    );
+    let e = from_file("Coupling(stiffness_n_per_m: 40000)")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with(
+            "c.ron: field `device.coupling.stiffness_n_per_m` = 40000: × workspace scale 5 × force \
+             scale 0.1 = 20000 N/m at the device, above its max stiffness 14500 N/m"
+        ),
+        "{e}"
+    );
+    let e = from_file("Coupling(workspace_scale: -1)")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("field `device.coupling.workspace_scale` = -1: must be finite and > 0"),
+        "{e}"
+    );
+    let e = from_file("Coupling(point: Body(name: \"forearm\", offset_m: (0, 0, 0)))")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("field `device.coupling.point`") && e.contains("unknown body `forearm`"),
+        "{e}"
+    );
 }
