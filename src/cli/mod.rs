@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 mod common;
+mod device;
 pub use common::ScenarioOverrides;
 mod frames;
 pub mod inject;

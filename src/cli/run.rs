@@ -44,6 +44,18 @@ pub struct Args {
     /// Frame size, pixels.
     #[arg(long, default_value = "640x480")]
     pub size: String,
+    /// A haptic device driving a virtual coupling to the rover: `udp:HOST:PORT` (wire format v1, see the
+    /// README; e.g. udp:127.0.0.1:47800) or `script:FILE.ron` (a trajectory, e.g.
+    /// assets/devices/push_tool.ron). Its reaction is rendered back to it.
+    #[arg(long, value_name = "udp:HOST:PORT|script:FILE.ron")]
+    pub device: Option<String>,
+    /// How the device is coupled (RON `Coupling(...)`: point, workspace scale/offset/rotation, gains,
+    /// force scale, homing, guidance); default: at the tool tip, 5× workspace, 2000 N/m.
+    #[arg(long, value_name = "FILE.ron", requires = "device")]
+    pub coupling: Option<PathBuf>,
+    /// Pin the physics thread to this CPU (with --realtime; a clear line when the OS refuses).
+    #[arg(long, value_name = "N")]
+    pub cpu: Option<usize>,
     /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
     /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.
     #[arg(long, value_name = "RUN.csv")]
@@ -103,9 +115,18 @@ pub fn execute(
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
     let ramped = replay.is_none() && !script.program.loads.is_empty();
-    let sources = match replay {
+    let mut sources = match replay {
         Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
         None => script.sources()?,
+    };
+    let device = match &args.device {
+        Some(d) => {
+            let (source, report) =
+                super::device::device_source(&model, d, args.coupling.as_deref())?;
+            sources.push(Box::new(source));
+            Some(report)
+        }
+        None => None,
     };
     let mut running = runtime::run(
         model.clone(),
@@ -122,6 +143,7 @@ pub fn execute(
             tap_every,
             latest: latest.clone(),
             progress: Some(progress.clone()),
+            cpu: args.cpu,
         },
     )?;
     let bar = progress_bar(
@@ -145,7 +167,10 @@ pub fn execute(
         std::thread::sleep(Duration::from_millis(50));
     }
     bar.finish_and_clear();
-    let outcome = running.join()?;
+    let mut outcome = running.join()?;
+    if let Some(report) = device {
+        outcome.summary.device = Some(*report.lock().unwrap_or_else(|e| e.into_inner()));
+    }
     println!("{}", outcome.summary);
     if ramped && outcome.summary.slipped {
         println!(

@@ -2,6 +2,7 @@
 //! Only this module sleeps; the simulation itself never knows about wall-clock time.
 
 mod batch;
+mod device_source;
 mod force_source;
 mod latest;
 pub mod load_columns;
@@ -16,12 +17,13 @@ mod summary;
 mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
+pub use device_source::{Device, DeviceReport, DeviceSource};
 pub use force_source::{ForceSource, ScriptedPush};
 pub use latest::LatestSnapshot;
 pub use pacing::Pacing;
 pub use physics_thread::{RunError, RunOptions, RunOutcome, Running, run};
 pub use prepare::{Prepared, prepare, prepare_file};
-pub use program_source::{ProgramSource, resolve as resolve_load_point};
+pub use program_source::{ProgramSource, point_at, resolve as resolve_load_point};
 pub use recorder::{CsvRecorder, csv_header};
 pub use replay::{Replay, ReplayError};
 pub use script::{Push, RunScript};

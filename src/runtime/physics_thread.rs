@@ -32,6 +32,8 @@ pub struct RunOptions {
     pub latest: Option<LatestSnapshot>,
     /// Ticks done so far, for progress display.
     pub progress: Option<Arc<AtomicU64>>,
+    /// Pin the physics thread to this CPU.
+    pub cpu: Option<usize>,
 }
 
 impl RunOptions {
@@ -44,6 +46,7 @@ impl RunOptions {
             tap_every: None,
             latest: None,
             progress: None,
+            cpu: None,
         }
     }
 }
@@ -136,6 +139,10 @@ pub fn run(
                     (Some(tx), Some(handle))
                 }
             };
+            let pinning = opts.cpu.map(|cpu| match super::pacing::pin_to_cpu(cpu) {
+                Ok(()) => format!("pinned to CPU {cpu}"),
+                Err(refused) => format!("not pinned: {refused}"),
+            });
             let start_base = state.base;
             let start = Instant::now();
             let end_tick = state.tick + opts.ticks;
@@ -209,6 +216,7 @@ pub fn run(
             );
             summary.pacing = pacer.map(|p| p.report());
             summary.frames_dropped = frames_dropped;
+            summary.cpu_pinning = pinning;
             Ok(RunOutcome {
                 summary,
                 state,

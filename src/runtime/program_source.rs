@@ -43,6 +43,19 @@ pub fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (ForcePoint,
     }
 }
 
+/// Where `point` was at the start of the tick `last` describes, m, world.
+pub fn point_at(model: &Model, last: &Snapshot, point: ForcePoint) -> DVec3 {
+    match point {
+        ForcePoint::ToolTip => last.tool_tip,
+        // The chassis body's frame is its dynamic body's (no offset).
+        ForcePoint::Chassis => {
+            last.body_poses[body::CHASSIS].transform_point(model.tree.bodies[0].com)
+        }
+        ForcePoint::Wheel(w) => last.body_poses[body::WHEEL_0 + w].position,
+        ForcePoint::Body { body, offset } => last.body_poses[body].transform_point(offset),
+    }
+}
+
 impl ForceSource for ProgramSource {
     fn apply(
         &mut self,

@@ -88,6 +88,10 @@ pub struct Summary {
     /// Frames a paced run did not hand to a renderer that was still busy (ticks are never held back
     /// for frames).
     pub frames_dropped: u64,
+    /// `--cpu`: whether the physics thread was pinned, or why not.
+    pub cpu_pinning: Option<String>,
+    /// The haptic device's figures (`--device`).
+    pub device: Option<super::DeviceReport>,
 }
 
 impl Summary {
@@ -133,6 +137,8 @@ impl Summary {
             diverged,
             pacing: None,
             frames_dropped: 0,
+            cpu_pinning: None,
+            device: None,
         }
     }
 }
@@ -237,6 +243,30 @@ impl std::fmt::Display for Summary {
         }
         if let Some(p) = &self.pacing {
             writeln!(f, "  {}", p.line())?;
+        }
+        if let Some(p) = &self.cpu_pinning {
+            writeln!(f, "  physics thread {p}")?;
+        }
+        if let Some(d) = &self.device {
+            writeln!(
+                f,
+                "  device: coupled {} ticks; peak force on the rover {:.2} N, on the device {:.2} N ({} ticks at its limit)",
+                d.coupled_ticks, d.peak_rover_force_n, d.peak_device_force_n, d.saturated_ticks
+            )?;
+            if let Some(l) = &d.link {
+                writeln!(
+                    f,
+                    "  device link: {} datagrams, {} accepted, dropped {} short / {} wrong magic / {} malformed / {} stale; {} timeouts; {} replies",
+                    l.received,
+                    l.accepted,
+                    l.short,
+                    l.wrong_magic,
+                    l.malformed,
+                    l.stale,
+                    l.timeouts,
+                    l.replies
+                )?;
+            }
         }
         if self.frames_dropped > 0 {
             writeln!(
