@@ -60,14 +60,6 @@ pub fn sleep_then_spin(due: Instant, margin: Duration) {
     }
 }
 
-/// Waits for the deadline of `tick` when pacing in real time (sleep-then-spin with the default
-/// margin; no measurement and no catch-up policy: see [`Pacer`] for both).
-pub fn wait(pacing: Pacing, start: Instant, period: Duration, tick: u64) {
-    if pacing == Pacing::Realtime {
-        sleep_then_spin(deadline(start, period, tick), DEFAULT_SPIN_MARGIN);
-    }
-}
-
 /// How a [`Pacer`] paces.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PacerConfig {
