@@ -33,8 +33,10 @@ pub enum Pacing {
     Realtime,
 }
 
-/// Default spin margin: the last 200 µs before a deadline are spun, not slept (see the README's
-/// pacing measurements for why this value on these machines).
+/// Default spin margin: the last 200 µs before a deadline are spun, not slept. It covers the usual
+/// wake-up overshoot of a sleep (Linux's 50 µs timer slack plus scheduling) while spinning a fifth of
+/// a 1 ms period; under SCHED_FIFO it gave p99 lateness of 36–42 µs on this 2-core VM, and a 1 ms
+/// margin (spinning whole periods) did no better at normal priority (README, "Force input").
 pub const DEFAULT_SPIN_MARGIN: Duration = Duration::from_micros(200);
 
 /// Deadline of tick `tick` for a run that started at `start` with ticks of `period`: computed from
