@@ -8,9 +8,9 @@
 //! ticks (lateness above `late_threshold`) and the longest run of consecutive late ticks;
 //! [`PacingReport`] is the summary's `pacing` object.
 //!
-//! **Catch up** (a haptic loop must not burst a backlog into the device): a tick that starts at
-//! most `max_behind_ticks` periods late keeps the schedule, so the ticks after it run back to back
-//! until they are on time again (a burst of at most `max_behind_ticks` extra ticks). A tick that
+//! **Catch up** (a haptic loop must not burst a backlog into the device): a tick that starts less
+//! than `max_behind_ticks + 1` periods late keeps the schedule, so the ticks after it run back to
+//! back until they are on time again (a burst of at most `max_behind_ticks` extra ticks). A tick that
 //! starts later than that re-anchors the schedule at itself: the next tick is due one period after
 //! it, the missed deadlines are counted as skipped and never run, and simulated time falls behind
 //! the wall clock by `skipped_deadlines × period` (reported).
@@ -71,7 +71,8 @@ pub struct PacerConfig {
     pub spin_margin: Duration,
     /// A tick starting later than this after its deadline counts as late.
     pub late_threshold: Duration,
-    /// Periods of lateness caught up by running ticks back to back; more re-anchors the schedule.
+    /// Whole periods of lateness caught up by running ticks back to back; a tick more whole periods
+    /// late re-anchors the schedule.
     pub max_behind_ticks: u32,
 }
 
@@ -223,10 +224,10 @@ impl Pacer {
             reanchors: self.reanchors,
             spin_margin_s: self.config.spin_margin.as_secs_f64(),
             catch_up: format!(
-                "a tick up to {} periods late keeps the schedule (the next ticks run back to back \
-                 until on time); a later one re-anchors the schedule at itself and the missed \
+                "a tick less than {} periods late keeps the schedule (the next ticks run back to \
+                 back until on time); a later one re-anchors the schedule at itself and the missed \
                  deadlines are skipped, never burst",
-                self.config.max_behind_ticks
+                u64::from(self.config.max_behind_ticks) + 1
             ),
         }
     }
