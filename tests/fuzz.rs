@@ -443,6 +443,8 @@ const OPTIONAL_KEYS: &[&str] = &[
     "paper_slope",
     "quasi_static_n",
     "pacing",
+    "cpu_pinning",
+    "device",
     "rock_force_n",
     "slip",
     "slip_applied_force_n",

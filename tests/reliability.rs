@@ -445,39 +445,58 @@ fn a_zero_tick_run_is_an_error() {
     assert_refused(&out, &["--duration 0.0004", "0 ticks", "at least one tick"]);
 }
 
+/// A force source that takes 3 ms per 1 ms tick, as a stalled haptic device would.
+struct Slow;
+impl coresim::runtime::ForceSource for Slow {
+    fn apply(
+        &mut self,
+        _: &coresim::model::Model,
+        _: f64,
+        _: &coresim::sim::snapshot::Snapshot,
+        _: &mut coresim::sim::Inputs,
+    ) -> Result<(), coresim::sim::LoadError> {
+        std::thread::sleep(Duration::from_millis(3));
+        Ok(())
+    }
+}
+
 #[test]
-fn a_realtime_run_that_falls_behind_says_so_and_fails() {
-    // `--realtime` falling behind ended with exit 0. At 20 kHz with the ultrasonic tool at its finest
-    // sub-step and every tick recorded, a free run on this 2-core machine takes ≈ 2 s per simulated
-    // second, so the paced run cannot keep up.
-    let dir = common::scratch("rel_realtime");
-    let scenario = write(
-        &dir,
-        "slow.ron",
-        "(tick_rate_hz: 20000, tool: Some(Ultrasonic((max_substep_s: 1e-7, mount: Some(())))), \
-         tool_start_s: 0.0)",
-    );
-    let summary = dir.join("summary.json");
-    let out = coresim(&[
-        "run",
-        s(&scenario),
-        "--duration",
-        "0.3",
-        "--realtime",
-        "--record",
-        s(&dir.join("run.csv")),
-        "--summary",
-        s(&summary),
-    ]);
-    assert_refused(&out, &["--realtime", "fell behind", "deadlines skipped"]);
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
-    let skipped = json["pacing"]["skipped_deadlines"]
-        .as_f64()
-        .expect("pacing recorded");
+fn a_realtime_run_that_falls_behind_says_so() {
+    // `--realtime` falling behind ended with exit 0 and no word. A run paced at 1 kHz whose ticks take
+    // 3 ms ends ≈ 0.2 s behind after 100 ticks, and `fell_behind` (what `coresim run` warns with) says
+    // by how much; a free run of the same source is not paced and gets no warning.
+    use std::sync::Arc;
+    let p = common::prepared("rocky8_flat.ron");
+    let model = Arc::new(p.model);
+    let outcome = |pacing| {
+        coresim::runtime::run(
+            model.clone(),
+            p.start.clone(),
+            vec![Box::new(Slow) as Box<dyn coresim::runtime::ForceSource>],
+            coresim::runtime::RunOptions {
+                pacing,
+                ..coresim::runtime::RunOptions::new(100)
+            },
+        )
+        .expect("start")
+        .join()
+        .expect("run")
+    };
+    let paced = outcome(coresim::runtime::Pacing::Realtime);
+    let warning = coresim::runtime::fell_behind(&paced.summary, model.dt_s).expect("a warning");
     assert!(
-        skipped / 20_000.0 > coresim::runtime::REALTIME_LAG_LIMIT_S,
-        "{skipped} deadlines skipped"
+        warning.contains("--realtime") && warning.contains("fell behind"),
+        "{warning}"
+    );
+    let skipped = paced.summary.pacing.as_ref().unwrap().skipped_deadlines;
+    assert!(
+        skipped as f64 * model.dt_s > coresim::runtime::REALTIME_LAG_LIMIT_S,
+        "{skipped}"
+    );
+    let free = outcome(coresim::runtime::Pacing::Free);
+    assert_eq!(
+        coresim::runtime::fell_behind(&free.summary, model.dt_s),
+        None
     );
 }
 

@@ -1,9 +1,28 @@
-//! The likeliest cause of a divergence, named from the model and the state it stopped in: the applied
-//! load against the rover's weight, else the stiffest spring against the tick.
+//! What went wrong in a run, in words: the likeliest cause of a divergence, named from the model and
+//! the state it stopped in (the applied load against the rover's weight, else the stiffest spring
+//! against the tick), and a paced run that fell behind the wall clock.
 
+use super::pacing::REALTIME_LAG_LIMIT_S;
+use super::summary::Summary;
 use crate::model::Model;
 use crate::number::shown;
 use crate::sim::State;
+
+/// A paced run whose pacer skipped more than [`REALTIME_LAG_LIMIT_S`] of deadlines (it re-anchors
+/// rather than burst a backlog, so each skipped deadline is a tick of `dt_s` the simulation fell
+/// behind the wall clock): the message saying so. `None` for a free run or one that kept up.
+pub fn fell_behind(summary: &Summary, dt_s: f64) -> Option<String> {
+    let p = summary.pacing.as_ref()?;
+    let behind_s = p.skipped_deadlines as f64 * dt_s;
+    (behind_s > REALTIME_LAG_LIMIT_S).then(|| {
+        format!(
+            "--realtime: the physics fell behind the wall clock by {behind_s:.3} s ({} deadlines \
+             skipped, more than {REALTIME_LAG_LIMIT_S} s): {:.3} s of wall time for {:.3} s simulated; \
+             the run was not real time",
+            p.skipped_deadlines, summary.wall_s, summary.sim_time_s
+        )
+    })
+}
 
 /// An applied force above this many times the rover's weight is named as the cause: a braked rover
 /// whose wheels hold at most μ·m·g cannot resist it, and the step is flung.

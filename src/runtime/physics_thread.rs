@@ -37,6 +37,8 @@ pub struct RunOptions {
     /// Stop at the next tick boundary once this is raised (SIGINT/SIGTERM); the outcome is then
     /// marked interrupted.
     pub stop: Option<StopFlag>,
+    /// Pin the physics thread to this CPU.
+    pub cpu: Option<usize>,
 }
 
 impl RunOptions {
@@ -50,6 +52,7 @@ impl RunOptions {
             latest: None,
             progress: None,
             stop: None,
+            cpu: None,
         }
     }
 }
@@ -142,6 +145,10 @@ pub fn run(
                     (Some(tx), Some(handle))
                 }
             };
+            let pinning = opts.cpu.map(|cpu| match super::pacing::pin_to_cpu(cpu) {
+                Ok(()) => format!("pinned to CPU {cpu}"),
+                Err(refused) => format!("not pinned: {refused}"),
+            });
             let start_base = state.base;
             let start = Instant::now();
             let end_tick = state.tick + opts.ticks;
@@ -222,6 +229,7 @@ pub fn run(
             summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
             summary.pacing = pacer.map(|p| p.report());
             summary.frames_dropped = frames_dropped;
+            summary.cpu_pinning = pinning;
             Ok(RunOutcome {
                 summary,
                 state,
