@@ -56,6 +56,10 @@ pub struct Args {
     /// Pin the physics thread to this CPU (with --realtime; a clear line when the OS refuses).
     #[arg(long, value_name = "N")]
     pub cpu: Option<usize>,
+    /// Run the physics thread at this SCHED_FIFO real-time priority, 1–99 (where the OS allows; a
+    /// clear line when it does not).
+    #[arg(long, value_name = "PRIORITY", value_parser = clap::value_parser!(i32).range(1..=99))]
+    pub rt: Option<i32>,
     /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
     /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.
     #[arg(long, value_name = "RUN.csv")]
@@ -144,6 +148,7 @@ pub fn execute(
             latest: latest.clone(),
             progress: Some(progress.clone()),
             cpu: args.cpu,
+            rt_priority: args.rt,
         },
     )?;
     let bar = progress_bar(

@@ -34,6 +34,8 @@ pub struct RunOptions {
     pub progress: Option<Arc<AtomicU64>>,
     /// Pin the physics thread to this CPU.
     pub cpu: Option<usize>,
+    /// Run the physics thread at this SCHED_FIFO priority (1–99).
+    pub rt_priority: Option<i32>,
 }
 
 impl RunOptions {
@@ -47,6 +49,7 @@ impl RunOptions {
             latest: None,
             progress: None,
             cpu: None,
+            rt_priority: None,
         }
     }
 }
@@ -143,6 +146,12 @@ pub fn run(
                 Ok(()) => format!("pinned to CPU {cpu}"),
                 Err(refused) => format!("not pinned: {refused}"),
             });
+            let priority =
+                opts.rt_priority
+                    .map(|p| match super::pacing::set_realtime_priority(p) {
+                        Ok(()) => format!("at SCHED_FIFO priority {p}"),
+                        Err(refused) => format!("at normal priority: {refused}"),
+                    });
             let start_base = state.base;
             let start = Instant::now();
             let end_tick = state.tick + opts.ticks;
@@ -217,6 +226,7 @@ pub fn run(
             summary.pacing = pacer.map(|p| p.report());
             summary.frames_dropped = frames_dropped;
             summary.cpu_pinning = pinning;
+            summary.rt_priority = priority;
             Ok(RunOutcome {
                 summary,
                 state,

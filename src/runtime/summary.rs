@@ -90,6 +90,8 @@ pub struct Summary {
     pub frames_dropped: u64,
     /// `--cpu`: whether the physics thread was pinned, or why not.
     pub cpu_pinning: Option<String>,
+    /// `--rt`: the physics thread's scheduling, or why it stayed at normal priority.
+    pub rt_priority: Option<String>,
     /// The haptic device's figures (`--device`).
     pub device: Option<super::DeviceReport>,
 }
@@ -138,6 +140,7 @@ impl Summary {
             pacing: None,
             frames_dropped: 0,
             cpu_pinning: None,
+            rt_priority: None,
             device: None,
         }
     }
@@ -244,7 +247,7 @@ impl std::fmt::Display for Summary {
         if let Some(p) = &self.pacing {
             writeln!(f, "  {}", p.line())?;
         }
-        if let Some(p) = &self.cpu_pinning {
+        for p in self.cpu_pinning.iter().chain(&self.rt_priority) {
             writeln!(f, "  physics thread {p}")?;
         }
         if let Some(d) = &self.device {
