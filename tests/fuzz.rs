@@ -444,6 +444,7 @@ const OPTIONAL_KEYS: &[&str] = &[
     "quasi_static_n",
     "pacing",
     "cpu_pinning",
+    "rt_priority",
     "device",
     "rock_force_n",
     "slip",
