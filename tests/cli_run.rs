@@ -4,13 +4,7 @@ mod common;
 
 use std::process::Command;
 
-fn coresim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_coresim"))
-        .args(args)
-        .env("XDG_RUNTIME_DIR", "/tmp")
-        .output()
-        .expect("coresim runs")
-}
+use common::coresim;
 
 #[test]
 fn run_prints_the_wheel_loads_and_writes_the_summary_and_record() {

@@ -11,9 +11,7 @@ use std::time::{Duration, Instant};
 use coresim::input::wire::{DeviceDatagram, FEEDBACK_LEN, FeedbackDatagram};
 use coresim::math::DVec3;
 
-fn json(path: &std::path::Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(path).expect("summary written")).expect("JSON")
-}
+use common::json;
 
 fn vec3(v: &serde_json::Value) -> DVec3 {
     DVec3::new(

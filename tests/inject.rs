@@ -4,25 +4,15 @@
 
 mod common;
 
-use std::process::Command;
-
 use coresim::dynamics::effective_mass;
 use coresim::math::DVec3;
 use coresim::model::ForcePoint;
 use coresim::runtime::{ForceSource, Push, ScriptedPush, simulate};
 use coresim::sim::probe::{point_jacobian, tick_matrix};
 
-fn coresim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_coresim"))
-        .args(args)
-        .env("XDG_RUNTIME_DIR", "/tmp")
-        .output()
-        .expect("coresim runs")
-}
+use common::coresim;
 
-fn json(path: &std::path::Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(path).expect("summary written")).expect("JSON")
-}
+use common::json;
 
 const SEVERAL: &str = r#"Program(loads: [
     Load(name: "chassis", point: Chassis, force: [Ramp(start_s: 0.2, end_s: 0.7, to: (-25.0, 10.0, 0.0)), Hold(start_s: 0.7)]),

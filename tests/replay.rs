@@ -3,15 +3,7 @@
 
 mod common;
 
-use std::process::Command;
-
-fn coresim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_coresim"))
-        .args(args)
-        .env("XDG_RUNTIME_DIR", "/tmp")
-        .output()
-        .expect("coresim runs")
-}
+use common::coresim;
 
 #[test]
 fn a_replayed_record_is_bit_identical_to_the_original() {

@@ -37,17 +37,10 @@ pub fn device_source(
     };
     let (spec, file) = match coupling {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| anyhow::anyhow!("{}: cannot read: {e}", path.display()))?;
             let file = path.display().to_string();
-            let spec: CouplingSpec = ron::Options::default().from_str(&text).map_err(|e| {
-                anyhow::anyhow!(
-                    "{file}:{}:{}: {}",
-                    e.span.start.line,
-                    e.span.start.col,
-                    e.code
-                )
-            })?;
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| anyhow::anyhow!("{file}: cannot read: {e}"))?;
+            let spec: CouplingSpec = crate::scenario::from_ron(&text, &file)?;
             (spec, file)
         }
         None => (CouplingSpec::default(), "(default coupling)".to_string()),

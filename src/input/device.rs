@@ -118,14 +118,7 @@ pub fn load_trajectory(path: &Path) -> Result<TrajectorySpec, ScenarioError> {
 
 /// Parses trajectory text; `file` names it in errors.
 pub fn parse_trajectory(text: &str, file: &str) -> Result<TrajectorySpec, ScenarioError> {
-    ron::Options::default()
-        .from_str::<TrajectorySpec>(text)
-        .map_err(|e| ScenarioError::Syntax {
-            file: file.to_string(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })
+    crate::scenario::from_ron(text, file)
 }
 
 /// A device that plays a trajectory and remembers the last force it was asked to render.

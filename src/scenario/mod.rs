@@ -25,8 +25,17 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
 
 /// Parses scenario text; `file` names it in errors.
 pub fn parse(text: &str, file: &str) -> Result<Scenario, ScenarioError> {
+    from_ron(text, file)
+}
+
+/// Parses any of coresim's RON files (scenarios, tools, programs, couplings, trajectories): syntax errors
+/// and unknown fields carry `file`, the line and the column.
+pub fn from_ron<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+) -> Result<T, ScenarioError> {
     ron::Options::default()
-        .from_str::<Scenario>(text)
+        .from_str::<T>(text)
         .map_err(|e| ScenarioError::Syntax {
             file: file.to_string(),
             line: e.span.start.line,

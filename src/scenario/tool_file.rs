@@ -21,14 +21,7 @@ pub fn load_tool(path: &Path) -> Result<ToolSpec, ScenarioError> {
 
 /// Parses and validates tool spec text; `file` names it in errors.
 pub fn parse_tool(text: &str, file: &str) -> Result<ToolSpec, ScenarioError> {
-    let spec = ron::Options::default()
-        .from_str::<ToolSpec>(text)
-        .map_err(|e| ScenarioError::Syntax {
-            file: file.to_string(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?;
+    let spec: ToolSpec = super::from_ron(text, file)?;
     spec.validate().map_err(|e| invalid(file, e))?;
     Ok(spec)
 }

@@ -53,6 +53,20 @@ pub fn tool_push(force: DVec3) -> Push {
     }
 }
 
+/// Runs the `coresim` binary as a user would.
+pub fn coresim(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_coresim"))
+        .args(args)
+        .env("XDG_RUNTIME_DIR", "/tmp")
+        .output()
+        .expect("coresim runs")
+}
+
+/// A JSON file a run wrote.
+pub fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).expect("JSON written")).expect("valid JSON")
+}
+
 /// Writable scratch folder under target/ for a test.
 pub fn scratch(name: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);

@@ -200,12 +200,5 @@ pub fn load(path: &Path) -> Result<ProgramSpec, ScenarioError> {
 
 /// Parses program text; `file` names it in errors.
 pub fn parse(text: &str, file: &str) -> Result<ProgramSpec, ScenarioError> {
-    ron::Options::default()
-        .from_str::<ProgramSpec>(text)
-        .map_err(|e| ScenarioError::Syntax {
-            file: file.to_string(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })
+    crate::scenario::from_ron(text, file)
 }
