@@ -109,11 +109,7 @@ pub const MAX_WORKSPACE_M: f64 = 1.0;
 /// Reads and parses a trajectory file (syntax errors carry file, line and column).
 pub fn load_trajectory(path: &Path) -> Result<TrajectorySpec, ScenarioError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-        file: file.clone(),
-        source,
-    })?;
-    parse_trajectory(&text, &file)
+    parse_trajectory(&crate::scenario::read_text(path)?, &file)
 }
 
 /// Parses trajectory text; `file` names it in errors.

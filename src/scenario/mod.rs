@@ -18,8 +18,9 @@ use std::path::Path;
 /// such as `/dev/zero` or a wrong file is refused instead of filling memory.
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
 
-/// Reads and parses a scenario file. Syntax errors and unknown fields carry the file, line and column.
-pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+/// Reads a RON file of any kind (scenario, tool, program, trajectory) as text, at most
+/// [`MAX_FILE_BYTES`]: a device such as `/dev/zero` or a wrong file is refused, not read into memory.
+pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
     use std::io::Read;
     let file = path.display().to_string();
     let io = |source| ScenarioError::Io {
@@ -38,7 +39,7 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
             limit: MAX_FILE_BYTES,
         });
     }
-    let text = String::from_utf8(bytes).map_err(|e| ScenarioError::Syntax {
+    String::from_utf8(bytes).map_err(|e| ScenarioError::Syntax {
         file: file.clone(),
         line: 0,
         column: 0,
@@ -46,8 +47,12 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
             "not UTF-8 text (invalid byte at offset {})",
             e.utf8_error().valid_up_to()
         ),
-    })?;
-    parse(&text, &file)
+    })
+}
+
+/// Reads and parses a scenario file. Syntax errors and unknown fields carry the file, line and column.
+pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+    parse(&read_text(path)?, &path.display().to_string())
 }
 
 /// Parses scenario text; `file` names it in errors.

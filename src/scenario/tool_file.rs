@@ -12,11 +12,7 @@ use crate::corer::{ToolParamError, ToolSpec};
 /// and column; bad values the file, the field path and the value.
 pub fn load_tool(path: &Path) -> Result<ToolSpec, ScenarioError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-        file: file.clone(),
-        source,
-    })?;
-    parse_tool(&text, &file)
+    parse_tool(&super::read_text(path)?, &file)
 }
 
 /// Parses and validates tool spec text; `file` names it in errors.

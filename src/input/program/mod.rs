@@ -191,11 +191,10 @@ pub fn resolve_point(
 /// Reads and parses a program file; syntax errors and unknown fields carry the file, line and
 /// column.
 pub fn load(path: &Path) -> Result<ProgramSpec, ScenarioError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-        file: path.display().to_string(),
-        source,
-    })?;
-    parse(&text, &path.display().to_string())
+    parse(
+        &crate::scenario::read_text(path)?,
+        &path.display().to_string(),
+    )
 }
 
 /// Parses program text; `file` names it in errors.
