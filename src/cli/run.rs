@@ -67,6 +67,9 @@ pub struct Args {
     /// Show the live simulation in a window (paced in real time; needs the `window` cargo feature).
     #[arg(long)]
     pub window: bool,
+    /// Let --frames replace the frames in a folder that is not empty.
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -94,13 +97,12 @@ pub fn execute(
         Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
         None => args.duration.unwrap_or(script.duration_s),
     };
-    anyhow::ensure!(
-        duration.is_finite() && duration > 0.0,
-        "--duration {duration}: must be > 0"
-    );
-    let ticks = (duration * f64::from(model.tick_rate_hz)).round() as u64;
+    let ticks = crate::model::plausibility::run_ticks(duration, model.tick_rate_hz)
+        .map_err(|reason| anyhow::anyhow!("--duration {duration}: {reason}"))?;
     let camera: Camera = args.camera.parse()?;
     let size = parse_size(&args.size)?;
+    super::outputs::run_plan(args).prepare()?;
+    let stop = runtime::StopFlag::on_signals()?;
     let mut frames = match &args.frames {
         Some(dir) => Some(FrameWriter::new(
             dir,
@@ -147,6 +149,7 @@ pub fn execute(
             tap_every,
             latest: latest.clone(),
             progress: Some(progress.clone()),
+            stop: Some(stop.clone()),
             cpu: args.cpu,
             rt_priority: args.rt,
         },
@@ -161,6 +164,9 @@ pub fn execute(
     );
     if let (Some(writer), Some(taps)) = (frames.as_mut(), running.taps.take()) {
         for snap in taps {
+            if stop.requested() {
+                break;
+            }
             writer.write(&model, &snap)?;
             bar.set_position(snap.tick);
         }
@@ -176,7 +182,15 @@ pub fn execute(
     if let Some(report) = device {
         outcome.summary.device = Some(*report.lock().unwrap_or_else(|e| e.into_inner()));
     }
+    // Files first, then stdout: `coresim run ... | head` must not lose the summary.
+    let json = report(&outcome.summary);
+    if let Some(path) = &args.summary {
+        super::common::write_json(path, &json)?;
+    }
     println!("{}", outcome.summary);
+    if let Some(warning) = runtime::fell_behind(&outcome.summary, model.dt_s) {
+        eprintln!("warning: {warning}");
+    }
     if ramped && outcome.summary.slipped {
         println!(
             "  note: under a rising push the force at slip includes what was added while the wheels slid {:.1} mm;\n        \
@@ -191,9 +205,7 @@ pub fn execute(
             outcome.summary.ticks
         );
     }
-    let json = report(&outcome.summary);
     if let Some(path) = &args.summary {
-        super::common::write_json(path, &json)?;
         println!("  summary: {}", path.display());
     }
     if let Some(writer) = &frames {
@@ -203,14 +215,25 @@ pub fn execute(
             writer.dir().display(),
             args.fps
         );
-        if let Some(video) = &args.video {
+        if let Some(video) = &args.video
+            && !outcome.summary.interrupted
+        {
             encode_video(writer.dir(), args.fps, video)?;
             println!("  video: {}", video.display());
         }
     }
-    match outcome.divergence {
-        Some(d) => Err(anyhow::anyhow!(d)
-            .context("the run stopped early; everything before the divergence was recorded")),
-        None => Ok(()),
+    if outcome.summary.interrupted {
+        return Err(runtime::Interrupted::new(
+            stop.signal(),
+            outcome.summary.sim_time_s,
+            outcome.summary.ticks,
+        )
+        .into());
     }
+    if let Some(d) = outcome.divergence {
+        let cause = outcome.summary.divergence_cause.unwrap_or_default();
+        return Err(anyhow::anyhow!("{d}; likely cause: {cause}")
+            .context("the run stopped early; everything before the divergence was recorded"));
+    }
+    Ok(())
 }

@@ -121,6 +121,8 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             TractionLaw::Soil { soil, wheel }
         }
     };
+    super::plausibility::check(s, &c)?;
+
     let layout = layout(r, a, chassis_mass);
     let terrain = Terrain::inclined(
         s.terrain.slope_deg.to_radians(),

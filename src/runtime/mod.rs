@@ -3,7 +3,9 @@
 
 mod batch;
 mod device_source;
+mod diagnosis;
 mod force_source;
+mod interrupt;
 mod latest;
 pub mod load_columns;
 pub mod pacing;
@@ -18,9 +20,11 @@ mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
 pub use device_source::{Device, DeviceReport, DeviceSource};
+pub use diagnosis::{fell_behind, likely_cause};
 pub use force_source::{ForceSource, ScriptedPush};
+pub use interrupt::{Interrupted, StopFlag};
 pub use latest::LatestSnapshot;
-pub use pacing::Pacing;
+pub use pacing::{Pacing, REALTIME_LAG_LIMIT_S};
 pub use physics_thread::{RunError, RunOptions, RunOutcome, Running, run};
 pub use prepare::{Prepared, prepare, prepare_file};
 pub use program_source::{ProgramSource, point_at, resolve as resolve_load_point};

@@ -7,7 +7,9 @@ use std::sync::mpsc::{Receiver, TrySendError, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
+use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
+use super::interrupt::StopFlag;
 use super::latest::LatestSnapshot;
 use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
@@ -32,6 +34,9 @@ pub struct RunOptions {
     pub latest: Option<LatestSnapshot>,
     /// Ticks done so far, for progress display.
     pub progress: Option<Arc<AtomicU64>>,
+    /// Stop at the next tick boundary once this is raised (SIGINT/SIGTERM); the outcome is then
+    /// marked interrupted.
+    pub stop: Option<StopFlag>,
     /// Pin the physics thread to this CPU.
     pub cpu: Option<usize>,
     /// Run the physics thread at this SCHED_FIFO priority (1–99).
@@ -48,6 +53,7 @@ impl RunOptions {
             tap_every: None,
             latest: None,
             progress: None,
+            stop: None,
             cpu: None,
             rt_priority: None,
         }
@@ -161,6 +167,9 @@ pub fn run(
                 .then(|| Pacer::new(PacerConfig::for_period(model.tick), start, state.tick));
             let mut frames_dropped = 0u64;
             while state.tick < end_tick {
+                if opts.stop.as_ref().is_some_and(StopFlag::requested) {
+                    break;
+                }
                 if let Some(p) = pacer.as_mut() {
                     p.wait(state.tick);
                 }
@@ -223,6 +232,10 @@ pub fn run(
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );
+            summary.interrupted = divergence.is_none()
+                && state.tick < end_tick
+                && opts.stop.as_ref().is_some_and(StopFlag::requested);
+            summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
             summary.pacing = pacer.map(|p| p.report());
             summary.frames_dropped = frames_dropped;
             summary.cpu_pinning = pinning;

@@ -83,6 +83,10 @@ pub struct Summary {
     pub realtime_factor: f64,
     /// The diagnosis if the run diverged.
     pub diverged: Option<String>,
+    /// The likeliest cause of the divergence, with the quantity that names it (`runtime::likely_cause`).
+    pub divergence_cause: Option<String>,
+    /// Whether a signal (SIGINT, SIGTERM) stopped the run before its end; `ticks` says where.
+    pub interrupted: bool,
     /// Start lateness of the paced ticks (`--realtime`, `--window`); null for a free-running run.
     pub pacing: Option<super::pacing::PacingReport>,
     /// Frames a paced run did not hand to a renderer that was still busy (ticks are never held back
@@ -137,6 +141,8 @@ impl Summary {
                 f64::INFINITY
             },
             diverged,
+            divergence_cause: None,
+            interrupted: false,
             pacing: None,
             frames_dropped: 0,
             cpu_pinning: None,
@@ -243,6 +249,12 @@ impl std::fmt::Display for Summary {
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;
+            if let Some(c) = &self.divergence_cause {
+                writeln!(f, "  likely cause: {c}")?;
+            }
+        }
+        if self.interrupted {
+            writeln!(f, "  INTERRUPTED at t = {:.3} s", self.sim_time_s)?;
         }
         if let Some(p) = &self.pacing {
             writeln!(f, "  {}", p.line())?;
