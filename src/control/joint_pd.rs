@@ -34,6 +34,7 @@ impl Controller for JointPd {
             };
             let now = self.kp[j] * e - self.kd[j] * input.v[c] + gc;
             let limit = self.torque_limit_nm[j];
+            out.saturated[j] = now.abs() > limit;
             let (torque0, gain) = if now.abs() <= limit {
                 (self.kp[j] * e + gc, self.kd[j] + dt * self.kp[j])
             } else {

@@ -3,19 +3,26 @@
 //! A controller returns an [`Actuation`]: an explicit torque per arm joint plus an implicit damping
 //! matrix, so the step can treat the stiff part of a servo implicitly (`τ = τ₀ − D·q̇⁺`, with `D` moved
 //! to the left-hand side of the solve, as the contact springs are). The joint PD servo is one
-//! implementation ([`JointPd`]); an operational-space controller is another kind of the same seam.
+//! implementation ([`JointPd`]); the operational-space controller ([`Osc`]) is the other.
 
 mod joint_pd;
+mod osc;
+mod task;
 
 pub use joint_pd::JointPd;
+pub use osc::{Anchor, ForceTask, Osc, saturate};
+pub use task::{TaskSpace, arm_col, pseudo_inverse_sym};
 
 use crate::dynamics::{Kinematics, Mat, Tree, Vector};
-use crate::model::layout::{ARM_JOINTS, DOF_COUNT};
+use crate::math::Pose;
+use crate::model::layout::{ARM_JOINTS, DOF_COUNT, dof};
 
 /// What a controller may read: the configuration, velocity and the dynamics assembled at it.
 pub struct ControlInput<'a> {
     /// Tick length, s.
     pub dt_s: f64,
+    /// Simulated time at the tick's start, s.
+    pub time_s: f64,
     /// Joint coordinates, rad (`State::q` order).
     pub q: &'a [f64; DOF_COUNT],
     /// Generalised velocity at the start of the tick (chassis m/s and rad/s, then joint rates rad/s).
@@ -36,6 +43,8 @@ pub struct Actuation {
     pub torque0_nm: [f64; ARM_JOINTS],
     /// Implicit damping over the arm joint rates, N·m·s/rad (row: joint torqued, column: joint rate).
     pub damping: [[f64; ARM_JOINTS]; ARM_JOINTS],
+    /// Joints whose command hit their torque limit this tick (they apply the limit).
+    pub saturated: [bool; ARM_JOINTS],
 }
 
 impl Actuation {
@@ -63,12 +72,25 @@ pub trait Controller {
 pub enum ArmController {
     /// Joint-space PD about fixed set-points with gravity compensation.
     JointPd(JointPd),
+    /// Operational-space control of the tool tip and axis, force control of the preload.
+    Osc(Osc),
+}
+
+impl ArmController {
+    /// Holds the task where the arm is now (the settled start): the operational-space target becomes
+    /// the current tip and axis. The joint PD keeps its set-points.
+    pub fn anchor_here(&mut self, base: &Pose, tool_pose: &Pose, q: &[f64; DOF_COUNT]) {
+        if let ArmController::Osc(osc) = self {
+            osc.anchor_here(base, tool_pose, &q[dof::ARM_0..]);
+        }
+    }
 }
 
 impl Controller for ArmController {
     fn actuate(&self, input: &ControlInput<'_>, out: &mut Actuation) {
         match self {
             ArmController::JointPd(c) => c.actuate(input, out),
+            ArmController::Osc(c) => c.actuate(input, out),
         }
     }
 }

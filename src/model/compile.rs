@@ -2,11 +2,11 @@
 
 use std::time::Duration;
 
+use super::arm::{ArmContext, compile_arm};
 use super::layout::{WHEEL_NAMES, dof, wheel_index};
 use super::rover::{layout, non_chassis_mass_kg};
 use super::validate::Checker;
 use super::{Contact, ForcePoint, Friction, Model, Terrain, TractionLaw};
-use crate::control::{ArmController, JointPd};
 use crate::dynamics::DOF_COUNT;
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{PointSpec, Scenario, ScenarioError};
@@ -140,6 +140,18 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     let targets_rad = a.joint_targets_deg.map(f64::to_radians);
     let mut placement_q = [0.0; DOF_COUNT];
     placement_q[dof::ARM_0..].copy_from_slice(&targets_rad);
+    let arm = compile_arm(
+        &c,
+        s,
+        &ArmContext {
+            tree: &layout.tree,
+            tool_body: layout.tool_dyn_body,
+            tip: layout.tool.tip,
+            placement,
+            placement_q,
+            targets_rad,
+        },
+    )?;
 
     Ok(Model {
         name: s.name.clone(),
@@ -152,13 +164,9 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         tree: layout.tree,
         bodies: layout.bodies,
         wheels: layout.wheels,
-        controller: ArmController::JointPd(JointPd {
-            targets_rad,
-            kp: a.kp_nm_per_rad,
-            kd: a.kd_nms_per_rad,
-            torque_limit_nm: a.torque_limit_nm,
-            gravity_compensation: a.gravity_compensation,
-        }),
+        controller: arm.controller,
+        rock: arm.rock,
+        limits: arm.limits,
         tool_dyn_body: layout.tool_dyn_body,
         tool: layout.tool,
         friction: Friction {

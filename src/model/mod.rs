@@ -1,13 +1,19 @@
 //! The compiled model: immutable during a run, SI units, validated. Built once from a `Scenario`.
 
+mod arm;
 mod compile;
 pub mod layout;
+mod limits;
+mod rock;
 mod rover;
 mod terrain;
 mod validate;
 
+pub use arm::{PRESS_ON_S, anchor_to_start};
 pub use compile::{compile, force_point};
 pub use layout::{body, dof};
+pub use limits::Limits;
+pub use rock::{Rock, RockShape, RockTouch};
 pub use rover::non_chassis_mass_kg;
 pub use terrain::Terrain;
 pub use validate::Checker;
@@ -159,6 +165,10 @@ pub struct Model {
     pub wheels: [Wheel; WHEEL_COUNT],
     /// What commands the arm's joints.
     pub controller: ArmController,
+    /// The rock face the tool presses on, if any.
+    pub rock: Option<Rock>,
+    /// Joint stops and rate limits.
+    pub limits: Limits,
     /// Dynamic body of the roll link, which carries the tool.
     pub tool_dyn_body: usize,
     pub tool: ToolBody,

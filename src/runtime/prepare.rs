@@ -5,8 +5,8 @@
 use std::path::Path;
 
 use super::script::RunScript;
-use crate::model::{Checker, Model, compile};
-use crate::scenario::{self, Scenario, ScenarioError};
+use crate::model::{Checker, Model, anchor_to_start, compile};
+use crate::scenario::{self, ControllerSpec, Scenario, ScenarioError};
 use crate::sim::{SETTLE_DAMPING_NS_PER_M, State, settle};
 
 /// A scenario made ready to run.
@@ -22,7 +22,7 @@ pub struct Prepared {
 
 /// Compiles and settles `s`; `file` names it in errors.
 pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
-    let model = compile(s, file)?;
+    let mut model = compile(s, file)?;
     let script = RunScript::compile(s, file)?;
     let settling = compile(&settling_variant(s), file)?;
     let rest = settle(&settling).map_err(|d| {
@@ -32,6 +32,7 @@ pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
             &format!("cannot stand: {d}"),
         )
     })?;
+    anchor_to_start(&mut model, s, file, &rest)?;
     let start = State::at(&model, &rest);
     Ok(Prepared {
         model,
@@ -46,7 +47,8 @@ pub fn prepare_file(path: &Path) -> Result<Prepared, ScenarioError> {
 }
 
 /// The scenario the rover settles in: the same plant with frictionless, viscous wheel contacts (no soil),
-/// and nothing applied.
+/// nothing applied, no rock, and the arm held by its joint servo at its set-points (the
+/// operational-space task is then anchored where the settled arm holds the tool).
 fn settling_variant(s: &Scenario) -> Scenario {
     let mut v = s.clone();
     v.friction.static_mu = 0.0;
@@ -55,5 +57,7 @@ fn settling_variant(s: &Scenario) -> Scenario {
     v.soil = None;
     v.push = None;
     v.tool = None;
+    v.rock = None;
+    v.arm.controller = ControllerSpec::JointPd;
     v
 }

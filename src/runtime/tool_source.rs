@@ -26,6 +26,8 @@ pub struct ToolSource {
     hole: Option<(DVec3, DVec3)>,
     /// The tool has left the hole; it stays off.
     off_rock: bool,
+    /// The tool's preload, N.
+    preload_n: f64,
 }
 
 impl ToolSource {
@@ -36,6 +38,7 @@ impl ToolSource {
             start_s,
             hole: None,
             off_rock: false,
+            preload_n: spec.preload_n(),
         })
     }
 }
@@ -53,6 +56,13 @@ impl ForceSource for ToolSource {
         if time_s < self.start_s || self.off_rock {
             return Ok(());
         }
+        // With a rock body the arm's push is the preload, through the tool–rock contact; the tool adds
+        // what its model puts on top (impacts, lateral forces, the drive's torque), and only while the
+        // bit is on the rock, in proportion to how far it is pressed on.
+        let on_rock = model.rock.is_some();
+        if on_rock && !last.rock.in_contact {
+            return Ok(());
+        }
         let pose = last.body_poses[body::TOOL];
         let r = pose.rotation;
         let (x, y, z) = (r * DVec3::X, r * DVec3::Y, r * DVec3::Z);
@@ -63,10 +73,16 @@ impl ForceSource for ToolSource {
             return Ok(());
         }
         let load = self.corer.advance(model.dt_s);
-        let k = ((time_s - self.start_s) / PRESS_ON_S).min(1.0);
-        let force =
-            (-x * load.axial_force_n + y * load.lateral_force_n[0] + z * load.lateral_force_n[1])
-                * k;
+        let (k, axial) = if on_rock {
+            let pressed = last.rock.normal_n / self.preload_n.max(f64::MIN_POSITIVE);
+            (pressed.min(1.0), load.axial_force_n - self.preload_n)
+        } else {
+            (
+                ((time_s - self.start_s) / PRESS_ON_S).min(1.0),
+                load.axial_force_n,
+            )
+        };
+        let force = (-x * axial + y * load.lateral_force_n[0] + z * load.lateral_force_n[1]) * k;
         inputs.push(ExternalLoad {
             point: ForcePoint::ToolTip,
             force,

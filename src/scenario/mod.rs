@@ -4,9 +4,11 @@
 //! Units are in the field names (`_kg`, `_m`, `_deg`, `_n_per_m`, ...); angles in files are degrees and
 //! become radians in the model.
 
+mod arm_control;
 mod error;
 mod spec;
 
+pub use arm_control::*;
 pub use error::ScenarioError;
 pub use spec::*;
 

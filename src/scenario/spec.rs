@@ -37,6 +37,10 @@ pub struct Scenario {
     pub tool_start_s: f64,
     /// An optional scripted force (the command line's `--push` replaces it).
     pub push: Option<PushSpec>,
+    /// The rock face the tool presses on (`None`: the tool's load is an ideal force at the tip).
+    pub rock: Option<super::RockSpec>,
+    /// Rocker, bogie and arm joint stops and arm rate limits.
+    pub limits: super::LimitsSpec,
 }
 
 impl Default for Scenario {
@@ -57,6 +61,8 @@ impl Default for Scenario {
             tool_start_s: 0.5,
             soil_contact_angle: crate::soil::ContactAngle::default(),
             push: None,
+            rock: None,
+            limits: super::LimitsSpec::default(),
         }
     }
 }
@@ -165,6 +171,10 @@ pub struct ArmSpec {
     pub torque_limit_nm: [f64; 5],
     /// Add the gravity torque of the arm to each joint command.
     pub gravity_compensation: bool,
+    /// The controller: `JointPd` (default) or `Osc((...))`.
+    pub controller: super::ControllerSpec,
+    /// Place the tool by inverse kinematics instead of `joint_targets_deg`.
+    pub tool_target: Option<super::ToolTargetSpec>,
 }
 
 impl Default for ArmSpec {
@@ -189,6 +199,8 @@ impl Default for ArmSpec {
             kd_nms_per_rad: [160.0, 160.0, 80.0, 20.0, 1.0],
             torque_limit_nm: [80.0, 160.0, 110.0, 60.0, 30.0],
             gravity_compensation: true,
+            controller: super::ControllerSpec::JointPd,
+            tool_target: None,
         }
     }
 }

@@ -21,12 +21,24 @@ pub struct Event {
     pub applied_force_n: DVec3,
 }
 
+/// A joint reaching a stop or its rate limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LimitEvent {
+    pub tick: u64,
+    /// Joint coordinate index (`layout::JOINT_NAMES` order).
+    pub joint: usize,
+    /// True for a stop, false for a rate limit.
+    pub stop: bool,
+}
+
 /// The first occurrence of each event kind, if any.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Events {
     pub breakaway: Option<Event>,
     pub slip: Option<Event>,
     pub tip: Option<Event>,
+    /// First tick a joint met a stop or a rate limit (`sim::stage::limits`).
+    pub limit: Option<LimitEvent>,
 }
 
 impl Events {

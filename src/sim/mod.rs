@@ -12,7 +12,7 @@ mod state;
 mod step;
 
 pub use divergence::Divergence;
-pub use events::{Event, Events};
+pub use events::{Event, Events, LimitEvent};
 pub use input::{ExternalLoad, Inputs, LoadError, MAX_APPLIED};
 pub use settle::{SETTLE_DAMPING_NS_PER_M, SETTLE_S, settle};
 pub use state::{Configuration, State};

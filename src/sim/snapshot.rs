@@ -8,7 +8,7 @@
 
 use super::input::MAX_APPLIED;
 use crate::math::{DVec3, Pose, Wrench};
-use crate::model::layout::{ARM_JOINTS, BODY_COUNT, WHEEL_COUNT};
+use crate::model::layout::{ARM_JOINTS, BODY_COUNT, DOF_COUNT, WHEEL_COUNT};
 
 /// Ground contact of one wheel.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -28,6 +28,23 @@ pub struct WheelContact {
     /// The part of `velocity` tangential to the terrain (the slip velocity), m/s, world frame.
     pub slip_velocity: DVec3,
     /// True while the contact is sliding rather than sticking.
+    pub slipping: bool,
+}
+
+/// The tool tip's contact with the rock face.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RockContact {
+    /// Whether the tip is in the rock this tick.
+    pub in_contact: bool,
+    /// The tool tip, m, world.
+    pub point: DVec3,
+    /// Outward face normal (unit), world.
+    pub normal: DVec3,
+    /// Force of the rock on the tool, N, world.
+    pub force: DVec3,
+    /// Its component along the normal, N (≥ 0).
+    pub normal_n: f64,
+    /// True while the bit slides across its hole.
     pub slipping: bool,
 }
 
@@ -63,6 +80,14 @@ pub struct Snapshot {
     pub suspension_rates: [f64; 3],
     /// Arm joint actuator torques, N·m.
     pub joint_torques: [f64; ARM_JOINTS],
+    /// Arm joints whose actuator is at its torque limit this tick.
+    pub joint_saturated: [bool; ARM_JOINTS],
+    /// Joint coordinates past a stop this tick (`layout::JOINT_NAMES` order).
+    pub at_stop: [bool; DOF_COUNT],
+    /// Joint coordinates braked at their rate limit this tick.
+    pub rate_limited: [bool; DOF_COUNT],
+    /// The tool tip's contact with the rock (default when there is no rock or no contact).
+    pub rock: RockContact,
     /// Tool tip position, m, world.
     pub tool_tip: DVec3,
     /// Tool tip velocity, m/s, world.
@@ -90,6 +115,17 @@ impl Snapshot {
         suspension_angles: [0.0; 3],
         suspension_rates: [0.0; 3],
         joint_torques: [0.0; ARM_JOINTS],
+        joint_saturated: [false; ARM_JOINTS],
+        at_stop: [false; DOF_COUNT],
+        rate_limited: [false; DOF_COUNT],
+        rock: RockContact {
+            in_contact: false,
+            point: DVec3::ZERO,
+            normal: DVec3::ZERO,
+            force: DVec3::ZERO,
+            normal_n: 0.0,
+            slipping: false,
+        },
         tool_tip: DVec3::ZERO,
         tool_tip_velocity: DVec3::ZERO,
         wheels: [WheelContact {

@@ -27,6 +27,19 @@ pub(super) struct WheelWork {
     pub limits: FrictionLimits,
 }
 
+/// The tool–rock contact as the step works on it.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct RockWork {
+    pub jac: BodyJacobian,
+    /// The tool tip, m, world.
+    pub point: DVec3,
+    /// Penetration, m.
+    pub depth_m: f64,
+    /// Outward face normal, world.
+    pub normal: DVec3,
+    pub limits: FrictionLimits,
+}
+
 /// Preallocated working memory of `step`, passed from stage to stage; not part of the simulated state.
 #[derive(Clone, Debug)]
 pub(super) struct Scratch {
@@ -42,6 +55,7 @@ pub(super) struct Scratch {
     pub rhs: Vector,
     pub actuation: Actuation,
     pub wheels: [Option<WheelWork>; WHEEL_COUNT],
+    pub rock: Option<RockWork>,
     /// Tool mount (force–torque sensor) point, m, world.
     pub mount: DVec3,
     /// External loads on the tool, about the mount, world.
@@ -62,6 +76,8 @@ pub struct State {
     pub v: Vector,
     /// Friction state of each wheel contact.
     pub friction: [FrictionState; WHEEL_COUNT],
+    /// Friction state of the tool tip in the rock.
+    pub rock_friction: FrictionState,
     /// External loads for the next tick.
     pub inputs: Inputs,
     /// First break-away, slip and tip.
@@ -91,6 +107,7 @@ impl State {
             q: c.q,
             v: [0.0; NV],
             friction: [FrictionState::default(); WHEEL_COUNT],
+            rock_friction: FrictionState::default(),
             inputs: Inputs::default(),
             events: Events::default(),
             snapshot: Snapshot::EMPTY,
@@ -104,6 +121,7 @@ impl State {
                 rhs: [0.0; NV],
                 actuation: Actuation::default(),
                 wheels: [None; WHEEL_COUNT],
+                rock: None,
                 mount: DVec3::ZERO,
                 tool_external: Wrench::default(),
             },

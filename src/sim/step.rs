@@ -8,7 +8,10 @@
 //! forces that act over it.
 
 use super::divergence::Divergence;
-use super::stage::{actuate, applied_loads, assemble, contacts, integrate, publish, solve, update};
+use super::stage::{
+    actuate, applied_loads, assemble, contacts, integrate, limits, publish, rock_contact,
+    rock_update, solve, update,
+};
 use super::state::State;
 use crate::model::Model;
 
@@ -17,9 +20,12 @@ pub fn step(model: &Model, state: &mut State) -> Result<(), Divergence> {
     assemble(model, state); //      kinematics, M, bias, gravity           (mj_fwdPosition/Velocity)
     actuate(model, state); //       the arm controller's command           (control, fwdActuation)
     contacts(model, state); //      terrain query, contact springs         (fwdConstraint, implicit)
+    rock_contact(model, state); //  tool tip in the rock face              (fwdConstraint, implicit)
+    limits(model, state); //        joint stops, rate brakes               (fwdConstraint, implicit)
     applied_loads(model, state); // external wrenches, generalised forces  (xfrc/qfrc_applied)
     solve(model, state)?; //        (M + hD + h²K)·v⁺ = M·v + h·f₀         (fwdAcceleration)
     update(model, state); //        contact forces at v⁺, friction, events
+    rock_update(model, state); //   the rock's force at v⁺, its friction
     publish(model, state); //       the snapshot
     integrate(model, state); //     q, base ← v⁺
     Ok(())

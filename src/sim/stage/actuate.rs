@@ -12,6 +12,7 @@ pub fn actuate(model: &Model, state: &mut State) {
     model.controller.actuate(
         &ControlInput {
             dt_s: model.dt_s,
+            time_s: state.tick as f64 * model.dt_s,
             q: &state.q,
             v: &state.v,
             gravity_force: &sc.gravity_force,

@@ -7,7 +7,9 @@ mod actuate;
 mod applied_loads;
 mod assemble;
 mod contacts;
+mod limits;
 mod publish;
+mod rock_contact;
 mod solve;
 mod update;
 
@@ -15,6 +17,8 @@ pub(super) use actuate::actuate;
 pub(super) use applied_loads::applied_loads;
 pub(super) use assemble::assemble;
 pub(super) use contacts::contacts;
+pub(super) use limits::limits;
 pub(super) use publish::{publish, publish_pose};
+pub(super) use rock_contact::{rock_contact, rock_update};
 pub(super) use solve::solve;
 pub(super) use update::{integrate, update};

@@ -15,6 +15,7 @@ pub fn publish(model: &Model, state: &mut State) {
     let snap = &mut state.snapshot;
     let a0 = 6 + dof::ARM_0;
     snap.joint_torques = sc.actuation.torques_at(&v_new[a0..a0 + ARM_JOINTS]);
+    snap.joint_saturated = sc.actuation.saturated;
     snap.tool_mount_wrench =
         tool_mount_wrench(model, &sc.kin, &state.v, v_new, sc.mount, sc.tool_external);
     snap.tick = state.tick;

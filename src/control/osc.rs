@@ -1,0 +1,218 @@
+//! Operational-space control of the tool (Khatib 1987, "A unified approach for motion and force control
+//! of robot manipulators: the operational space formulation", the paper's reference [9]).
+//!
+//! Task: the tool-tip position (3) and the tool-axis direction (2). Per tick, at the assembled state:
+//!
+//! - position: `F = Ω·Λ·Ω·(kp·e − kd·ẋ) + a·f_d`, `τ = Jᵀ·F` — motion control across the tool axis
+//!   (`Ω = I − a·aᵀ`), force control along it (`f_d`, the preload, pressed on over a ramp), damped along
+//!   the axis by `c_a` (Khatib 1987 §5, the selection matrices Ω and Ω̄); with no rock, position control
+//!   in all three directions;
+//! - direction: `m = kθ·(a × a*) − dθ·ω⊥`, `τ = Nᵀ·Jωᵀ·m` in the dynamically consistent null space of
+//!   the position task (eq. 19). For this arm (yaw, three pitches, roll about the tool axis) the roll
+//!   moves neither, so the five coordinates are served by four joints: the axis's azimuth follows the
+//!   tip's lateral position, and the tip wins (the hole matters more than the tilt; the tilt is reported);
+//! - gravity compensation: `τ += −g(q)` (the model's generalised gravity force);
+//! - the joints outside the task (roll; yaw too in the three-DOF variant) are held by a joint servo;
+//! - every stiffness and damping is implicit: `D = Jᵀ·(Ω·Λ·Ω·(kd + h·kp) + c_a·a·aᵀ)·J + dθ'·Jωᵀ·Ω·Jω`
+//!   goes to the left of the solve (`τ = τ₀ − D·q̇⁺`), so the gains are stable at 1 kHz;
+//! - torque limits: a joint whose command exceeds its limit applies the limit and drops its implicit
+//!   row and column; `Actuation::saturated` says so (the snapshot reports it).
+
+use super::task::{TaskSpace, arm_col, outer};
+use super::{Actuation, ControlInput, Controller};
+use crate::math::{DMat3, DVec3, Pose};
+use crate::model::layout::{ARM_JOINTS, dof};
+
+/// Where the task's target is held.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Anchor {
+    /// Fixed in the world (the rock's frame): slip accommodation. Tip m and axis, world.
+    World { tip: DVec3, axis: DVec3 },
+    /// Fixed in the chassis frame: the arm moves with the rover. Tip m and axis, chassis frame.
+    Chassis { tip: DVec3, axis: DVec3 },
+}
+
+/// Force control along the tool axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceTask {
+    /// Preload pushed on the rock along the tool axis, N.
+    pub preload_n: f64,
+    /// When pressing starts, s.
+    pub start_s: f64,
+    /// How long the press-on ramp lasts, s.
+    pub ramp_s: f64,
+    /// Damping along the axis, N·s/m.
+    pub damping_ns_per_m: f64,
+}
+
+impl ForceTask {
+    /// The commanded preload at `t_s`, N.
+    pub fn at(&self, t_s: f64) -> f64 {
+        let x = (t_s - self.start_s) / self.ramp_s;
+        self.preload_n * x.clamp(0.0, 1.0)
+    }
+}
+
+/// The operational-space controller.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Osc {
+    /// Dynamic body carrying the tool.
+    pub tool_body: usize,
+    /// Tool tip in that body's frame, m.
+    pub tip: DVec3,
+    /// Tool axis (toward the rock) in that body's frame, unit.
+    pub axis: DVec3,
+    pub anchor: Anchor,
+    /// At `.0` s the tip target moves by `.1` (m, in the anchor's frame).
+    pub step: Option<(f64, DVec3)>,
+    /// Position task natural frequency, rad/s.
+    pub omega_radps: f64,
+    /// Position task damping ratio.
+    pub zeta: f64,
+    /// Axis-direction stiffness, N·m/rad.
+    pub axis_k_nm_per_rad: f64,
+    /// Axis-direction damping, N·m·s/rad.
+    pub axis_d_nms_per_rad: f64,
+    /// Force control along the axis (with a rock); `None`: position control along it too.
+    pub force: Option<ForceTask>,
+    /// Joints in the task; the others are held by the joint servo.
+    pub active: [bool; ARM_JOINTS],
+    /// Set-points of the held joints, rad.
+    pub hold_rad: [f64; ARM_JOINTS],
+    /// Held-joint servo stiffness, N·m/rad.
+    pub hold_kp: [f64; ARM_JOINTS],
+    /// Held-joint servo damping, N·m·s/rad.
+    pub hold_kd: [f64; ARM_JOINTS],
+    /// Joint damping of the task joints (damps the self-motion), N·m·s/rad.
+    pub joint_damping_nms_per_rad: f64,
+    /// Actuator torque limits, N·m.
+    pub torque_limit_nm: [f64; ARM_JOINTS],
+}
+
+impl Osc {
+    /// Holds the tip and axis where they are now (the chassis at `base`), and the held joints at `q`.
+    pub fn anchor_here(&mut self, base: &Pose, tool_pose: &Pose, q_arm: &[f64]) {
+        let tip = tool_pose.transform_point(self.tip);
+        let axis = tool_pose.rotation * self.axis;
+        self.anchor = match self.anchor {
+            Anchor::World { .. } => Anchor::World { tip, axis },
+            Anchor::Chassis { .. } => {
+                let inv = base.rotation.inverse();
+                Anchor::Chassis {
+                    tip: inv * (tip - base.position),
+                    axis: inv * axis,
+                }
+            }
+        };
+        self.hold_rad.copy_from_slice(q_arm);
+    }
+
+    /// The target tip (m) and axis, world, at `t_s` with the chassis at `base`.
+    pub fn target(&self, base: &Pose, t_s: f64) -> (DVec3, DVec3) {
+        let offset = match self.step {
+            Some((at, d)) if t_s >= at => d,
+            _ => DVec3::ZERO,
+        };
+        match self.anchor {
+            Anchor::World { tip, axis } => (tip + offset, axis),
+            Anchor::Chassis { tip, axis } => {
+                (base.transform_point(tip + offset), base.rotation * axis)
+            }
+        }
+    }
+
+    /// The task space at the input's state.
+    pub fn task_space(&self, input: &ControlInput<'_>) -> TaskSpace {
+        let pose = input.kinematics.pose[self.tool_body];
+        TaskSpace::at(
+            input.tree,
+            input.kinematics,
+            input.mass,
+            self.tool_body,
+            pose.transform_point(self.tip),
+            &self.active,
+        )
+    }
+}
+
+impl Controller for Osc {
+    fn actuate(&self, input: &ControlInput<'_>, out: &mut Actuation) {
+        let (h, v) = (input.dt_s, input.v);
+        let kin = input.kinematics;
+        let pose = kin.pose[self.tool_body];
+        let (tip, a) = (pose.transform_point(self.tip), pose.rotation * self.axis);
+        let ts = self.task_space(input);
+        let (target, target_axis) = self.target(&kin.pose[0], input.time_s);
+        // The part of the tip's motion that the chassis carries: part of the error rate when the
+        // target is held in the world, not when it moves with the chassis.
+        let (vb, wb) = match self.anchor {
+            Anchor::World { .. } => (0..6).fold((DVec3::ZERO, DVec3::ZERO), |(l, w), c| {
+                (l + ts.jac.linear[c] * v[c], w + ts.jac.angular[c] * v[c])
+            }),
+            Anchor::Chassis { .. } => (DVec3::ZERO, DVec3::ZERO),
+        };
+        let (kp, kd) = (
+            self.omega_radps * self.omega_radps,
+            2.0 * self.zeta * self.omega_radps,
+        );
+        let omega_sel = match self.force {
+            Some(_) => DMat3::IDENTITY - outer(a, a),
+            None => DMat3::IDENTITY,
+        };
+        let k_pos = omega_sel * ts.lambda * omega_sel;
+        let e = target - tip;
+        let mut f = k_pos * ((e - vb * h) * kp - vb * kd);
+        let mut d_task = k_pos * (kd + h * kp);
+        if let Some(force) = &self.force {
+            let c = force.damping_ns_per_m;
+            f += a * (force.at(input.time_s) - c * a.dot(vb));
+            d_task += outer(a, a) * c;
+        }
+        let across = DMat3::IDENTITY - outer(a, a);
+        let m =
+            a.cross(target_axis) * self.axis_k_nm_per_rad - across * wb * self.axis_d_nms_per_rad;
+        let mut tau_axis = [0.0; ARM_JOINTS];
+        for j in 0..ARM_JOINTS {
+            tau_axis[j] = ts.jw[j].dot(m);
+        }
+        ts.null_project(&mut tau_axis);
+        let d_axis = across * (self.axis_d_nms_per_rad + h * self.axis_k_nm_per_rad);
+        for j in 0..ARM_JOINTS {
+            let c = arm_col(j);
+            let mut t = ts.jp[j].dot(f) + tau_axis[j] - input.gravity_force[c];
+            for k in 0..ARM_JOINTS {
+                out.damping[j][k] =
+                    ts.jp[j].dot(d_task * ts.jp[k]) + ts.jw[j].dot(d_axis * ts.jw[k]);
+            }
+            if self.active[j] {
+                out.damping[j][j] += self.joint_damping_nms_per_rad;
+            } else {
+                t += self.hold_kp[j] * (self.hold_rad[j] - input.q[dof::ARM_0 + j]);
+                out.damping[j][j] += self.hold_kd[j] + h * self.hold_kp[j];
+            }
+            out.torque0_nm[j] = t;
+        }
+        saturate(&self.torque_limit_nm, v, out);
+    }
+}
+
+/// Applies the torque limits: a joint whose torque at the tick's start rates exceeds its limit applies
+/// the limit, explicitly, and leaves the implicit system (its row and column).
+pub fn saturate(limit: &[f64; ARM_JOINTS], v: &crate::dynamics::Vector, out: &mut Actuation) {
+    let rates: [f64; ARM_JOINTS] = std::array::from_fn(|j| v[arm_col(j)]);
+    let now = out.torques_at(&rates);
+    for j in 0..ARM_JOINTS {
+        out.saturated[j] = now[j].abs() > limit[j];
+        if out.saturated[j] {
+            out.torque0_nm[j] = now[j].clamp(-limit[j], limit[j]);
+            for k in 0..ARM_JOINTS {
+                if k != j && !out.saturated[k] {
+                    // What the dropped column carried becomes explicit for the other rows.
+                    out.torque0_nm[k] -= out.damping[k][j] * rates[j];
+                }
+                out.damping[j][k] = 0.0;
+                out.damping[k][j] = 0.0;
+            }
+        }
+    }
+}

@@ -1,0 +1,231 @@
+//! Task-space quantities of the tool tip over the arm's joints: the point Jacobian, the arm's mass
+//! sub-block and its inverse, and the operational-space inertia Λ = (J·M⁻¹·Jᵀ)⁻¹ (Khatib 1987, eq. 8).
+//!
+//! Choice (stated once): Λ is formed over the arm's sub-block of the mass matrix, the chassis treated
+//! as a fixed base as the paper's rover is for its arm — the braked rover on its ground springs is far
+//! stiffer than the arm's task bandwidth. Joints outside the task (frozen, or the roll about the tool
+//! axis, which moves neither the tip nor the axis) are held by their own servos and count as part of
+//! that base.
+
+use crate::dynamics::{BodyJacobian, Kinematics, Mat, Tree};
+use crate::math::{DMat3, DVec3};
+use crate::model::layout::{ARM_JOINTS, dof};
+
+/// A square matrix over the arm joints.
+pub type ArmMat = [[f64; ARM_JOINTS]; ARM_JOINTS];
+
+/// Index of arm joint `j` in the generalised velocity.
+pub const fn arm_col(j: usize) -> usize {
+    6 + dof::ARM_0 + j
+}
+
+/// The tool tip's task-space description at one configuration.
+#[derive(Clone, Copy, Debug)]
+pub struct TaskSpace {
+    /// The point Jacobian of the whole tree at the tip (chassis columns included).
+    pub jac: BodyJacobian,
+    /// Tip velocity per arm joint rate, m/s per rad/s (zero for joints outside the task).
+    pub jp: [DVec3; ARM_JOINTS],
+    /// Tool angular velocity per arm joint rate, rad/s per rad/s (zero outside the task).
+    pub jw: [DVec3; ARM_JOINTS],
+    /// Inverse of the arm's mass sub-block over the task joints (identity elsewhere), 1/(kg·m²).
+    pub minv: ArmMat,
+    /// Λ, kg: the inertia the tip presents to a force, task directions the joints cannot move dropped.
+    pub lambda: DMat3,
+    /// Λ⁻¹ = J·M⁻¹·Jᵀ, 1/kg.
+    pub lambda_inv: DMat3,
+}
+
+impl TaskSpace {
+    /// At the kinematics `kin` and mass matrix `mass`, for the tip at world point `tip` on `body`,
+    /// over the arm joints marked in `active`.
+    pub fn at(
+        tree: &Tree,
+        kin: &Kinematics,
+        mass: &Mat,
+        body: usize,
+        tip: DVec3,
+        active: &[bool; ARM_JOINTS],
+    ) -> Self {
+        let jac = BodyJacobian::at(tree, kin, body, tip);
+        let mut jp = [DVec3::ZERO; ARM_JOINTS];
+        let mut jw = [DVec3::ZERO; ARM_JOINTS];
+        let mut sub = [[0.0; ARM_JOINTS]; ARM_JOINTS];
+        for j in 0..ARM_JOINTS {
+            if active[j] {
+                jp[j] = jac.linear[arm_col(j)];
+                jw[j] = jac.angular[arm_col(j)];
+            }
+            for k in 0..ARM_JOINTS {
+                sub[j][k] = if active[j] && active[k] {
+                    mass[arm_col(j)][arm_col(k)]
+                } else if j == k {
+                    1.0
+                } else {
+                    0.0
+                };
+            }
+        }
+        let minv = inverse_spd(&sub);
+        let mut lambda_inv = DMat3::ZERO;
+        for j in 0..ARM_JOINTS {
+            for k in 0..ARM_JOINTS {
+                lambda_inv += outer(jp[j], jp[k]) * minv[j][k];
+            }
+        }
+        Self {
+            jac,
+            jp,
+            jw,
+            minv,
+            lambda: pseudo_inverse_sym(lambda_inv),
+            lambda_inv,
+        }
+    }
+
+    /// The effective mass the tip presents along unit direction `d`, kg: `1 / (dᵀ·Λ⁻¹·d)`.
+    pub fn mass_along(&self, d: DVec3) -> f64 {
+        1.0 / d.dot(self.lambda_inv * d)
+    }
+
+    /// Removes from joint torque `tau` (N·m) the part that would accelerate the tip: `Nᵀ·τ` with the
+    /// dynamically consistent null-space projector `Nᵀ = I − Jᵀ·Λ·J·M⁻¹` (Khatib 1987, eq. 19).
+    pub fn null_project(&self, tau: &mut [f64; ARM_JOINTS]) {
+        let mut minv_tau = [0.0; ARM_JOINTS];
+        for j in 0..ARM_JOINTS {
+            minv_tau[j] = (0..ARM_JOINTS).map(|k| self.minv[j][k] * tau[k]).sum();
+        }
+        let accel: DVec3 = (0..ARM_JOINTS).map(|k| self.jp[k] * minv_tau[k]).sum();
+        let f = self.lambda * accel;
+        for j in 0..ARM_JOINTS {
+            tau[j] -= self.jp[j].dot(f);
+        }
+    }
+}
+
+/// `a·bᵀ`.
+pub fn outer(a: DVec3, b: DVec3) -> DMat3 {
+    DMat3::from_cols(a * b.x, a * b.y, a * b.z)
+}
+
+/// Inverse of a symmetric positive-definite arm matrix by Cholesky (the arm's mass sub-block always
+/// is one; a non-positive pivot, which compilation rules out, is replaced by its identity row).
+fn inverse_spd(a: &ArmMat) -> ArmMat {
+    const N: usize = ARM_JOINTS;
+    let mut l = [[0.0; N]; N];
+    for j in 0..N {
+        let d = a[j][j] - (0..j).map(|k| l[j][k] * l[j][k]).sum::<f64>();
+        l[j][j] = if d > 0.0 { d.sqrt() } else { 1.0 };
+        for i in j + 1..N {
+            let s = a[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
+            l[i][j] = s / l[j][j];
+        }
+    }
+    let mut inv = [[0.0; N]; N];
+    for c in 0..N {
+        let mut y = [0.0; N];
+        for i in 0..N {
+            let b = if i == c { 1.0 } else { 0.0 };
+            y[i] = (b - (0..i).map(|k| l[i][k] * y[k]).sum::<f64>()) / l[i][i];
+        }
+        for i in (0..N).rev() {
+            let s = y[i] - (i + 1..N).map(|k| l[k][i] * inv[k][c]).sum::<f64>();
+            inv[i][c] = s / l[i][i];
+        }
+    }
+    inv
+}
+
+/// Pseudo-inverse of a symmetric positive semi-definite 3×3 matrix: eigenvalues below 1e-9 of the
+/// largest (directions the joints cannot move the tip in) are dropped. Cyclic Jacobi rotations.
+pub fn pseudo_inverse_sym(a: DMat3) -> DMat3 {
+    let mut m = a.to_cols_array_2d();
+    let mut v = DMat3::IDENTITY.to_cols_array_2d();
+    for _ in 0..12 {
+        let off = m[0][1].powi(2) + m[0][2].powi(2) + m[1][2].powi(2);
+        if off < 1e-30 * (m[0][0].powi(2) + m[1][1].powi(2) + m[2][2].powi(2)) {
+            break;
+        }
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            if m[p][q].abs() < 1e-300 {
+                continue;
+            }
+            let theta = (m[q][q] - m[p][p]) / (2.0 * m[p][q]);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            for k in 0..3 {
+                let (mkp, mkq) = (m[k][p], m[k][q]);
+                m[k][p] = c * mkp - s * mkq;
+                m[k][q] = s * mkp + c * mkq;
+            }
+            for k in 0..3 {
+                let (mpk, mqk) = (m[p][k], m[q][k]);
+                m[p][k] = c * mpk - s * mqk;
+                m[q][k] = s * mpk + c * mqk;
+            }
+            for row in v.iter_mut() {
+                let (vp, vq) = (row[p], row[q]);
+                row[p] = c * vp - s * vq;
+                row[q] = s * vp + c * vq;
+            }
+        }
+    }
+    let largest = m[0][0].max(m[1][1]).max(m[2][2]);
+    let mut out = DMat3::ZERO;
+    for i in 0..3 {
+        if m[i][i] > 1e-9 * largest && m[i][i] > 0.0 {
+            // Columns of glam's column-major array are the eigenvectors' components by row index.
+            let e = DVec3::new(v[0][i], v[1][i], v[2][i]);
+            out += outer(e, e) / m[i][i];
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_pseudo_inverse_inverts_a_full_rank_matrix_and_drops_a_null_direction() {
+        let a = DMat3::from_cols(
+            DVec3::new(4.0, 1.0, 0.5),
+            DVec3::new(1.0, 3.0, 0.2),
+            DVec3::new(0.5, 0.2, 2.0),
+        );
+        let p = pseudo_inverse_sym(a);
+        assert!(
+            (p * a - DMat3::IDENTITY)
+                .abs()
+                .to_cols_array()
+                .iter()
+                .all(|x| *x < 1e-12)
+        );
+        let d = DVec3::new(1.0, 2.0, -1.0).normalize();
+        let rank2 = outer(DVec3::X, DVec3::X) * 2.0
+            + outer(d.cross(DVec3::X).normalize(), d.cross(DVec3::X).normalize());
+        let p = pseudo_inverse_sym(rank2);
+        let null = DVec3::X.cross(d.cross(DVec3::X)).normalize();
+        assert!((p * null).length() < 1e-9, "null direction carries nothing");
+        assert!(((p * DVec3::X).x - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_cholesky_inverse_inverts() {
+        let mut a = [[0.0; ARM_JOINTS]; ARM_JOINTS];
+        for i in 0..ARM_JOINTS {
+            for j in 0..ARM_JOINTS {
+                a[i][j] =
+                    1.0 / (1.0 + (i as f64 - j as f64).abs()) + if i == j { 2.0 } else { 0.0 };
+            }
+        }
+        let inv = inverse_spd(&a);
+        for i in 0..ARM_JOINTS {
+            for j in 0..ARM_JOINTS {
+                let p: f64 = (0..ARM_JOINTS).map(|k| a[i][k] * inv[k][j]).sum();
+                assert!((p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
+            }
+        }
+    }
+}

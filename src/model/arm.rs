@@ -1,0 +1,193 @@
+//! The arm's controller, the rock face and the mechanism limits, compiled from the scenario.
+
+use super::layout::{ARM_JOINTS, DOF_COUNT};
+use super::limits::Limits;
+use super::rock::Rock;
+use super::validate::Checker;
+use crate::control::{Anchor, ArmController, ForceTask, JointPd, Osc};
+use crate::dynamics::{Kinematics, NV, Tree, forward};
+use crate::math::{DVec3, Pose};
+use crate::scenario::{ControllerSpec, OscSpec, Scenario, ScenarioError};
+
+/// How long the arm takes to press the tool onto the rock under force control, s (as
+/// `runtime::tool_source::PRESS_ON_S` for the ideal tool force).
+pub const PRESS_ON_S: f64 = 0.5;
+
+/// What `compile` needs to know of the rover to build the arm's parts.
+pub struct ArmContext<'a> {
+    pub tree: &'a Tree,
+    pub tool_body: usize,
+    /// Tool tip in the tool body's frame, m.
+    pub tip: DVec3,
+    pub placement: Pose,
+    pub placement_q: [f64; DOF_COUNT],
+    pub targets_rad: [f64; ARM_JOINTS],
+}
+
+/// The compiled controller, rock and limits.
+pub struct ArmParts {
+    pub controller: ArmController,
+    pub rock: Option<Rock>,
+    pub limits: Limits,
+}
+
+/// The tool tip (m) and axis, world, at the placement.
+pub fn placed_tool(ctx: &ArmContext) -> (DVec3, DVec3, Pose) {
+    let mut kin = Kinematics::default();
+    forward(
+        ctx.tree,
+        &ctx.placement,
+        &ctx.placement_q,
+        &[0.0; NV],
+        &mut kin,
+    );
+    let pose = kin.pose[ctx.tool_body];
+    (
+        pose.transform_point(ctx.tip),
+        pose.rotation * DVec3::X,
+        pose,
+    )
+}
+
+/// Compiles `s.arm.controller`, `s.rock` and `s.limits`.
+pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmParts, ScenarioError> {
+    let a = &s.arm;
+    let limits = Limits::compile(c, &s.limits, &ctx.targets_rad)?;
+    let (tip, axis, tool_pose) = placed_tool(ctx);
+    let rock = match &s.rock {
+        Some(spec) => Some(Rock::compile(c, spec, tip, axis)?),
+        None => None,
+    };
+    let controller = match &a.controller {
+        ControllerSpec::JointPd => ArmController::JointPd(JointPd {
+            targets_rad: ctx.targets_rad,
+            kp: a.kp_nm_per_rad,
+            kd: a.kd_nms_per_rad,
+            torque_limit_nm: a.torque_limit_nm,
+            gravity_compensation: a.gravity_compensation,
+        }),
+        ControllerSpec::Osc(o) => {
+            let preload = match (o.preload_n, &s.tool) {
+                (Some(p), _) => c.non_negative("arm.controller.preload_n", p)?,
+                (None, Some(tool)) => tool.preload_n(),
+                (None, None) => 0.0,
+            };
+            let mut osc = osc(
+                c,
+                o,
+                ctx,
+                a.kp_nm_per_rad,
+                a.kd_nms_per_rad,
+                a.torque_limit_nm,
+            )?;
+            osc.force = rock.as_ref().map(|_| ForceTask {
+                preload_n: preload,
+                start_s: s.tool_start_s,
+                ramp_s: PRESS_ON_S,
+                damping_ns_per_m: o.axial_damping_ns_per_m,
+            });
+            osc.anchor_here(&ctx.placement, &tool_pose, &ctx.targets_rad);
+            ArmController::Osc(osc)
+        }
+    };
+    Ok(ArmParts {
+        controller,
+        rock,
+        limits,
+    })
+}
+
+fn osc(
+    c: &Checker,
+    o: &OscSpec,
+    ctx: &ArmContext,
+    kp: [f64; ARM_JOINTS],
+    kd: [f64; ARM_JOINTS],
+    torque_limit_nm: [f64; ARM_JOINTS],
+) -> Result<Osc, ScenarioError> {
+    let f = "arm.controller";
+    c.positive(&format!("{f}.position_hz"), o.position_hz)?;
+    c.positive(&format!("{f}.damping_ratio"), o.damping_ratio)?;
+    c.non_negative(
+        &format!("{f}.axis_stiffness_nm_per_rad"),
+        o.axis_stiffness_nm_per_rad,
+    )?;
+    c.non_negative(
+        &format!("{f}.axis_damping_nms_per_rad"),
+        o.axis_damping_nms_per_rad,
+    )?;
+    c.positive(
+        &format!("{f}.axial_damping_ns_per_m"),
+        o.axial_damping_ns_per_m,
+    )?;
+    let step = match &o.step {
+        Some(st) => {
+            c.non_negative(&format!("{f}.step.at_s"), st.at_s)?;
+            for (i, x) in st.offset_m.iter().enumerate() {
+                c.finite(&format!("{f}.step.offset_m[{i}]"), *x)?;
+            }
+            Some((st.at_s, DVec3::from_array(st.offset_m)))
+        }
+        None => None,
+    };
+    // Roll turns about the tool axis: it moves neither the tip nor the axis. The three-DOF variant
+    // also freezes the yaw (the paper's proposal: accommodation in the arm's vertical plane).
+    let active = if o.three_dof {
+        [false, true, true, true, false]
+    } else {
+        [true, true, true, true, false]
+    };
+    let placeholder = DVec3::ZERO;
+    Ok(Osc {
+        tool_body: ctx.tool_body,
+        tip: ctx.tip,
+        axis: DVec3::X,
+        anchor: if o.accommodation {
+            Anchor::World {
+                tip: placeholder,
+                axis: DVec3::X,
+            }
+        } else {
+            Anchor::Chassis {
+                tip: placeholder,
+                axis: DVec3::X,
+            }
+        },
+        step,
+        omega_radps: 2.0 * std::f64::consts::PI * o.position_hz,
+        zeta: o.damping_ratio,
+        axis_k_nm_per_rad: o.axis_stiffness_nm_per_rad,
+        axis_d_nms_per_rad: o.axis_damping_nms_per_rad,
+        force: None,
+        active,
+        hold_rad: ctx.targets_rad,
+        hold_kp: kp,
+        hold_kd: kd,
+        joint_damping_nms_per_rad: 0.5,
+        torque_limit_nm,
+    })
+}
+
+/// Anchors the model's task to the settled start `at`: the operational-space target becomes the
+/// tool's settled tip and axis, and a rock placed `AtToolTip` is put through the settled tip.
+pub fn anchor_to_start(
+    model: &mut super::Model,
+    s: &Scenario,
+    file: &str,
+    at: &crate::sim::Configuration,
+) -> Result<(), ScenarioError> {
+    let mut kin = Kinematics::default();
+    forward(&model.tree, &at.base, &at.q, &[0.0; NV], &mut kin);
+    let pose = kin.pose[model.tool_dyn_body];
+    model.controller.anchor_here(&at.base, &pose, &at.q);
+    if let Some(spec) = &s.rock {
+        let tip = pose.transform_point(model.tool.tip);
+        model.rock = Some(Rock::compile(
+            &Checker { file },
+            spec,
+            tip,
+            pose.rotation * DVec3::X,
+        )?);
+    }
+    Ok(())
+}

@@ -1,0 +1,184 @@
+//! The rock the tool presses on: a body fixed in the world (a face or a box, parry3d shapes) with a
+//! stiff, damped contact at the tool tip and Coulomb friction across the tool axis.
+
+use parry3d_f64::query::PointQuery;
+use parry3d_f64::shape::{Cuboid, HalfSpace};
+
+use super::validate::Checker;
+use crate::math::{DQuat, DVec3, Pose};
+use crate::scenario::{RockPlacementSpec, RockShapeSpec, RockSpec, ScenarioError};
+
+/// The rock's shape in its own frame, where the face is the plane x = 0 and the rock lies at x ≥ 0
+/// (the face's outward normal is −x).
+#[derive(Clone, Copy, Debug)]
+pub enum RockShape {
+    Plane(HalfSpace),
+    /// A cuboid centred at `(half_extents.x, 0, 0)`.
+    Box(Cuboid),
+}
+
+/// The tool tip inside the rock: where, how deep and which way out.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RockTouch {
+    /// Penetration of the tip below the nearest face, m (> 0).
+    pub depth_m: f64,
+    /// Outward normal of that face, unit, world.
+    pub normal: DVec3,
+}
+
+/// The rock body and its contact law.
+#[derive(Clone, Copy, Debug)]
+pub struct Rock {
+    pub shape: RockShape,
+    /// The rock frame in the world: origin on the face, +x into the rock.
+    pub pose: Pose,
+    /// Normal contact stiffness, N/m.
+    pub stiffness_n_per_m: f64,
+    /// Normal contact damping, N·s/m.
+    pub damping_ns_per_m: f64,
+    /// Coulomb coefficient across the tool axis, dimensionless.
+    pub friction_mu: f64,
+    /// Tangential stick stiffness, N/m.
+    pub grip_n_per_m: f64,
+    /// Tangential stick damping, N·s/m.
+    pub grip_damping_ns_per_m: f64,
+}
+
+impl Rock {
+    /// Compiles `spec`; `tip` and `axis` (world) place an `AtToolTip` face (through the tip, facing
+    /// the tool).
+    pub fn compile(
+        c: &Checker,
+        spec: &RockSpec,
+        tip: DVec3,
+        axis: DVec3,
+    ) -> Result<Rock, ScenarioError> {
+        c.positive("rock.stiffness_n_per_m", spec.stiffness_n_per_m)?;
+        c.non_negative("rock.damping_ns_per_m", spec.damping_ns_per_m)?;
+        c.non_negative("rock.friction_mu", spec.friction_mu)?;
+        c.positive("rock.grip_n_per_m", spec.grip_n_per_m)?;
+        c.non_negative("rock.grip_damping_ns_per_m", spec.grip_damping_ns_per_m)?;
+        let shape = match &spec.shape {
+            RockShapeSpec::Plane => RockShape::Plane(HalfSpace::new(-DVec3::X)),
+            RockShapeSpec::Box { half_extents_m } => {
+                for (i, h) in half_extents_m.iter().enumerate() {
+                    c.positive(&format!("rock.shape.half_extents_m[{i}]"), *h)?;
+                }
+                RockShape::Box(Cuboid::new(DVec3::from_array(*half_extents_m)))
+            }
+        };
+        let (point, normal) = match &spec.placement {
+            RockPlacementSpec::AtToolTip => (tip, -axis),
+            RockPlacementSpec::At { point_m, normal } => {
+                for (i, v) in point_m.iter().chain(normal).enumerate() {
+                    let field = if i < 3 {
+                        format!("rock.placement.point_m[{i}]")
+                    } else {
+                        format!("rock.placement.normal[{}]", i - 3)
+                    };
+                    c.finite(&field, *v)?;
+                }
+                let n = DVec3::from_array(*normal);
+                if n.length() < 1e-9 {
+                    return Err(c.custom(
+                        "rock.placement.normal",
+                        format!("{normal:?}"),
+                        "must not be zero",
+                    ));
+                }
+                (DVec3::from_array(*point_m), n.normalize())
+            }
+        };
+        Ok(Rock {
+            shape,
+            pose: Pose::new(point, DQuat::from_rotation_arc(DVec3::X, -normal)),
+            stiffness_n_per_m: spec.stiffness_n_per_m,
+            damping_ns_per_m: spec.damping_ns_per_m,
+            friction_mu: spec.friction_mu,
+            grip_n_per_m: spec.grip_n_per_m,
+            grip_damping_ns_per_m: spec.grip_damping_ns_per_m,
+        })
+    }
+
+    /// The outward normal of the face, world.
+    pub fn face_normal(&self) -> DVec3 {
+        self.pose.rotation * -DVec3::X
+    }
+
+    /// Whether world point `p` is inside the rock, and if so how deep below which face (parry3d's
+    /// point projection onto the shape's boundary).
+    pub fn touch(&self, p: DVec3) -> Option<RockTouch> {
+        let local = self.pose.rotation.inverse() * (p - self.pose.position);
+        let (proj, offset) = match &self.shape {
+            RockShape::Plane(h) => (h.project_local_point(local, false), DVec3::ZERO),
+            RockShape::Box(b) => {
+                let offset = DVec3::X * b.half_extents.x;
+                (b.project_local_point(local - offset, false), offset)
+            }
+        };
+        if !proj.is_inside {
+            return None;
+        }
+        let out = proj.point + offset - local;
+        let depth_m = out.length();
+        if depth_m <= 0.0 {
+            return None;
+        }
+        Some(RockTouch {
+            depth_m,
+            normal: self.pose.rotation * (out / depth_m),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rock(shape: RockShapeSpec) -> Rock {
+        let spec = RockSpec {
+            shape,
+            placement: RockPlacementSpec::At {
+                point_m: [1.0, 0.0, 0.0],
+                normal: [-1.0, 0.0, 0.0],
+            },
+            ..RockSpec::default()
+        };
+        Rock::compile(&Checker { file: "t" }, &spec, DVec3::ZERO, DVec3::X).expect("valid")
+    }
+
+    #[test]
+    fn a_point_behind_the_face_is_inside_at_its_depth_with_the_face_normal() {
+        for r in [
+            rock(RockShapeSpec::Plane),
+            rock(RockShapeSpec::Box {
+                half_extents_m: [0.2, 0.3, 0.3],
+            }),
+        ] {
+            let t = r.touch(DVec3::new(1.003, 0.05, -0.02)).expect("inside");
+            assert!((t.depth_m - 0.003).abs() < 1e-12, "{t:?}");
+            assert!((t.normal - (-DVec3::X)).length() < 1e-12, "{t:?}");
+            assert!(r.touch(DVec3::new(0.999, 0.0, 0.0)).is_none());
+        }
+    }
+
+    #[test]
+    fn a_box_is_finite_and_a_plane_is_not() {
+        let b = rock(RockShapeSpec::Box {
+            half_extents_m: [0.2, 0.3, 0.3],
+        });
+        assert!(
+            b.touch(DVec3::new(1.01, 0.5, 0.0)).is_none(),
+            "beside the box"
+        );
+        assert!(
+            b.touch(DVec3::new(1.5, 0.0, 0.0)).is_none(),
+            "behind the box"
+        );
+        assert!(
+            rock(RockShapeSpec::Plane)
+                .touch(DVec3::new(1.01, 5.0, 0.0))
+                .is_some()
+        );
+    }
+}

@@ -1,0 +1,51 @@
+//! Mechanism limits: each joint past its stop meets a unilateral spring–damper, `k·(stop − q) − c·q̇`,
+//! and each arm joint past its rate limit a viscous brake, `−c·(q̇ − limit)`; both implicit (on the
+//! left of the solve, the spring linearised as `q⁺ = q + h·q̇⁺`), so a stop does not chatter at 1 kHz.
+
+use crate::model::Model;
+use crate::model::layout::DOF_COUNT;
+use crate::sim::State;
+use crate::sim::events::LimitEvent;
+
+/// Adds every engaged stop and rate brake to the system and records the first engagement.
+pub fn limits(model: &Model, state: &mut State) {
+    let lim = &model.limits;
+    let (k, c, h) = (
+        lim.stiffness_nm_per_rad,
+        lim.damping_nms_per_rad,
+        model.dt_s,
+    );
+    let sc = &mut state.scratch;
+    for j in 0..DOF_COUNT {
+        let col = 6 + j;
+        let (lo, hi) = lim.range_rad[j];
+        let q = state.q[j];
+        let past = if q < lo {
+            lo - q
+        } else if q > hi {
+            hi - q
+        } else {
+            0.0
+        };
+        let stop = past != 0.0;
+        if stop {
+            sc.force[col] += k * past;
+            sc.system[col][col] += h * (c + h * k);
+        }
+        let rate = state.v[col];
+        let rate_limited = rate.abs() > lim.rate_radps[j];
+        if rate_limited {
+            sc.force[col] += c * lim.rate_radps[j] * rate.signum();
+            sc.system[col][col] += h * c;
+        }
+        state.snapshot.at_stop[j] = stop;
+        state.snapshot.rate_limited[j] = rate_limited;
+        if stop || rate_limited {
+            state.events.limit = state.events.limit.or(Some(LimitEvent {
+                tick: state.tick,
+                joint: j,
+                stop,
+            }));
+        }
+    }
+}
