@@ -53,3 +53,85 @@ fn the_osc_holds_a_50_n_preload_on_the_rock_and_the_ground_carries_weight_minus_
         "ΣGRF + rock + m·g = {residual:.4?} N"
     );
 }
+
+#[test]
+fn vertical_coring_under_osc_unloads_the_wheels_by_the_preload() {
+    let mut s = common::scenario("rocky8_core_vertical.ron");
+    s.tool = None;
+    s.arm.controller = ControllerSpec::Osc(coresim::scenario::OscSpec {
+        preload_n: Some(50.0),
+        ..Default::default()
+    });
+    s.rock = Some(Default::default());
+    let p = common::prepared_from(&s, "vertical_press");
+    let (rock, grf, _) = means(&p, 2.5);
+    let weight = p.model.weight_n();
+    eprintln!("vertical: rock on tool {rock:.4?} N, ΣGRF {grf:.4?} N, weight {weight:.3} N");
+    assert!(
+        (rock.z - 50.0).abs() < 0.5,
+        "the rock pushes the tool up by {:.3} N",
+        rock.z
+    );
+    assert!(
+        (grf.z - (weight - rock.z)).abs() < 0.005 * weight,
+        "ΣFz {:.3} N vs m·g − preload {:.3} N",
+        grf.z,
+        weight - rock.z
+    );
+}
+
+/// The step response of the tip: (settling time to within 2 % of the step, s; overshoot past the
+/// step, m; peak tilt of the tool axis, rad; final error, m).
+fn step_response(step: DVec3, at_s: f64) -> (f64, f64, f64, f64) {
+    let mut s = common::scenario("rocky8_core_osc.ron");
+    s.tool = None;
+    s.rock = None;
+    s.duration_s = at_s + 1.5;
+    if let ControllerSpec::Osc(o) = &mut s.arm.controller {
+        o.step = Some(coresim::scenario::TargetStepSpec {
+            at_s,
+            offset_m: step.to_array(),
+        });
+    }
+    let p = common::prepared_from(&s, "step");
+    let tip0 = p.start.snapshot.tool_tip;
+    let axis0 = p.start.snapshot.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+    let (mut last_out, mut overshoot, mut tilt, mut err) = (at_s, 0.0_f64, 0.0_f64, 0.0);
+    let dir = step.normalize();
+    common::run(&p, None, s.duration_s, |st| {
+        let t = st.time_s(&p.model);
+        let moved = st.snapshot.tool_tip - tip0;
+        let axis = st.snapshot.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+        tilt = tilt.max(axis.angle_between(axis0));
+        if t > at_s {
+            err = (moved - step).length();
+            if err > 0.02 * step.length() {
+                last_out = t;
+            }
+            overshoot = overshoot.max(moved.dot(dir) - step.length());
+        }
+    });
+    (last_out - at_s, overshoot, tilt, err)
+}
+
+#[test]
+fn a_2_cm_tip_step_settles_within_0_4_s_with_under_5_percent_overshoot() {
+    // Up, sideways, back toward the rover. The task is critically damped at 5 Hz (2 % settling of an
+    // ideal second-order step: 5.8/ω = 0.19 s); the chassis on its wheel springs and the self-motion
+    // of the arm add to it. Sideways, the tool axis turns with the yaw: for this arm (roll about the
+    // tool axis) the axis's azimuth follows the tip's lateral position, 0.02 m / 0.9 m ≈ 0.022 rad.
+    for step in [
+        DVec3::new(0.0, 0.0, 0.02),
+        DVec3::new(0.0, 0.02, 0.0),
+        DVec3::new(-0.02, 0.0, 0.0),
+    ] {
+        let (settle, overshoot, tilt, err) = step_response(step, 0.5);
+        eprintln!(
+            "step {step:?}: settles (2 %) in {settle:.3} s, overshoot {overshoot:.2e} m, peak tilt {tilt:.2e} rad, final error {err:.2e} m"
+        );
+        assert!(settle < 0.4, "{step:?}: settles in {settle:.3} s");
+        assert!(overshoot < 0.001, "{step:?}: overshoot {overshoot:.2e} m");
+        assert!(tilt < 0.035, "{step:?}: tool axis tilted {tilt:.3} rad");
+        assert!(err < 1e-4, "{step:?}: final error {err:.2e} m");
+    }
+}

@@ -7,14 +7,15 @@
 //!   (`Ω = I − a·aᵀ`), force control along it (`f_d`, the preload, pressed on over a ramp), damped along
 //!   the axis by `c_a` (Khatib 1987 §5, the selection matrices Ω and Ω̄); with no rock, position control
 //!   in all three directions;
-//! - direction: `m = kθ·(a × a*) − dθ·ω⊥`, `τ = Nᵀ·Jωᵀ·m` in the dynamically consistent null space of
-//!   the position task (eq. 19). For this arm (yaw, three pitches, roll about the tool axis) the roll
+//! - direction: `m = Λ₂·(kθ·(a × a*) − dθ·ω⊥)`, `τ = Nᵀ·J₂ᵀ·m` in the dynamically consistent null
+//!   space of the position task (eq. 19), `J₂ = Ω·Jω` the angular velocity across the axis and
+//!   `Λ₂ = (J₂·N·M⁻¹·J₂ᵀ)⁺` its inertia there. For this arm (yaw, three pitches, roll about the tool axis) the roll
 //!   moves neither, so the five coordinates are served by four joints: the axis's azimuth follows the
 //!   tip's lateral position, and the tip wins (the hole matters more than the tilt; the tilt is reported);
 //! - gravity compensation: `τ += −g(q)` (the model's generalised gravity force);
 //! - the joints outside the task (roll; yaw too in the three-DOF variant) are held by a joint servo;
-//! - every stiffness and damping is implicit: `D = Jᵀ·(Ω·Λ·Ω·(kd + h·kp) + c_a·a·aᵀ)·J + dθ'·Jωᵀ·Ω·Jω`
-//!   goes to the left of the solve (`τ = τ₀ − D·q̇⁺`), so the gains are stable at 1 kHz;
+//! - every stiffness and damping is implicit: `D = Jᵀ·(Ω·Λ·Ω·(kd + h·kp) + c_a·a·aᵀ)·J
+//!   + Nᵀ·J₂ᵀ·Λ₂·(dθ + h·kθ)·J₂·N` (symmetric) goes to the left of the solve (`τ = τ₀ − D·q̇⁺`), so the gains are stable at 1 kHz;
 //! - torque limits: a joint whose command exceeds its limit applies the limit and drops its implicit
 //!   row and column; `Actuation::saturated` says so (the snapshot reports it).
 
@@ -69,10 +70,10 @@ pub struct Osc {
     pub omega_radps: f64,
     /// Position task damping ratio.
     pub zeta: f64,
-    /// Axis-direction stiffness, N·m/rad.
-    pub axis_k_nm_per_rad: f64,
-    /// Axis-direction damping, N·m·s/rad.
-    pub axis_d_nms_per_rad: f64,
+    /// Axis-direction task natural frequency, rad/s.
+    pub axis_omega_radps: f64,
+    /// Axis-direction task damping ratio.
+    pub axis_zeta: f64,
     /// Force control along the axis (with a rock); `None`: position control along it too.
     pub force: Option<ForceTask>,
     /// Joints in the task; the others are held by the joint servo.
@@ -169,20 +170,23 @@ impl Controller for Osc {
             d_task += outer(a, a) * c;
         }
         let across = DMat3::IDENTITY - outer(a, a);
-        let m =
-            a.cross(target_axis) * self.axis_k_nm_per_rad - across * wb * self.axis_d_nms_per_rad;
-        let mut tau_axis = [0.0; ARM_JOINTS];
-        for j in 0..ARM_JOINTS {
-            tau_axis[j] = ts.jw[j].dot(m);
-        }
-        ts.null_project(&mut tau_axis);
-        let d_axis = across * (self.axis_d_nms_per_rad + h * self.axis_k_nm_per_rad);
+        let n = ts.null_space();
+        let rows: [DVec3; ARM_JOINTS] = std::array::from_fn(|j| across * ts.jw[j]);
+        // Columns of J₂·N, per joint.
+        let w: [DVec3; ARM_JOINTS] =
+            std::array::from_fn(|k| (0..ARM_JOINTS).map(|i| rows[i] * n[i][k]).sum());
+        let lambda2 = ts.secondary_lambda(&rows, &n);
+        let (k2, d2) = (
+            self.axis_omega_radps * self.axis_omega_radps,
+            2.0 * self.axis_zeta * self.axis_omega_radps,
+        );
+        let m = lambda2 * (a.cross(target_axis) * k2 - across * wb * d2);
+        let d_axis = lambda2 * (d2 + h * k2);
         for j in 0..ARM_JOINTS {
             let c = arm_col(j);
-            let mut t = ts.jp[j].dot(f) + tau_axis[j] - input.gravity_force[c];
+            let mut t = ts.jp[j].dot(f) + w[j].dot(m) - input.gravity_force[c];
             for k in 0..ARM_JOINTS {
-                out.damping[j][k] =
-                    ts.jp[j].dot(d_task * ts.jp[k]) + ts.jw[j].dot(d_axis * ts.jw[k]);
+                out.damping[j][k] = ts.jp[j].dot(d_task * ts.jp[k]) + w[j].dot(d_axis * w[k]);
             }
             if self.active[j] {
                 out.damping[j][j] += self.joint_damping_nms_per_rad;

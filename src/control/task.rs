@@ -88,18 +88,33 @@ impl TaskSpace {
         1.0 / d.dot(self.lambda_inv * d)
     }
 
-    /// Removes from joint torque `tau` (N·m) the part that would accelerate the tip: `Nᵀ·τ` with the
-    /// dynamically consistent null-space projector `Nᵀ = I − Jᵀ·Λ·J·M⁻¹` (Khatib 1987, eq. 19).
-    pub fn null_project(&self, tau: &mut [f64; ARM_JOINTS]) {
-        let mut minv_tau = [0.0; ARM_JOINTS];
-        for j in 0..ARM_JOINTS {
-            minv_tau[j] = (0..ARM_JOINTS).map(|k| self.minv[j][k] * tau[k]).sum();
+    /// The dynamically consistent null-space projector of the tip task, `N = I − J̄·J` with
+    /// `J̄ = M⁻¹·Jᵀ·Λ` (Khatib 1987, eq. 19): `Nᵀ·τ` accelerates no tip motion.
+    pub fn null_space(&self) -> ArmMat {
+        let mut n = [[0.0; ARM_JOINTS]; ARM_JOINTS];
+        for i in 0..ARM_JOINTS {
+            // Row i of J̄ = (M⁻¹·Jᵀ)_i · Λ.
+            let mj: DVec3 = (0..ARM_JOINTS).map(|k| self.jp[k] * self.minv[i][k]).sum();
+            let jbar = self.lambda * mj;
+            for j in 0..ARM_JOINTS {
+                n[i][j] = if i == j { 1.0 } else { 0.0 } - jbar.dot(self.jp[j]);
+            }
         }
-        let accel: DVec3 = (0..ARM_JOINTS).map(|k| self.jp[k] * minv_tau[k]).sum();
-        let f = self.lambda * accel;
+        n
+    }
+
+    /// The inertia a secondary task with joint rows `rows` (its Jacobian's columns per joint) presents
+    /// in the null space of the tip task: `Λ₂ = (J₂·N·M⁻¹·J₂ᵀ)⁺` (Khatib 1987, §6; `N·M⁻¹` is
+    /// symmetric), directions it cannot move dropped.
+    pub fn secondary_lambda(&self, rows: &[DVec3; ARM_JOINTS], n: &ArmMat) -> DMat3 {
+        let mut inv = DMat3::ZERO;
         for j in 0..ARM_JOINTS {
-            tau[j] -= self.jp[j].dot(f);
+            for k in 0..ARM_JOINTS {
+                let nm: f64 = (0..ARM_JOINTS).map(|i| n[j][i] * self.minv[i][k]).sum();
+                inv += outer(rows[j], rows[k]) * nm;
+            }
         }
+        pseudo_inverse_sym(inv)
     }
 }
 

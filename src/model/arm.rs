@@ -108,14 +108,8 @@ fn osc(
     let f = "arm.controller";
     c.positive(&format!("{f}.position_hz"), o.position_hz)?;
     c.positive(&format!("{f}.damping_ratio"), o.damping_ratio)?;
-    c.non_negative(
-        &format!("{f}.axis_stiffness_nm_per_rad"),
-        o.axis_stiffness_nm_per_rad,
-    )?;
-    c.non_negative(
-        &format!("{f}.axis_damping_nms_per_rad"),
-        o.axis_damping_nms_per_rad,
-    )?;
+    c.positive(&format!("{f}.axis_hz"), o.axis_hz)?;
+    c.positive(&format!("{f}.axis_damping_ratio"), o.axis_damping_ratio)?;
     c.positive(
         &format!("{f}.axial_damping_ns_per_m"),
         o.axial_damping_ns_per_m,
@@ -156,8 +150,8 @@ fn osc(
         step,
         omega_radps: 2.0 * std::f64::consts::PI * o.position_hz,
         zeta: o.damping_ratio,
-        axis_k_nm_per_rad: o.axis_stiffness_nm_per_rad,
-        axis_d_nms_per_rad: o.axis_damping_nms_per_rad,
+        axis_omega_radps: 2.0 * std::f64::consts::PI * o.axis_hz,
+        axis_zeta: o.axis_damping_ratio,
         force: None,
         active,
         hold_rad: ctx.targets_rad,

@@ -22,10 +22,10 @@ pub struct OscSpec {
     pub position_hz: f64,
     /// Damping ratio of the tip-position task, dimensionless.
     pub damping_ratio: f64,
-    /// Stiffness of the tool-axis direction task, N·m/rad.
-    pub axis_stiffness_nm_per_rad: f64,
-    /// Damping of the tool-axis direction task, N·m·s/rad.
-    pub axis_damping_nms_per_rad: f64,
+    /// Natural frequency of the tool-axis direction task, Hz.
+    pub axis_hz: f64,
+    /// Damping ratio of the tool-axis direction task, dimensionless.
+    pub axis_damping_ratio: f64,
     /// Preload the arm pushes the rock with along the tool axis, N; `None`: the tool's preload (0 with
     /// no tool). Only used when the scenario has a rock.
     pub preload_n: Option<f64>,
@@ -48,8 +48,8 @@ impl Default for OscSpec {
         Self {
             position_hz: 5.0,
             damping_ratio: 1.0,
-            axis_stiffness_nm_per_rad: 200.0,
-            axis_damping_nms_per_rad: 8.0,
+            axis_hz: 5.0,
+            axis_damping_ratio: 1.0,
             preload_n: None,
             axial_damping_ns_per_m: 2500.0,
             accommodation: true,
