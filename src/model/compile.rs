@@ -3,6 +3,8 @@
 use std::time::Duration;
 
 use super::arm::{ArmContext, compile_arm};
+use super::arm_ground::{arm_points, check_placement};
+use super::ik::{self, IkArm};
 use super::layout::{WHEEL_NAMES, dof, wheel_index};
 use super::rover::{layout, non_chassis_mass_kg};
 use super::validate::Checker;
@@ -137,9 +139,37 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         rotation * (layout.chassis_com - DVec3::Z * sinkage),
         rotation,
     );
-    let targets_rad = a.joint_targets_deg.map(f64::to_radians);
+    let set_points = a.joint_targets_deg.map(f64::to_radians);
+    let targets_rad = match &a.tool_target {
+        Some(target) => ik::solve(
+            &c,
+            target,
+            &IkArm {
+                tree: &layout.tree,
+                tool_body: layout.tool_dyn_body,
+                tip: layout.tool.tip,
+                chassis_com: layout.chassis_com,
+                range_rad: s
+                    .limits
+                    .arm_deg
+                    .map(|(lo, hi)| (lo.to_radians(), hi.to_radians())),
+            },
+            set_points,
+        )?,
+        None => set_points,
+    };
     let mut placement_q = [0.0; DOF_COUNT];
     placement_q[dof::ARM_0..].copy_from_slice(&targets_rad);
+    let arm_points = arm_points(a, &layout.tool);
+    check_placement(
+        &c,
+        a,
+        &terrain,
+        &layout.tree,
+        &arm_points,
+        &placement,
+        &placement_q,
+    )?;
     let arm = compile_arm(
         &c,
         s,
@@ -167,6 +197,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         controller: arm.controller,
         rock: arm.rock,
         limits: arm.limits,
+        arm_points,
         tool_dyn_body: layout.tool_dyn_body,
         tool: layout.tool,
         friction: Friction {

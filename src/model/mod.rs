@@ -1,7 +1,9 @@
 //! The compiled model: immutable during a run, SI units, validated. Built once from a `Scenario`.
 
 mod arm;
+pub mod arm_ground;
 mod compile;
+mod ik;
 pub mod layout;
 mod limits;
 mod rock;
@@ -169,6 +171,8 @@ pub struct Model {
     pub rock: Option<Rock>,
     /// Joint stops and rate limits.
     pub limits: Limits,
+    /// The arm's points checked against the ground.
+    pub arm_points: [arm_ground::ArmPoint; arm_ground::ARM_GROUND_POINTS],
     /// Dynamic body of the roll link, which carries the tool.
     pub tool_dyn_body: usize,
     pub tool: ToolBody,

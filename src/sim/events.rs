@@ -39,6 +39,8 @@ pub struct Events {
     pub tip: Option<Event>,
     /// First tick a joint met a stop or a rate limit (`sim::stage::limits`).
     pub limit: Option<LimitEvent>,
+    /// First tick a point of the arm touched the ground (`sim::stage::arm_ground`).
+    pub arm_ground: Option<u64>,
 }
 
 impl Events {

@@ -88,6 +88,8 @@ pub struct Snapshot {
     pub rate_limited: [bool; DOF_COUNT],
     /// The tool tip's contact with the rock (default when there is no rock or no contact).
     pub rock: RockContact,
+    /// Deepest point of the arm in the ground this tick, m (0: clear).
+    pub arm_in_ground_m: f64,
     /// Tool tip position, m, world.
     pub tool_tip: DVec3,
     /// Tool tip velocity, m/s, world.
@@ -126,6 +128,7 @@ impl Snapshot {
             normal_n: 0.0,
             slipping: false,
         },
+        arm_in_ground_m: 0.0,
         tool_tip: DVec3::ZERO,
         tool_tip_velocity: DVec3::ZERO,
         wheels: [WheelContact {

@@ -9,8 +9,8 @@
 
 use super::divergence::Divergence;
 use super::stage::{
-    actuate, applied_loads, assemble, contacts, integrate, limits, publish, rock_contact,
-    rock_update, solve, update,
+    actuate, applied_loads, arm_ground, assemble, contacts, integrate, limits, publish,
+    rock_contact, rock_update, solve, update,
 };
 use super::state::State;
 use crate::model::Model;
@@ -22,6 +22,7 @@ pub fn step(model: &Model, state: &mut State) -> Result<(), Divergence> {
     contacts(model, state); //      terrain query, contact springs         (fwdConstraint, implicit)
     rock_contact(model, state); //  tool tip in the rock face              (fwdConstraint, implicit)
     limits(model, state); //        joint stops, rate brakes               (fwdConstraint, implicit)
+    arm_ground(model, state); //    arm links against the ground           (fwdConstraint, implicit)
     applied_loads(model, state); // external wrenches, generalised forces  (xfrc/qfrc_applied)
     solve(model, state)?; //        (M + hD + h²K)·v⁺ = M·v + h·f₀         (fwdAcceleration)
     update(model, state); //        contact forces at v⁺, friction, events

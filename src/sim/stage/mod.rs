@@ -5,6 +5,7 @@
 
 mod actuate;
 mod applied_loads;
+mod arm_ground;
 mod assemble;
 mod contacts;
 mod limits;
@@ -15,6 +16,7 @@ mod update;
 
 pub(super) use actuate::actuate;
 pub(super) use applied_loads::applied_loads;
+pub(super) use arm_ground::arm_ground;
 pub(super) use assemble::assemble;
 pub(super) use contacts::contacts;
 pub(super) use limits::limits;
