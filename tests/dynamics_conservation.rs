@@ -67,6 +67,15 @@ fn free_model(rate_hz: u32, (kp, kd): Gains) -> Model {
     };
     s.arm.kp_nm_per_rad = kp;
     s.arm.kd_nms_per_rad = kd;
+    // Free flight with no contact of any kind: the joints turn through their stops and past their rate
+    // limits over 10 s, so both are moved out of reach (a stop is a contact).
+    s.limits = coresim::scenario::LimitsSpec {
+        rocker_deg: 1.0e6,
+        bogie_deg: 1.0e6,
+        arm_deg: [(-1.0e6, 1.0e6); 5],
+        arm_rate_radps: [1.0e9; 5],
+        ..Default::default()
+    };
     compile(&s, "free flight (test)").expect("free-flight scenario compiles")
 }
 
@@ -127,7 +136,9 @@ fn totals(model: &Model, c: &Config) -> Totals {
         l += (kin.com[i] - centre).cross(v_com * b.mass_kg) + inertia * w;
         e += 0.5 * (b.mass_kg * v_com.length_squared() + w.dot(inertia * w));
     }
-    let ArmController::JointPd(arm) = &model.controller;
+    let ArmController::JointPd(arm) = &model.controller else {
+        panic!("these scenarios use the joint PD servo")
+    };
     for j in 0..5 {
         e += 0.5 * arm.kp[j] * (arm.targets_rad[j] - c.q[dof::ARM_0 + j]).powi(2);
     }
@@ -177,7 +188,9 @@ fn mass_and_bias(model: &Model, c: &Config) -> (Mat, Vector) {
 fn derivative(model: &Model, c: &Config) -> Config {
     let (mut m, bias) = mass_and_bias(model, c);
     let mut accel = bias.map(|b| -b);
-    let ArmController::JointPd(arm) = &model.controller;
+    let ArmController::JointPd(arm) = &model.controller else {
+        panic!("these scenarios use the joint PD servo")
+    };
     for j in 0..5 {
         let (k, col) = (dof::ARM_0 + j, 6 + dof::ARM_0 + j);
         accel[col] += arm.kp[j] * (arm.targets_rad[j] - c.q[k]) - arm.kd[j] * c.v[col];

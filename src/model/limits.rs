@@ -25,8 +25,8 @@ impl Limits {
         spec: &LimitsSpec,
         targets_rad: &[f64; ARM_JOINTS],
     ) -> Result<Limits, ScenarioError> {
-        c.in_range("limits.rocker_deg", spec.rocker_deg, 0.0, 90.0)?;
-        c.in_range("limits.bogie_deg", spec.bogie_deg, 0.0, 90.0)?;
+        c.positive("limits.rocker_deg", spec.rocker_deg)?;
+        c.positive("limits.bogie_deg", spec.bogie_deg)?;
         c.positive("limits.stiffness_nm_per_rad", spec.stiffness_nm_per_rad)?;
         c.non_negative("limits.damping_nms_per_rad", spec.damping_nms_per_rad)?;
         let mut range_rad = [(f64::NEG_INFINITY, f64::INFINITY); DOF_COUNT];

@@ -124,11 +124,12 @@ pub enum RockPlacementSpec {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct LimitsSpec {
-    /// Rocker differential stops, ± degrees.
+    /// Rocker differential stops, ± degrees (> 0; 180 or more: no stop).
     pub rocker_deg: f64,
-    /// Bogie stops relative to their rocker, ± degrees.
+    /// Bogie stops relative to their rocker, ± degrees (> 0; 180 or more: no stop).
     pub bogie_deg: f64,
-    /// Arm joint stops, (min, max) degrees per joint; roll is unlimited with ±1000.
+    /// Arm joint stops, (min, max) degrees per joint. Defaults: the yaw turret turns a little past half
+    /// a turn each way (the arm stows back over the chassis at 180°); roll is free (±1000°).
     pub arm_deg: [(f64, f64); 5],
     /// Arm joint rate limits, rad/s per joint.
     pub arm_rate_radps: [f64; 5],
@@ -144,7 +145,7 @@ impl Default for LimitsSpec {
             rocker_deg: 25.0,
             bogie_deg: 35.0,
             arm_deg: [
-                (-170.0, 170.0),
+                (-190.0, 190.0),
                 (-100.0, 100.0),
                 (-160.0, 160.0),
                 (-120.0, 120.0),
