@@ -74,6 +74,10 @@ pub struct ScenarioOverrides {
     /// Ramp the push linearly from zero over this long, s (0: a step).
     #[arg(long, default_value_t = 0.0)]
     pub ramp: f64,
+    /// Slip accommodation of the operational-space controller: on holds the tool tip in the world
+    /// (the rock's frame), off holds it to the chassis. Overrides the scenario's choice.
+    #[arg(long, value_parser = ["on", "off"])]
+    pub accommodation: Option<String>,
 }
 
 impl ScenarioOverrides {
@@ -84,6 +88,15 @@ impl ScenarioOverrides {
             let spec = crate::soil::SoilSpec::Preset(name.clone());
             spec.compile().with_context(|| format!("--soil {name}"))?;
             s.soil = Some(spec);
+        }
+        if let Some(value) = &self.accommodation {
+            let crate::scenario::ControllerSpec::Osc(osc) = &mut s.arm.controller else {
+                anyhow::bail!(
+                    "--accommodation {value}: the scenario's arm is under the joint PD servo; \
+                     accommodation needs `arm: (controller: Osc((...)))`"
+                );
+            };
+            osc.accommodation = value == "on";
         }
         let Some(text) = &self.push else {
             return Ok(());
@@ -117,6 +130,7 @@ impl ScenarioOverrides {
             force_n: force_n.to_array(),
             start_s: self.push_start,
             ramp_s: self.ramp,
+            duration_s: None,
         });
         Ok(())
     }

@@ -96,6 +96,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             tap_every,
             latest: latest.clone(),
             progress: Some(progress.clone()),
+            coring: script.coring_monitor(&model),
         },
     )?;
     let bar = progress_bar(

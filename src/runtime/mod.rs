@@ -2,6 +2,8 @@
 //! Only this module sleeps; the simulation itself never knows about wall-clock time.
 
 mod batch;
+mod coring;
+mod coring_text;
 mod force_source;
 mod latest;
 mod pacing;
@@ -13,6 +15,7 @@ mod summary;
 mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
+pub use coring::{CoreQuality, CoringMonitor, CoringSummary, Reason, Verdict};
 pub use force_source::{ForceSource, ScriptedPush};
 pub use latest::LatestSnapshot;
 pub use pacing::Pacing;

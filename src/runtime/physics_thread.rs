@@ -7,6 +7,7 @@ use std::sync::mpsc::{Receiver, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
+use super::coring::CoringMonitor;
 use super::force_source::ForceSource;
 use super::latest::LatestSnapshot;
 use super::pacing::{Pacing, wait};
@@ -32,6 +33,8 @@ pub struct RunOptions {
     pub latest: Option<LatestSnapshot>,
     /// Ticks done so far, for progress display.
     pub progress: Option<Arc<AtomicU64>>,
+    /// Watch the coring and give its verdict in the summary (`RunScript::coring_monitor`).
+    pub coring: Option<CoringMonitor>,
 }
 
 impl RunOptions {
@@ -44,6 +47,7 @@ impl RunOptions {
             tap_every: None,
             latest: None,
             progress: None,
+            coring: None,
         }
     }
 }
@@ -93,7 +97,7 @@ pub fn run(
     model: Arc<Model>,
     mut state: State,
     mut sources: Vec<Box<dyn ForceSource>>,
-    opts: RunOptions,
+    mut opts: RunOptions,
 ) -> Result<Running, RunError> {
     let recorder = match &opts.record {
         Some(path) => Some(
@@ -153,6 +157,9 @@ pub fn run(
                         break;
                     }
                 }
+                if let Some(c) = &mut opts.coring {
+                    c.observe(&model, &state);
+                }
                 let snap = &state.snapshot;
                 if let Some(tx) = &rec_tx
                     && tx.send(*snap).is_err()
@@ -180,13 +187,16 @@ pub fn run(
             if let Some(e) = input_error {
                 return Err(e);
             }
-            let summary = Summary::new(
+            let mut summary = Summary::new(
                 &model,
                 &start_base,
                 &state,
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );
+            if let Some(c) = &opts.coring {
+                summary.add_coring(c.report(state.time_s(&model)));
+            }
             Ok(RunOutcome {
                 summary,
                 state,

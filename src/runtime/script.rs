@@ -58,17 +58,31 @@ impl RunScript {
             tool.validate()
                 .map_err(|e| c.custom("tool", format!("{:?}", tool.kind()), &e.to_string()))?;
         }
-        let pushes = s
-            .push
-            .iter()
-            .map(|p| compile_push(&c, p))
-            .collect::<Result<_, _>>()?;
+        let mut pushes = Vec::new();
+        if let Some(p) = &s.push {
+            let push = compile_push(&c, p)?;
+            pushes.push(push);
+            if let Some(d) = p.duration_s {
+                // The push ends as it began: the same force, opposite, ramped in at the end.
+                pushes.push(Push {
+                    force_n: -push.force_n,
+                    start_s: push.start_s + c.positive("push.duration_s", d)?,
+                    ..push
+                });
+            }
+        }
         Ok(Self {
             pushes,
             tool: s.tool.clone(),
             tool_start_s: s.tool_start_s,
             duration_s: s.duration_s,
         })
+    }
+
+    /// The coring watch of a run with a tool, or with a rock the arm presses on; `None` otherwise.
+    pub fn coring_monitor(&self, model: &Model) -> Option<super::CoringMonitor> {
+        (self.tool.is_some() || model.rock.is_some())
+            .then(|| super::CoringMonitor::new(self.tool_start_s))
     }
 
     /// Ticks in `duration_s` at the model's rate.

@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+use super::coring::{CoreQuality, CoringSummary};
 use crate::math::{DVec3, Pose};
 use crate::model::Model;
 use crate::model::layout::{WHEEL_COUNT, WHEEL_NAMES};
@@ -83,6 +84,10 @@ pub struct Summary {
     pub realtime_factor: f64,
     /// The diagnosis if the run diverged.
     pub diverged: Option<String>,
+    /// The coring verdict (`null` for a run that does not core).
+    pub coring: Option<CoringSummary>,
+    /// The tool tip relative to its hole while coring (`null` for a run that does not core).
+    pub core_quality: Option<CoreQuality>,
 }
 
 impl Summary {
@@ -126,7 +131,15 @@ impl Summary {
                 f64::INFINITY
             },
             diverged,
+            coring: None,
+            core_quality: None,
         }
+    }
+
+    /// Adds a coring run's verdict and figures.
+    pub fn add_coring(&mut self, (coring, quality): (CoringSummary, CoreQuality)) {
+        self.coring = Some(coring);
+        self.core_quality = Some(quality);
     }
 }
 
@@ -224,6 +237,9 @@ impl std::fmt::Display for Summary {
                 )?,
                 None => writeln!(f, "    {name:<16}  none")?,
             }
+        }
+        if let (Some(c), Some(q)) = (&self.coring, &self.core_quality) {
+            super::coring_text::write(f, c, q)?;
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;

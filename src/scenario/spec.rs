@@ -263,7 +263,8 @@ pub enum PointSpec {
     Wheel(String),
 }
 
-/// A scripted force: zero until `start_s`, then ramps linearly to `force_n` over `ramp_s` (0: a step).
+/// A scripted force: zero until `start_s`, then ramps linearly to `force_n` over `ramp_s` (0: a step);
+/// held, or for `duration_s` from its start and then ramped off the same way.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PushSpec {
@@ -276,4 +277,7 @@ pub struct PushSpec {
     /// Ramp duration, s.
     #[serde(default)]
     pub ramp_s: f64,
+    /// How long it lasts from `start_s`, s (`None`: held to the end).
+    #[serde(default)]
+    pub duration_s: Option<f64>,
 }

@@ -1,0 +1,55 @@
+//! The coring verdict for people: one block of the run summary.
+
+use super::coring::{CoreQuality, CoringSummary, Verdict};
+
+/// Writes the verdict, the figures while coring, and Λ at the tool tip.
+pub fn write(
+    f: &mut std::fmt::Formatter<'_>,
+    c: &CoringSummary,
+    q: &CoreQuality,
+) -> std::fmt::Result {
+    match c.verdict {
+        Verdict::Held => writeln!(
+            f,
+            "  coring: HELD the hole for {:.3} s (to t = {:.3} s)",
+            c.cored_s, c.time_s
+        )?,
+        Verdict::Aborted => writeln!(
+            f,
+            "  coring: ABORTED at t = {:.3} s after {:.3} s: {} ({})",
+            c.time_s,
+            c.cored_s,
+            c.reason.map_or("", |r| match r {
+                super::Reason::Slip => "slip",
+                super::Reason::Tip => "tip",
+                super::Reason::Limit => "limit",
+                super::Reason::LostContact => "lost contact",
+            }),
+            c.detail
+        )?,
+    }
+    let [rx, ry, rz] = c.rock_force_n;
+    let [gx, gy, gz] = c.grf_sum_n;
+    writeln!(
+        f,
+        "    while coring: rock on tool ({rx:.2}, {ry:.2}, {rz:.2}) N, GRF sum ({gx:.2}, {gy:.2}, {gz:.2}) N"
+    )?;
+    writeln!(
+        f,
+        "    tip drift from the hole: peak {:.3} mm, RMS {:.3} mm; tilt: peak {:.4} rad, RMS {:.4} rad",
+        1e3 * q.lateral_drift_peak_m,
+        1e3 * q.lateral_drift_rms_m,
+        q.tilt_peak_rad,
+        q.tilt_rms_rad
+    )?;
+    let l = c.lambda_kg;
+    let along = match c.tool_effective_mass_kg {
+        Some(m) => format!("{m:.3} kg"),
+        None => "unbounded (the arm is singular along its axis: the rock feels the rover)".into(),
+    };
+    writeln!(
+        f,
+        "    effective mass at the tool tip along its axis {along}; Λ (kg, world) = [{:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}]",
+        l[0][0], l[0][1], l[0][2], l[1][0], l[1][1], l[1][2], l[2][0], l[2][1], l[2][2]
+    )
+}

@@ -1,0 +1,110 @@
+//! The coring verdict and core-quality figures, in the console and the summary JSON, as a user runs
+//! the bundled coring scenarios.
+
+mod common;
+
+use std::process::Command;
+
+/// Runs `coresim run SCENARIO ARGS… --summary FILE` and returns (stdout, the summary JSON).
+fn run(scenario: &str, args: &[&str], name: &str) -> (String, serde_json::Value) {
+    let dir = common::scratch(name);
+    let summary = dir.join("summary.json");
+    let out = Command::new(env!("CARGO_BIN_EXE_coresim"))
+        .arg("run")
+        .arg(common::asset(scenario))
+        .args(args)
+        .arg("--summary")
+        .arg(&summary)
+        .env("XDG_RUNTIME_DIR", "/tmp")
+        .output()
+        .expect("coresim runs");
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&summary).expect("summary written");
+    (
+        stdout,
+        serde_json::from_str(&text).expect("summary is JSON"),
+    )
+}
+
+fn f(v: &serde_json::Value, path: &[&str]) -> f64 {
+    path.iter()
+        .fold(v, |v, k| &v[*k])
+        .as_f64()
+        .unwrap_or_else(|| panic!("{path:?} is a number in {v}"))
+}
+
+#[test]
+fn the_slip_event_is_held_with_accommodation_and_aborted_without_it() {
+    let (text_on, on) = run(
+        "rocky8_slip_accommodation.ron",
+        &["--accommodation", "on"],
+        "acc_on",
+    );
+    let (text_off, off) = run(
+        "rocky8_slip_accommodation.ron",
+        &["--accommodation", "off"],
+        "acc_off",
+    );
+    eprintln!("{text_on}\n{text_off}");
+    assert_eq!(on["coring"]["verdict"], "held", "{}", on["coring"]);
+    assert!(on["coring"]["reason"].is_null());
+    assert!(on["slipped"].as_bool().expect("bool"), "the rover did slip");
+    assert_eq!(off["coring"]["verdict"], "aborted", "{}", off["coring"]);
+    assert_eq!(off["coring"]["reason"], "slip", "{}", off["coring"]);
+    // The abort comes after the shove starts (1.5 s) and before the run ends.
+    let t = f(&off, &["coring", "time_s"]);
+    assert!(t > 1.5 && t < 4.0, "aborted at {t} s");
+    let drift_on = f(&on, &["core_quality", "lateral_drift_peak_m"]);
+    assert!(drift_on < 1e-3, "drift with accommodation {drift_on} m");
+    for key in ["lateral_drift_rms_m", "tilt_peak_rad", "tilt_rms_rad"] {
+        assert!(f(&on, &["core_quality", key]) >= 0.0, "{key}");
+    }
+    // Loads are those while coring: the preload the arm pushes, 50 N along the tool axis (−x).
+    let fx = on["coring"]["rock_force_n"][0].as_f64().expect("number");
+    assert!((fx + 50.0).abs() < 2.0, "rock force along x {fx} N");
+    assert!(text_on.contains("coring: HELD"), "{text_on}");
+    assert!(text_off.contains("coring: ABORTED at t = "), "{text_off}");
+    assert!(
+        text_on.contains("effective mass at the tool tip along its axis"),
+        "{text_on}"
+    );
+    let m = f(&on, &["coring", "tool_effective_mass_kg"]);
+    assert!(
+        m > 0.0 && m < 10.0,
+        "the arm's effective mass {m} kg (arm and tool: 5.4 kg)"
+    );
+}
+
+#[test]
+fn a_rotary_attempt_that_slips_off_the_rock_is_aborted_for_slip_with_the_loads_before() {
+    let (text, s) = run("rocky8_core_horizontal_rotary.ron", &[], "rotary");
+    assert_eq!(s["coring"]["verdict"], "aborted", "{text}");
+    assert_eq!(s["coring"]["reason"], "slip", "{text}");
+    // While coring, before the abort, the wheels carried the 155 N preload's reaction.
+    let grf_x = s["coring"]["grf_sum_n"][0].as_f64().expect("number");
+    assert!(
+        grf_x > 100.0,
+        "ground pushed forward by {grf_x} N while coring"
+    );
+}
+
+#[test]
+fn accommodation_needs_the_operational_space_controller() {
+    let out = Command::new(env!("CARGO_BIN_EXE_coresim"))
+        .arg("run")
+        .arg(common::asset("rocky8_core_horizontal.ron"))
+        .args(["--accommodation", "on"])
+        .output()
+        .expect("coresim runs");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--accommodation on: the scenario's arm is under the joint PD servo"),
+        "{err}"
+    );
+}
