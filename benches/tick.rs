@@ -1,5 +1,6 @@
 //! Cost of one 1 ms physics tick of the default scenario (target ≤ 30 µs on one core), at rest and
-//! while a push slides the rover.
+//! while a push slides the rover; with the tool in the loop; and under the operational-space
+//! controller on the rock face (target ≤ 10 µs).
 
 use std::hint::black_box;
 use std::path::Path;
@@ -64,5 +65,24 @@ fn bench_coring(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench, bench_coring);
+/// One tick under the operational-space controller, the tool pressed on the rock face (tool–rock
+/// contact, force-controlled preload, the percussive tool's load through it). Target ≤ 10 µs.
+fn bench_osc_rock(c: &mut Criterion) {
+    let Prepared {
+        model,
+        script,
+        start,
+    } = bundled("rocky8_core_osc.ron");
+    let mut sources = script.sources().expect("tool");
+    let mut state = start;
+    for _ in 0..1500 {
+        tick_once(&model, &mut state, &mut sources).expect("tick");
+    }
+    assert!(state.snapshot.rock.in_contact, "pressing on the rock");
+    c.bench_function("tick/osc_rock", |b| {
+        b.iter(|| tick_once(black_box(&model), &mut state, &mut sources).expect("tick"))
+    });
+}
+
+criterion_group!(benches, bench, bench_coring, bench_osc_rock);
 criterion_main!(benches);

@@ -50,3 +50,20 @@ fn a_tick_with_the_coring_tool_in_the_loop_does_not_allocate() {
         "allocations during 3000 ticks with the tool"
     );
 }
+
+#[test]
+fn a_tick_under_the_operational_space_controller_on_the_rock_does_not_allocate() {
+    let p = common::prepared("rocky8_slip_accommodation.ron");
+    let mut sources = p.script.sources().expect("tool and shove");
+    let (model, mut state) = (p.model, p.start);
+    let (allocations, ()) = allocations_during(|| {
+        for _ in 0..2500 {
+            coresim::runtime::tick_once(&model, &mut state, &mut sources).expect("tick");
+        }
+    });
+    assert!(
+        state.snapshot.rock.in_contact && state.events.slip.is_some(),
+        "the tool was on the rock through the slip while counting"
+    );
+    assert_eq!(allocations, 0, "allocations during 2500 OSC ticks on the rock");
+}
