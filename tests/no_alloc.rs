@@ -65,5 +65,8 @@ fn a_tick_under_the_operational_space_controller_on_the_rock_does_not_allocate()
         state.snapshot.rock.in_contact && state.events.slip.is_some(),
         "the tool was on the rock through the slip while counting"
     );
-    assert_eq!(allocations, 0, "allocations during 2500 OSC ticks on the rock");
+    assert_eq!(
+        allocations, 0,
+        "allocations during 2500 OSC ticks on the rock"
+    );
 }

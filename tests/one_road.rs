@@ -18,6 +18,7 @@ fn overrides(soil: Option<&str>) -> ScenarioOverrides {
         push_at: "tool".into(),
         push_start: 0.5,
         ramp: 0.0,
+        accommodation: None,
     }
 }
 

@@ -72,8 +72,9 @@ pub trait Controller {
 pub enum ArmController {
     /// Joint-space PD about fixed set-points with gravity compensation.
     JointPd(JointPd),
-    /// Operational-space control of the tool tip and axis, force control of the preload.
-    Osc(Osc),
+    /// Operational-space control of the tool tip and axis, force control of the preload (boxed: it is
+    /// larger than the joint PD; the tick only reads it).
+    Osc(Box<Osc>),
 }
 
 impl ArmController {

@@ -87,7 +87,7 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
                 damping_ns_per_m: o.axial_damping_ns_per_m,
             });
             osc.anchor_here(&ctx.placement, &tool_pose, &ctx.targets_rad);
-            ArmController::Osc(osc)
+            ArmController::Osc(Box::new(osc))
         }
     };
     Ok(ArmParts {
