@@ -3,14 +3,14 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::mpsc::{Receiver, sync_channel};
+use std::sync::mpsc::{Receiver, TrySendError, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
 use super::coring::CoringMonitor;
 use super::force_source::ForceSource;
 use super::latest::LatestSnapshot;
-use super::pacing::{Pacing, wait};
+use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
 use super::summary::Summary;
 use crate::model::Model;
@@ -35,6 +35,8 @@ pub struct RunOptions {
     pub progress: Option<Arc<AtomicU64>>,
     /// Watch the coring and give its verdict in the summary (`RunScript::coring_monitor`).
     pub coring: Option<CoringMonitor>,
+    /// Pin the physics thread to this CPU.
+    pub cpu: Option<usize>,
 }
 
 impl RunOptions {
@@ -48,6 +50,7 @@ impl RunOptions {
             latest: None,
             progress: None,
             coring: None,
+            cpu: None,
         }
     }
 }
@@ -99,15 +102,16 @@ pub fn run(
     mut sources: Vec<Box<dyn ForceSource>>,
     mut opts: RunOptions,
 ) -> Result<Running, RunError> {
-    let recorder = match &opts.record {
-        Some(path) => Some(
-            CsvRecorder::create(path).map_err(|source| RunError::Record {
-                path: path.display().to_string(),
-                source,
-            })?,
-        ),
-        None => None,
-    };
+    let recorder =
+        match &opts.record {
+            Some(path) => Some(CsvRecorder::create(path, model.clone()).map_err(|source| {
+                RunError::Record {
+                    path: path.display().to_string(),
+                    source,
+                }
+            })?),
+            None => None,
+        };
     let (tap_tx, taps) = match opts.tap_every {
         Some(_) => {
             let (tx, rx) = sync_channel(64);
@@ -139,13 +143,22 @@ pub fn run(
                     (Some(tx), Some(handle))
                 }
             };
+            let pinning = opts.cpu.map(|cpu| match super::pacing::pin_to_cpu(cpu) {
+                Ok(()) => format!("pinned to CPU {cpu}"),
+                Err(refused) => format!("not pinned: {refused}"),
+            });
             let start_base = state.base;
             let start = Instant::now();
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
             let mut input_error = None;
+            let mut pacer = (opts.pacing == Pacing::Realtime)
+                .then(|| Pacer::new(PacerConfig::for_period(model.tick), start, state.tick));
+            let mut frames_dropped = 0u64;
             while state.tick < end_tick {
-                wait(opts.pacing, start, model.tick, state.tick);
+                if let Some(p) = pacer.as_mut() {
+                    p.wait(state.tick);
+                }
                 match tick_once(&model, &mut state, &mut sources) {
                     Ok(()) => {}
                     Err(TickError::Diverged(d)) => {
@@ -168,9 +181,23 @@ pub fn run(
                 }
                 if let (Some(tx), Some(every)) = (&tap_tx, opts.tap_every)
                     && snap.tick.is_multiple_of(every)
-                    && tx.send(*snap).is_err()
                 {
-                    break;
+                    // Paced, a slow consumer costs frames, never ticks; free-running, it is waited
+                    // for, so headless frames are all there and deterministic.
+                    let sent = if pacer.is_some() {
+                        match tx.try_send(*snap) {
+                            Err(TrySendError::Full(_)) => {
+                                frames_dropped += 1;
+                                Ok(())
+                            }
+                            other => other.map_err(|_| ()),
+                        }
+                    } else {
+                        tx.send(*snap).map_err(|_| ())
+                    };
+                    if sent.is_err() {
+                        break;
+                    }
                 }
                 if let Some(latest) = &opts.latest {
                     latest.offer(snap);
@@ -197,6 +224,9 @@ pub fn run(
             if let Some(c) = &opts.coring {
                 summary.add_coring(c.report(state.time_s(&model)));
             }
+            summary.pacing = pacer.map(|p| p.report());
+            summary.frames_dropped = frames_dropped;
+            summary.cpu_pinning = pinning;
             Ok(RunOutcome {
                 summary,
                 state,

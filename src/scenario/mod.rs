@@ -7,10 +7,12 @@
 mod arm_control;
 mod error;
 mod spec;
+mod tool_file;
 
 pub use arm_control::*;
 pub use error::ScenarioError;
 pub use spec::*;
+pub use tool_file::{load_tool, parse_tool};
 
 use std::path::Path;
 

@@ -35,12 +35,19 @@ pub struct Scenario {
     pub tool: Option<crate::corer::ToolSpec>,
     /// When the tool starts pressing, s.
     pub tool_start_s: f64,
-    /// An optional scripted force (the command line's `--push` replaces it).
+    /// An optional scripted force: zero, a linear ramp, then held (the command line's `--push` replaces
+    /// it and `pushes`). The one-load case of `pushes`.
     pub push: Option<PushSpec>,
     /// The rock face the tool presses on (`None`: the tool's load is an ideal force at the tip).
     pub rock: Option<super::RockSpec>,
     /// Rocker, bogie and arm joint stops and arm rate limits.
     pub limits: super::LimitsSpec,
+    /// A force program: any number of loads at once, each a timeline of segments (hold, step, ramp, sine,
+    /// impulse, chirp) at a point (tool tip, chassis, a wheel's contact patch, any body plus an offset),
+    /// in the world or the body's frame. Same form as a `coresim inject --script` file's `loads`
+    /// (see `input::program`); e.g. `pushes: [Load(point: Chassis, force: [Step(start_s: 1.0, value:
+    /// (-20.0, 0.0, 0.0))])]`.
+    pub pushes: Vec<crate::input::program::LoadSpec>,
 }
 
 impl Default for Scenario {
@@ -63,6 +70,7 @@ impl Default for Scenario {
             push: None,
             rock: None,
             limits: super::LimitsSpec::default(),
+            pushes: Vec::new(),
         }
     }
 }
@@ -263,8 +271,7 @@ pub enum PointSpec {
     Wheel(String),
 }
 
-/// A scripted force: zero until `start_s`, then ramps linearly to `force_n` over `ramp_s` (0: a step);
-/// held, or for `duration_s` from its start and then ramped off the same way.
+/// A scripted force: zero until `start_s`, then ramps linearly to `force_n` over `ramp_s` (0: a step).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PushSpec {
@@ -277,7 +284,4 @@ pub struct PushSpec {
     /// Ramp duration, s.
     #[serde(default)]
     pub ramp_s: f64,
-    /// How long it lasts from `start_s`, s (`None`: held to the end).
-    #[serde(default)]
-    pub duration_s: Option<f64>,
 }

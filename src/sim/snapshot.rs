@@ -6,7 +6,7 @@
 //! tick (`v⁺`, which the positions advance with and at which the implicit contact and servo forces are
 //! evaluated); forces are those acting over the tick.
 
-use super::input::MAX_APPLIED;
+use super::input::{Inputs, MAX_APPLIED, MAX_SPRINGS};
 use crate::math::{DVec3, Pose, Wrench};
 use crate::model::layout::{ARM_JOINTS, BODY_COUNT, DOF_COUNT, WHEEL_COUNT};
 
@@ -29,6 +29,9 @@ pub struct WheelContact {
     pub slip_velocity: DVec3,
     /// True while the contact is sliding rather than sticking.
     pub slipping: bool,
+    /// The break-away traction at this tick's normal load (μ_s·N, or the soil's H(N)), N: the contact
+    /// sticks while its tangential force stays below it.
+    pub traction_limit_n: f64,
 }
 
 /// The tool tip's contact with the rock face.
@@ -99,7 +102,14 @@ pub struct Snapshot {
     /// Wrench the tool exerts on the arm at the tool mount (the 6-axis force–torque sensor), world frame,
     /// torque about the mount point. N, N·m.
     pub tool_mount_wrench: Wrench,
-    /// External forces applied this tick; the first `applied_count` entries are valid.
+    /// The inputs applied this tick, exactly (loads with their points, coupling springs, generalised
+    /// forces): what `--replay` re-applies.
+    pub inputs: Inputs,
+    /// Force of each coupling spring on the rover this tick (the order `Inputs::add_spring` was called),
+    /// N, world; zero where there is none. Also among `applied`.
+    pub spring_forces: [DVec3; MAX_SPRINGS],
+    /// External forces applied this tick (loads, then coupling springs); the first `applied_count`
+    /// entries are valid.
     pub applied: [AppliedForce; MAX_APPLIED],
     pub applied_count: usize,
 }
@@ -140,11 +150,14 @@ impl Snapshot {
             velocity: DVec3::ZERO,
             slip_velocity: DVec3::ZERO,
             slipping: false,
+            traction_limit_n: 0.0,
         }; WHEEL_COUNT],
         tool_mount_wrench: Wrench {
             force: DVec3::ZERO,
             torque: DVec3::ZERO,
         },
+        inputs: Inputs::EMPTY,
+        spring_forces: [DVec3::ZERO; MAX_SPRINGS],
         applied: [AppliedForce {
             point: DVec3::ZERO,
             wrench: Wrench {

@@ -15,7 +15,7 @@ mod solve;
 mod update;
 
 pub(super) use actuate::actuate;
-pub(super) use applied_loads::applied_loads;
+pub(super) use applied_loads::{applied_loads, locate, resolve_springs};
 pub(super) use arm_ground::arm_ground;
 pub(super) use assemble::assemble;
 pub(super) use contacts::contacts;
