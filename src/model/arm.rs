@@ -9,8 +9,8 @@ use crate::dynamics::{Kinematics, NV, Tree, forward};
 use crate::math::{DVec3, Pose};
 use crate::scenario::{ControllerSpec, OscSpec, Scenario, ScenarioError};
 
-/// How long the arm takes to press the tool onto the rock under force control, s (as
-/// `runtime::tool_source::PRESS_ON_S` for the ideal tool force).
+/// How long the arm takes to press the tool onto the rock, s: the force-controlled preload ramps over
+/// it, as the ideal tool force does without a rock (`runtime::ToolSource`).
 pub const PRESS_ON_S: f64 = 0.5;
 
 /// What `compile` needs to know of the rover to build the arm's parts.

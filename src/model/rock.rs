@@ -100,11 +100,6 @@ impl Rock {
         })
     }
 
-    /// The outward normal of the face, world.
-    pub fn face_normal(&self) -> DVec3 {
-        self.pose.rotation * -DVec3::X
-    }
-
     /// Whether world point `p` is inside the rock, and if so how deep below which face (parry3d's
     /// point projection onto the shape's boundary).
     pub fn touch(&self, p: DVec3) -> Option<RockTouch> {

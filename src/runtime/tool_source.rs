@@ -12,9 +12,10 @@ use crate::sim::{ExternalLoad, Inputs, LoadError};
 /// slips pulls the tool off the rock and the tool's load vanishes; a servo that yields does the same.
 pub const LOSE_ROCK_M: f64 = 0.02;
 
-/// How long the arm takes to press the tool onto the rock, s: the tool's load is scaled from 0 to 1 over
-/// this time (the tool model itself runs at its full preload), as an arm servo would load it.
-pub const PRESS_ON_S: f64 = 0.5;
+/// How long the arm takes to press the tool onto the rock, s: without a rock body the tool's load is
+/// scaled from 0 to 1 over this time (the tool model itself runs at its full preload), as an arm servo
+/// would load it; with one, the operational-space controller ramps its preload over the same time.
+pub use crate::model::PRESS_ON_S;
 
 /// A coring tool pressed against the rock from `start_s` on. Its state (the tool model's, the hole, whether
 /// it has left the rock) is part of a run's state: cloning it saves it.
