@@ -8,16 +8,19 @@ use coresim::model::ForcePoint;
 use coresim::runtime::Push;
 use coresim::scenario::Scenario;
 
-/// Peak |differential| and |bogie| angles, rad, under `push`, and whether a stop engaged.
+/// Peak |differential| and |bogie| angles, rad, under `push`, and whether a suspension stop engaged.
 fn peak_suspension(s: &Scenario, push: Push, seconds: f64) -> (f64, f64, bool) {
     let p = common::prepared_from(s, "limits");
-    let (mut rocker, mut bogie) = (0.0_f64, 0.0_f64);
-    let state = common::run(&p, Some(push), seconds, |st| {
+    let (mut rocker, mut bogie, mut stop) = (0.0_f64, 0.0_f64, false);
+    common::run(&p, Some(push), seconds, |st| {
         let a = st.snapshot.suspension_angles;
         rocker = rocker.max(a[0].abs());
         bogie = bogie.max(a[1].abs()).max(a[2].abs());
+        stop |= st.snapshot.at_stop[..coresim::model::dof::ARM_0]
+            .iter()
+            .any(|x| *x);
     });
-    (rocker, bogie, state.events.limit.is_some())
+    (rocker, bogie, stop)
 }
 
 /// A backward push of 250 N at the tool tip: past the 106 N slip limit; ramped in over 1 s.
@@ -48,7 +51,7 @@ fn a_rover_pushed_past_slip_keeps_its_rockers_and_bogies_within_their_stops() {
         bogie_free.to_degrees() > 60.0,
         "without stops the bogie flips over"
     );
-    assert!(engaged, "a stop engaged");
+    assert!(engaged, "a suspension stop engaged");
     // The stop is a stiff spring (2e4 N·m/rad): it yields by what the load over that stiffness gives.
     assert!(
         rocker.to_degrees() < 25.0 + 1.0,
@@ -119,4 +122,24 @@ fn an_arm_driven_into_the_ground_meets_it() {
         deepest < 0.02,
         "the arm sank {deepest:.4} m into the ground"
     );
+}
+
+#[test]
+fn an_actuator_at_its_torque_limit_is_reported_not_silent() {
+    // The extended arm's weight needs 9.35 N·m at the shoulder; a 5 N·m actuator cannot hold it.
+    let mut s = common::scenario("rocky8_flat.ron");
+    s.arm.torque_limit_nm[1] = 5.0;
+    let p = common::prepared_from(&s, "weak_shoulder");
+    let state = common::run(&p, None, 0.2, |_| {});
+    let e = state.events.limit.expect("a limit event");
+    assert_eq!(
+        (e.kind, e.joint),
+        (
+            coresim::sim::LimitKind::Torque,
+            coresim::model::dof::ARM_0 + 1
+        ),
+        "{e:?}"
+    );
+    assert!(state.snapshot.joint_saturated[1]);
+    assert!((state.snapshot.joint_torques[1].abs() - 5.0).abs() < 1e-9);
 }

@@ -5,7 +5,7 @@ use serde::Serialize;
 use super::coring::{CoreQuality, CoringSummary};
 use crate::math::{DVec3, Pose};
 use crate::model::Model;
-use crate::model::layout::{WHEEL_COUNT, WHEEL_NAMES};
+use crate::model::layout::{JOINT_NAMES, WHEEL_COUNT, WHEEL_NAMES};
 use crate::sim::{Event, State};
 
 /// One event of the run (see `sim::Events` for the vocabulary).
@@ -43,6 +43,18 @@ pub struct Events {
     pub slip: Option<EventSummary>,
     /// First tick a wheel left the ground: the rover tips.
     pub tip: Option<EventSummary>,
+}
+
+/// The first joint limit met (`sim::Events::limit`).
+#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+pub struct LimitSummary {
+    /// s.
+    pub time_s: f64,
+    pub tick: u64,
+    /// The joint (`differential`, `bogie_l`, …, `joint1` … `joint5`).
+    pub joint: &'static str,
+    /// `stop`, `rate limit` or `torque limit`.
+    pub limit: &'static str,
 }
 
 /// The outcome of a run.
@@ -84,6 +96,8 @@ pub struct Summary {
     pub realtime_factor: f64,
     /// The diagnosis if the run diverged.
     pub diverged: Option<String>,
+    /// The first joint stop, rate or torque limit met (`null`: none; never silent).
+    pub limit: Option<LimitSummary>,
     /// The coring verdict (`null` for a run that does not core).
     pub coring: Option<CoringSummary>,
     /// The tool tip relative to its hole while coring (`null` for a run that does not core).
@@ -140,6 +154,12 @@ impl Summary {
                 f64::INFINITY
             },
             diverged,
+            limit: state.events.limit.map(|e| LimitSummary {
+                time_s: e.tick as f64 * model.dt_s,
+                tick: e.tick,
+                joint: JOINT_NAMES[e.joint],
+                limit: e.kind.name(),
+            }),
             coring: None,
             core_quality: None,
             pacing: None,
@@ -250,6 +270,14 @@ impl std::fmt::Display for Summary {
                 )?,
                 None => writeln!(f, "    {name:<16}  none")?,
             }
+        }
+        match &self.limit {
+            Some(l) => writeln!(
+                f,
+                "    {:<16}  t = {:.3} s  {} at its {}",
+                "limit", l.time_s, l.joint, l.limit
+            )?,
+            None => writeln!(f, "    {:<16}  none", "limit")?,
         }
         if let (Some(c), Some(q)) = (&self.coring, &self.core_quality) {
             super::coring_text::write(f, c, q)?;

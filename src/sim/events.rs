@@ -21,14 +21,35 @@ pub struct Event {
     pub applied_force_n: DVec3,
 }
 
-/// A joint reaching a stop or its rate limit.
+/// Which limit a joint met.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LimitKind {
+    /// Its stop (`sim::stage::limits`).
+    Stop,
+    /// Its rate limit.
+    Rate,
+    /// Its actuator's torque limit (the controller's command was clamped).
+    Torque,
+}
+
+impl LimitKind {
+    /// For messages: "stop", "rate limit", "torque limit".
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitKind::Stop => "stop",
+            LimitKind::Rate => "rate limit",
+            LimitKind::Torque => "torque limit",
+        }
+    }
+}
+
+/// A joint reaching a stop, its rate limit or its torque limit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LimitEvent {
     pub tick: u64,
     /// Joint coordinate index (`layout::JOINT_NAMES` order).
     pub joint: usize,
-    /// True for a stop, false for a rate limit.
-    pub stop: bool,
+    pub kind: LimitKind,
 }
 
 /// The first occurrence of each event kind, if any.
@@ -37,7 +58,7 @@ pub struct Events {
     pub breakaway: Option<Event>,
     pub slip: Option<Event>,
     pub tip: Option<Event>,
-    /// First tick a joint met a stop or a rate limit (`sim::stage::limits`).
+    /// First tick a joint met a stop, a rate limit or an actuator torque limit (`sim::stage::limits`).
     pub limit: Option<LimitEvent>,
     /// First tick a point of the arm touched the ground (`sim::stage::arm_ground`).
     pub arm_ground: Option<u64>,

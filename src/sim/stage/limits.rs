@@ -4,10 +4,12 @@
 
 use crate::model::Model;
 use crate::model::layout::DOF_COUNT;
+use crate::model::layout::{ARM_JOINTS, dof};
 use crate::sim::State;
-use crate::sim::events::LimitEvent;
+use crate::sim::events::{LimitEvent, LimitKind};
 
-/// Adds every engaged stop and rate brake to the system and records the first engagement.
+/// Adds every engaged stop and rate brake to the system and records the first engagement, or the
+/// first actuator torque saturation the controller reported this tick.
 pub fn limits(model: &Model, state: &mut State) {
     let lim = &model.limits;
     let (k, c, h) = (
@@ -41,11 +43,23 @@ pub fn limits(model: &Model, state: &mut State) {
         state.snapshot.at_stop[j] = stop;
         state.snapshot.rate_limited[j] = rate_limited;
         if stop || rate_limited {
+            let kind = if stop {
+                LimitKind::Stop
+            } else {
+                LimitKind::Rate
+            };
             state.events.limit = state.events.limit.or(Some(LimitEvent {
                 tick: state.tick,
                 joint: j,
-                stop,
+                kind,
             }));
         }
+    }
+    if let Some(j) = (0..ARM_JOINTS).find(|&j| sc.actuation.saturated[j]) {
+        state.events.limit = state.events.limit.or(Some(LimitEvent {
+            tick: state.tick,
+            joint: dof::ARM_0 + j,
+            kind: LimitKind::Torque,
+        }));
     }
 }
