@@ -150,6 +150,7 @@ pub fn execute(
             latest: latest.clone(),
             progress: Some(progress.clone()),
             stop: Some(stop.clone()),
+            coring: script.coring_monitor(&model),
             cpu: args.cpu,
             rt_priority: args.rt,
         },

@@ -2,6 +2,8 @@
 //! Only this module sleeps; the simulation itself never knows about wall-clock time.
 
 mod batch;
+mod coring;
+mod coring_text;
 mod device_source;
 mod diagnosis;
 mod force_source;
@@ -19,6 +21,7 @@ mod summary;
 mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
+pub use coring::{CoreQuality, CoringMonitor, CoringSummary, Reason, Verdict};
 pub use device_source::{Device, DeviceReport, DeviceSource};
 pub use diagnosis::{fell_behind, likely_cause};
 pub use force_source::{ForceSource, ScriptedPush};

@@ -7,6 +7,7 @@ use std::sync::mpsc::{Receiver, TrySendError, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
+use super::coring::CoringMonitor;
 use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
 use super::interrupt::StopFlag;
@@ -37,6 +38,8 @@ pub struct RunOptions {
     /// Stop at the next tick boundary once this is raised (SIGINT/SIGTERM); the outcome is then
     /// marked interrupted.
     pub stop: Option<StopFlag>,
+    /// Watch the coring and give its verdict in the summary (`RunScript::coring_monitor`).
+    pub coring: Option<CoringMonitor>,
     /// Pin the physics thread to this CPU.
     pub cpu: Option<usize>,
     /// Run the physics thread at this SCHED_FIFO priority (1–99).
@@ -54,6 +57,7 @@ impl RunOptions {
             latest: None,
             progress: None,
             stop: None,
+            coring: None,
             cpu: None,
             rt_priority: None,
         }
@@ -105,7 +109,7 @@ pub fn run(
     model: Arc<Model>,
     mut state: State,
     mut sources: Vec<Box<dyn ForceSource>>,
-    opts: RunOptions,
+    mut opts: RunOptions,
 ) -> Result<Running, RunError> {
     let recorder =
         match &opts.record {
@@ -184,6 +188,9 @@ pub fn run(
                         break;
                     }
                 }
+                if let Some(c) = &mut opts.coring {
+                    c.observe(&model, &state);
+                }
                 let snap = &state.snapshot;
                 if let Some(tx) = &rec_tx
                     && tx.send(*snap).is_err()
@@ -236,6 +243,9 @@ pub fn run(
                 && state.tick < end_tick
                 && opts.stop.as_ref().is_some_and(StopFlag::requested);
             summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
+            if let Some(c) = &opts.coring {
+                summary.add_coring(c.report(state.time_s(&model)));
+            }
             summary.pacing = pacer.map(|p| p.report());
             summary.frames_dropped = frames_dropped;
             summary.cpu_pinning = pinning;

@@ -97,6 +97,12 @@ impl RunScript {
         })
     }
 
+    /// The coring watch of a run with a tool, or with a rock the arm presses on; `None` otherwise.
+    pub fn coring_monitor(&self, model: &Model) -> Option<super::CoringMonitor> {
+        (self.tool.is_some() || model.rock.is_some())
+            .then(|| super::CoringMonitor::new(self.tool_start_s))
+    }
+
     /// Ticks in `duration_s` at the model's rate.
     pub fn ticks(&self, model: &Model) -> u64 {
         (self.duration_s * f64::from(model.tick_rate_hz)).round() as u64

@@ -4,10 +4,12 @@
 //! Units are in the field names (`_kg`, `_m`, `_deg`, `_n_per_m`, ...); angles in files are degrees and
 //! become radians in the model.
 
+mod arm_control;
 mod error;
 mod spec;
 mod tool_file;
 
+pub use arm_control::*;
 pub use error::ScenarioError;
 pub use spec::*;
 pub use tool_file::{load_tool, parse_tool};
