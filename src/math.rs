@@ -1,7 +1,7 @@
 //! The vector types everything imports. Physics runs in `f64` (glam's `D*` types) for accuracy and
 //! determinism; the renderer converts to `f32` at its edge.
 
-pub use glam::{DMat3, DQuat, DVec3};
+pub use glam::{DMat3, DQuat, DVec2, DVec3};
 
 /// A rigid transform: position (m, world frame) and orientation.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,38 +1,82 @@
-//! The terrain query of the contact stage: where a wheel's rim touches the ground, how deep, and the
-//! ground's local normal and tangent directions there. The contact stage reads only this, so a terrain
-//! other than a plane (a heightfield) changes this function and nothing downstream.
+//! The terrain query of the contact stage: where a wheel's rim touches the ground or a rock, how deep,
+//! and the surface's local normal and tangent directions there. The contact stage reads only this, so
+//! the ground's shape (plane, heightfield, rocks) changes this module and nothing downstream.
+//!
+//! A wheel is its rim's mid-plane circle (a rigid wheel on a plane touches along a line across the
+//! tread, whose centre this is). Against each surface the query finds the rim point deepest below it;
+//! of the ground and the rocks, the one the wheel sinks into deepest carries it.
 
+use super::wheel_heightfield::wheel_heightfield;
+use super::wheel_rock::wheel_rock;
 use crate::math::DVec3;
-use crate::model::Terrain;
+use crate::model::terrain::downhill_of;
+use crate::model::{Surface, Terrain};
 
 /// A wheel touching the terrain.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WheelTouch {
     /// Contact point on the rim (mid-plane of the tread), m, world.
     pub point: DVec3,
-    /// Penetration of the rim below the terrain, m (> 0).
+    /// Penetration of the rim below the surface, m (> 0).
     pub depth_m: f64,
-    /// Terrain normal at the contact, unit, out of the ground.
+    /// Surface normal at the contact, unit, out of the ground (or rock).
     pub normal: DVec3,
-    /// Two unit tangents of the terrain at the contact, orthogonal to each other and to `normal`.
+    /// Two unit tangents of the surface at the contact, orthogonal to each other and to `normal`.
     pub tangents: [DVec3; 2],
 }
 
-/// Contact of a wheel (centre `center` m, unit axle `axle`, radius `radius_m` m) with `terrain`; `None`
-/// when the rim is above ground. The tread mid-plane is used: a rigid wheel on a plane touches along a line
-/// across the tread, whose centre this is.
+impl WheelTouch {
+    /// A touch at `point`, `depth_m` deep, on a surface of unit normal `normal`; the first tangent is
+    /// the surface's steepest descent (`level` where it is level).
+    #[inline]
+    pub fn on(point: DVec3, depth_m: f64, normal: DVec3, level: DVec3) -> Self {
+        let downhill = downhill_of(normal, level);
+        Self {
+            point,
+            depth_m,
+            normal,
+            tangents: [downhill, normal.cross(downhill)],
+        }
+    }
+}
+
+/// The rim point of a wheel (centre `center`, unit axle `axle`, radius `radius_m`, m) deepest along
+/// `−n`: the direction in the wheel plane pointing most into a surface of normal `n`.
+#[inline]
+pub fn deepest_rim_point(center: DVec3, axle: DVec3, radius_m: f64, n: DVec3) -> DVec3 {
+    let down = -(n - axle * n.dot(axle));
+    let len = down.length();
+    let dir = if len > 1e-9 { down / len } else { -n };
+    center + dir * radius_m
+}
+
+/// Contact of a wheel (centre `center` m, unit axle `axle`, radius `radius_m` m) with `terrain`: the
+/// deepest of the ground's and the rocks' touches; `None` when the rim is clear of all. Allocates
+/// nothing.
 pub fn wheel_touch(
     terrain: &Terrain,
     center: DVec3,
     axle: DVec3,
     radius_m: f64,
 ) -> Option<WheelTouch> {
+    let ground = match &terrain.surface {
+        Surface::Plane => wheel_plane(terrain, center, axle, radius_m),
+        Surface::Height(map) => wheel_heightfield(map, center, axle, radius_m, terrain.downhill),
+    };
+    terrain
+        .rocks
+        .iter()
+        .filter_map(|r| wheel_rock(r, center, axle, radius_m, terrain.downhill))
+        .fold(ground, |best, t| match best {
+            Some(b) if b.depth_m >= t.depth_m => Some(b),
+            _ => Some(t),
+        })
+}
+
+/// Contact of a wheel with the reference plane.
+fn wheel_plane(terrain: &Terrain, center: DVec3, axle: DVec3, radius_m: f64) -> Option<WheelTouch> {
     let n = terrain.normal;
-    // Direction in the wheel plane pointing most into the ground.
-    let down = -(n - axle * n.dot(axle));
-    let len = down.length();
-    let dir = if len > 1e-9 { down / len } else { -n };
-    let point = center + dir * radius_m;
+    let point = deepest_rim_point(center, axle, radius_m, n);
     let depth_m = -terrain.height(point);
     (depth_m > 0.0).then_some(WheelTouch {
         point,
@@ -71,5 +115,17 @@ mod tests {
         for d in c.tangents {
             assert!(d.dot(c.normal).abs() < 1e-15 && (d.length() - 1.0).abs() < 1e-15);
         }
+    }
+
+    #[test]
+    fn tangents_of_a_touch_are_orthonormal_to_its_normal() {
+        let n = DVec3::new(0.3, -0.2, 0.9).normalize();
+        let t = WheelTouch::on(DVec3::ZERO, 1e-3, n, DVec3::X);
+        let [a, b] = t.tangents;
+        for (u, v) in [(a, n), (b, n), (a, b)] {
+            assert!(u.dot(v).abs() < 1e-15);
+        }
+        assert!((a.length() - 1.0).abs() < 1e-15 && (b.length() - 1.0).abs() < 1e-15);
+        assert!(a.z < 0.0, "the first tangent descends");
     }
 }

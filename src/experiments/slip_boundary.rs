@@ -128,7 +128,10 @@ pub fn quasi_static_limit(
         .iter()
         .map(|w| PlanarContact {
             position: plane(w.point),
-            capacity_n: model.traction.limits(&model.friction, w.normal_n).0,
+            capacity_n: model
+                .traction_at(w.point)
+                .limits(&model.friction, w.normal_n)
+                .0,
         })
         .collect();
     let mut kin = Kinematics::default();

@@ -4,11 +4,12 @@ use std::time::Duration;
 
 use super::layout::{WHEEL_NAMES, dof, wheel_index};
 use super::rover::{layout, non_chassis_mass_kg};
+use super::terrain::{build_terrain, place_on};
 use super::validate::Checker;
-use super::{Contact, ForcePoint, Friction, Model, Terrain, TractionLaw};
+use super::{Contact, ForcePoint, Friction, Model, SoilMap, SoilRegion, TractionLaw};
 use crate::control::{ArmController, JointPd};
 use crate::dynamics::DOF_COUNT;
-use crate::math::{DQuat, DVec3, Pose};
+use crate::math::{DVec2, DVec3};
 use crate::scenario::{PointSpec, Scenario, ScenarioError};
 use crate::soil::WheelSoil;
 
@@ -26,11 +27,6 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     }
     c.non_negative("gravity_mps2", s.gravity_mps2)?;
     c.positive("slip_threshold_m", s.slip_threshold_m)?;
-    c.in_range("terrain.slope_deg", s.terrain.slope_deg, 0.0, 60.0)?;
-    c.finite(
-        "terrain.downhill_heading_deg",
-        s.terrain.downhill_heading_deg,
-    )?;
 
     let r = &s.rover;
     c.positive("rover.total_mass_kg", r.total_mass_kg)?;
@@ -100,43 +96,62 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             ),
         ));
     }
+    let soil_law = |field: &str, spec: &crate::soil::SoilSpec| {
+        let soil = spec
+            .compile()
+            .map_err(|e| c.custom(field, format!("{spec:?}"), &e.to_string()))?;
+        let wheel = WheelSoil {
+            radius_m: r.wheel_radius_m,
+            width_m: r.wheel_width_m,
+            contact_angle: s.soil_contact_angle,
+        };
+        wheel.validate(&soil).map_err(|e| {
+            c.custom(
+                "soil_contact_angle",
+                format!("{:?}", s.soil_contact_angle),
+                &e.to_string(),
+            )
+        })?;
+        Ok(TractionLaw::Soil { soil, wheel })
+    };
     let traction = match &s.soil {
         None => TractionLaw::Coulomb,
-        Some(spec) => {
-            let soil = spec
-                .compile()
-                .map_err(|e| c.custom("soil", format!("{spec:?}"), &e.to_string()))?;
-            let wheel = WheelSoil {
-                radius_m: r.wheel_radius_m,
-                width_m: r.wheel_width_m,
-                contact_angle: s.soil_contact_angle,
-            };
-            wheel.validate(&soil).map_err(|e| {
-                c.custom(
-                    "soil_contact_angle",
-                    format!("{:?}", s.soil_contact_angle),
-                    &e.to_string(),
-                )
-            })?;
-            TractionLaw::Soil { soil, wheel }
-        }
+        Some(spec) => soil_law("soil", spec)?,
     };
+    let mut soil_map = SoilMap::default();
+    for (i, region) in s.terrain.soil_regions.iter().enumerate() {
+        let field = format!("terrain.soil_regions[{i}]");
+        if region.polygon_m.len() < 3 {
+            return Err(c.custom(
+                &format!("{field}.polygon_m"),
+                format!("{:?}", region.polygon_m),
+                "needs at least 3 corners",
+            ));
+        }
+        for (k, p) in region.polygon_m.iter().enumerate() {
+            c.finite(&format!("{field}.polygon_m[{k}][0]"), p[0])?;
+            c.finite(&format!("{field}.polygon_m[{k}][1]"), p[1])?;
+        }
+        soil_map.regions.push(SoilRegion {
+            polygon: region.polygon_m.iter().map(|p| DVec2::from(*p)).collect(),
+            law: soil_law(&format!("{field}.soil"), &region.soil)?,
+        });
+    }
     let layout = layout(r, a, chassis_mass);
-    let terrain = Terrain::inclined(
-        s.terrain.slope_deg.to_radians(),
-        s.terrain.downhill_heading_deg.to_radians(),
-    );
+    let mut terrain = build_terrain(s, &c)?;
     let gravity = DVec3::new(0.0, 0.0, -s.gravity_mps2);
-    // Rest the rover on the plane with each wheel sunk by its share of the normal load.
-    let sinkage = r.total_mass_kg * s.gravity_mps2 * terrain.slope_rad.cos()
-        / 6.0
-        / s.contact.stiffness_n_per_m;
-    let rotation = DQuat::from_rotation_arc(DVec3::Z, terrain.normal)
-        * DQuat::from_rotation_z(r.heading_deg.to_radians());
-    let placement = Pose::new(
-        rotation * (layout.chassis_com - DVec3::Z * sinkage),
-        rotation,
-    );
+    // Rest the rover on the ground with each wheel sunk by its share of the normal load.
+    let level_sinkage = r.total_mass_kg * s.gravity_mps2 / 6.0 / s.contact.stiffness_n_per_m;
+    let wheels_xy = layout.wheel_centers.map(|w| w.truncate());
+    let placement = place_on(
+        &mut terrain,
+        r.heading_deg.to_radians(),
+        &wheels_xy,
+        r.wheel_radius_m,
+        layout.chassis_com,
+        level_sinkage,
+        &c,
+    )?;
     let targets_rad = a.joint_targets_deg.map(f64::to_radians);
     let mut placement_q = [0.0; DOF_COUNT];
     placement_q[dof::ARM_0..].copy_from_slice(&targets_rad);
@@ -169,6 +184,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             grip_damping_ns_per_m: f.grip_damping_ns_per_m,
         },
         traction,
+        soil_map,
         contact: Contact {
             stiffness_n_per_m: s.contact.stiffness_n_per_m,
             damping_ns_per_m: s.contact.damping_ns_per_m,

@@ -3,13 +3,15 @@
 mod compile;
 pub mod layout;
 mod rover;
-mod terrain;
+mod soil_map;
+pub mod terrain;
 mod validate;
 
 pub use compile::{compile, force_point};
 pub use layout::{body, dof};
 pub use rover::non_chassis_mass_kg;
-pub use terrain::Terrain;
+pub use soil_map::{SoilMap, SoilRegion};
+pub use terrain::{Surface, Terrain};
 pub use validate::Checker;
 
 use std::time::Duration;
@@ -163,7 +165,10 @@ pub struct Model {
     pub tool_dyn_body: usize,
     pub tool: ToolBody,
     pub friction: Friction,
+    /// Traction where no soil region holds a wheel's contact point.
     pub traction: TractionLaw,
+    /// Soil by region over the terrain.
+    pub soil_map: SoilMap,
     pub contact: Contact,
     /// Where the rover is placed before it settles: chassis pose with every wheel sunk by its static
     /// share of the weight (`runtime::prepare` settles it from here).
@@ -183,5 +188,11 @@ impl Model {
     /// Weight, N.
     pub fn weight_n(&self) -> f64 {
         self.mass_kg() * self.gravity.length()
+    }
+
+    /// The traction law at world point `p`: its soil region's, or the scenario's own.
+    #[inline]
+    pub fn traction_at(&self, p: DVec3) -> &TractionLaw {
+        self.soil_map.at(p).unwrap_or(&self.traction)
     }
 }

@@ -72,6 +72,8 @@ pub struct RoverLayout {
     pub tool: ToolBody,
     /// Chassis centre of mass in the rover frame, m.
     pub chassis_com: DVec3,
+    /// Wheel centres in the rover frame (origin on the ground under the chassis centre), m.
+    pub wheel_centers: [DVec3; WHEEL_COUNT],
     /// Dynamic body that carries the tool (the roll link).
     pub tool_dyn_body: usize,
 }
@@ -327,6 +329,7 @@ pub fn layout(rover: &RoverSpec, arm: &ArmSpec, chassis_mass_kg: f64) -> RoverLa
         wheels,
         tool,
         chassis_com,
+        wheel_centers,
         tool_dyn_body: dyn_body::ROLL,
     }
 }

@@ -6,9 +6,14 @@
 
 mod error;
 mod spec;
+mod terrain_spec;
 
 pub use error::ScenarioError;
 pub use spec::*;
+pub use terrain_spec::{
+    CraterSpec, DemSource, GeneratedSpec, HeightFieldSpec, RockShape, RockSpec, SoilRegionSpec,
+    SurfaceSpec,
+};
 
 use std::path::Path;
 
@@ -18,7 +23,9 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
         file: path.display().to_string(),
         source,
     })?;
-    parse(&text, &path.display().to_string())
+    let mut s = parse(&text, &path.display().to_string())?;
+    s.base_dir = path.parent().map(Path::to_path_buf);
+    Ok(s)
 }
 
 /// Parses scenario text; `file` names it in errors.

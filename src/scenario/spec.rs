@@ -5,6 +5,8 @@
 
 use serde::Deserialize;
 
+pub use super::terrain_spec::TerrainSpec;
+
 /// A whole scenario file.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -37,6 +39,10 @@ pub struct Scenario {
     pub tool_start_s: f64,
     /// An optional scripted force (the command line's `--push` replaces it).
     pub push: Option<PushSpec>,
+    /// Folder of the file the scenario was read from: files it names (DEMs) are read relative to it.
+    /// Not in the file; `scenario::load` sets it.
+    #[serde(skip)]
+    pub base_dir: Option<std::path::PathBuf>,
 }
 
 impl Default for Scenario {
@@ -57,25 +63,7 @@ impl Default for Scenario {
             tool_start_s: 0.5,
             soil_contact_angle: crate::soil::ContactAngle::default(),
             push: None,
-        }
-    }
-}
-
-/// A plane through the world origin.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct TerrainSpec {
-    /// Inclination of the plane from horizontal, degrees, in [0, 60].
-    pub slope_deg: f64,
-    /// Direction (in the world x–y plane, degrees from +x toward +y) in which the ground descends.
-    pub downhill_heading_deg: f64,
-}
-
-impl Default for TerrainSpec {
-    fn default() -> Self {
-        Self {
-            slope_deg: 0.0,
-            downhill_heading_deg: 180.0,
+            base_dir: None,
         }
     }
 }

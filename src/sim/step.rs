@@ -16,7 +16,7 @@ use crate::model::Model;
 pub fn step(model: &Model, state: &mut State) -> Result<(), Divergence> {
     assemble(model, state); //      kinematics, M, bias, gravity           (mj_fwdPosition/Velocity)
     actuate(model, state); //       the arm controller's command           (control, fwdActuation)
-    contacts(model, state); //      terrain query, contact springs         (fwdConstraint, implicit)
+    contacts(model, state)?; //     terrain query, contact springs         (fwdConstraint, implicit)
     applied_loads(model, state); // external wrenches, generalised forces  (xfrc/qfrc_applied)
     solve(model, state)?; //        (M + hD + h²K)·v⁺ = M·v + h·f₀         (fwdAcceleration)
     update(model, state); //        contact forces at v⁺, friction, events

@@ -5,8 +5,19 @@ use crate::contact::{FrictionLimits, TangentialLaw, wheel_touch};
 use crate::dynamics::BodyJacobian;
 use crate::math::DVec3;
 use crate::model::Model;
-use crate::sim::State;
+use crate::model::layout::WHEEL_COUNT;
 use crate::sim::state::WheelWork;
+use crate::sim::{Divergence, State};
+
+/// What stops a run whose wheel reaches the terrain's edge, per wheel.
+const OFF_EDGE: [&str; WHEEL_COUNT] = [
+    "wheel lf reached the terrain's edge; its distance from the world origin (m)",
+    "wheel lm reached the terrain's edge; its distance from the world origin (m)",
+    "wheel lr reached the terrain's edge; its distance from the world origin (m)",
+    "wheel rf reached the terrain's edge; its distance from the world origin (m)",
+    "wheel rm reached the terrain's edge; its distance from the world origin (m)",
+    "wheel rr reached the terrain's edge; its distance from the world origin (m)",
+];
 
 /// The friction law's parameters from the model.
 pub fn tangential_law(model: &Model) -> TangentialLaw {
@@ -19,8 +30,9 @@ pub fn tangential_law(model: &Model) -> TangentialLaw {
 
 /// Queries the terrain under every wheel and adds each touching wheel's contact to the system: the
 /// normal spring `k·depth` and the friction's explicit force on the right, `h·(c + h·k)` along the normal
-/// and the tangents on the left. A wheel off the ground loses its stick state.
-pub fn contacts(model: &Model, state: &mut State) {
+/// and the tangents on the left. A wheel off the ground loses its stick state. A wheel whose footprint
+/// leaves a heightfield stops the run (rather than let the rover fall off the world).
+pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
     let law = tangential_law(model);
     let (kn, cn) = (
         model.contact.stiffness_n_per_m,
@@ -30,9 +42,20 @@ pub fn contacts(model: &Model, state: &mut State) {
     let sc = &mut state.scratch;
     for (w, wheel) in model.wheels.iter().enumerate() {
         let pose = sc.kin.pose[wheel.dyn_body];
+        let center = pose.transform_point(wheel.center);
+        if !model.terrain.holds(center.truncate(), wheel.radius_m) {
+            return Err(Divergence {
+                tick: state.tick,
+                time_s: state.tick as f64 * dt,
+                what: OFF_EDGE[w],
+                value: center.truncate().length(),
+                hint: "the rover was driven or pushed to the edge of the heightfield; the run stops \
+                       here rather than let it fall off: enlarge the grid or start further inside",
+            });
+        }
         let touch = wheel_touch(
             &model.terrain,
-            pose.transform_point(wheel.center),
+            center,
             pose.rotation * wheel.axle,
             wheel.radius_m,
         );
@@ -45,7 +68,9 @@ pub fn contacts(model: &Model, state: &mut State) {
         let n = touch.normal;
         let jac = BodyJacobian::at(&model.tree, &sc.kin, wheel.dyn_body, touch.point);
         let normal_now = (kn * touch.depth_m - cn * n.dot(jac.velocity(&state.v))).max(0.0);
-        let (static_n, sliding_n) = model.traction.limits(&model.friction, normal_now);
+        let (static_n, sliding_n) = model
+            .traction_at(touch.point)
+            .limits(&model.friction, normal_now);
         let limits = FrictionLimits {
             static_n,
             sliding_n,
@@ -67,4 +92,5 @@ pub fn contacts(model: &Model, state: &mut State) {
         }
         sc.wheels[w] = Some(WheelWork { jac, touch, limits });
     }
+    Ok(())
 }
