@@ -4,8 +4,9 @@
 //! Along a face normal n (the rock is where n·x ≤ d, its far side at n·x = b), the rim spans
 //! [n·c − r·s, n·c + r·s] with s = |n projected into the wheel plane|: the overlap is
 //! min(d − (n·c − r·s), (n·c + r·s) − b). Any face with no overlap separates the two; otherwise the
-//! face of least overlap is the contact: its normal, the rim point deepest along −n, and that overlap
-//! as the depth. Only face normals are tested (not rim–edge axes), so near a rock's edge a wheel may
+//! face with the least d − (n·c − r·s) (the way out through that face) is the contact: its normal, the
+//! rim point deepest along −n, and that overlap as the depth. (The far-side term only separates: the
+//! way out through the far side is another face's own term.) Only face normals are tested (not rim–edge axes), so near a rock's edge a wheel may
 //! touch up to r·(1 − cos 45°) early; wheels resting on a face, the case this serves, are exact.
 
 use super::geometry::{WheelTouch, deepest_rim_point};
@@ -29,12 +30,13 @@ pub fn wheel_rock(
         let n = p.normal;
         let spread = radius_m * (n - axle * n.dot(axle)).length();
         let at = n.dot(center);
-        let overlap = (p.offset_m - (at - spread)).min(at + spread - p.back_m);
-        if overlap <= 0.0 {
+        // Overlap pushing the wheel out through this face, and through the rock's far side.
+        let (out, through) = (p.offset_m - (at - spread), at + spread - p.back_m);
+        if out.min(through) <= 0.0 {
             return None;
         }
-        if best.is_none_or(|(o, _)| overlap < o) {
-            best = Some((overlap, n));
+        if best.is_none_or(|(o, _)| out < o) {
+            best = Some((out, n));
         }
     }
     let (depth_m, n) = best?;
@@ -74,5 +76,21 @@ mod tests {
         // Lifted clear, or beside the rock: no contact.
         assert!(wheel_rock(&rock, center + n * 3e-3, DVec3::Y, 0.1, DVec3::X).is_none());
         assert!(wheel_rock(&rock, center + DVec3::Y * 0.4, DVec3::Y, 0.1, DVec3::X).is_none());
+    }
+
+    #[test]
+    fn a_wheel_sunk_past_half_a_thin_slab_is_still_pushed_up() {
+        // A slab 4 cm thick; the rim 3 cm into it: the way out is up through the top, not down.
+        let mut pts = Vec::new();
+        for x in [-0.2, 0.2] {
+            for y in [-0.2, 0.2] {
+                pts.push(DVec3::new(x, y, 0.0));
+                pts.push(DVec3::new(x, y, 0.04));
+            }
+        }
+        let slab = Rock::hull_of(&pts).unwrap();
+        let t = wheel_rock(&slab, DVec3::new(0.0, 0.0, 0.11), DVec3::Y, 0.1, DVec3::X).unwrap();
+        assert!((t.normal - DVec3::Z).length() < 1e-12, "{:?}", t.normal);
+        assert!((t.depth_m - 0.03).abs() < 1e-12, "{}", t.depth_m);
     }
 }

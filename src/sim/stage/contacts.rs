@@ -75,7 +75,13 @@ pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
             static_n,
             sliding_n,
         };
-        let fr = &state.friction[w];
+        // The stick spring lives in the tangent plane: where the normal turned (a heightfield's next
+        // triangle, a rock), carry its deflection into the new plane.
+        let fr = &mut state.friction[w];
+        let off_plane = n.dot(fr.deflection);
+        if off_plane != 0.0 {
+            fr.deflection -= n * off_plane;
+        }
         jac.add_wrench(
             n * (kn * touch.depth_m) + fr.explicit_force(&law, &limits),
             DVec3::ZERO,
