@@ -131,36 +131,48 @@ fn check_wheels(p: &Prepared, state: &State) -> DVec3 {
     sum
 }
 
-#[test]
-fn on_rough_ground_with_rocks_at_rest_the_ground_carries_the_weight_along_local_normals() {
-    let p = common::prepared("rocky8_rough.ron");
+/// Runs bundled `name` at rest for 2 s: the ground carries m·g within 0.5 %, each wheel along its own
+/// normal plus friction in the cone, and nothing slides. Returns the largest angle between two wheels'
+/// normals, rad.
+fn rests_on_local_normals(name: &str) -> f64 {
+    let p = common::prepared(name);
     let state = pushed(&p, 0.0, 2.0);
     let sum = check_wheels(&p, &state);
     let weight = p.model.weight_n();
     assert!(
         (sum - DVec3::Z * weight).length() < 5e-3 * weight,
-        "ΣF = {sum:?} N vs m·g = {weight} N"
+        "{name}: ΣF = {sum:?} N vs m·g = {weight} N"
     );
-    // The normals are the ground's own, not one plane's: they differ between wheels by degrees.
+    assert!(
+        state.events.slip.is_none(),
+        "{name}: slid {:?}",
+        state.friction.map(|f| f.slid_m)
+    );
     let normals: Vec<DVec3> = state.snapshot.wheels.iter().map(|c| c.normal).collect();
     let spread = normals
         .iter()
         .flat_map(|a| normals.iter().map(move |b| a.angle_between(*b)))
         .fold(0.0, f64::max);
-    assert!(spread > 5f64.to_radians(), "normals within {spread} rad");
-    // It stands still: braked on the rough slope it does not slide.
-    assert!(
-        state.events.slip.is_none(),
-        "slid {:?}",
-        state.friction.map(|f| f.slid_m)
-    );
     eprintln!(
-        "rough: ΣF = ({:.3}, {:.3}, {:.3}) N vs m·g {weight:.3} N; normals spread {:.1}°",
+        "{name}: ΣF = ({:.3}, {:.3}, {:.3}) N vs m·g {weight:.3} N; normals spread {:.1}°",
         sum.x,
         sum.y,
         sum.z,
         spread.to_degrees()
     );
+    spread
+}
+
+#[test]
+fn on_rough_ground_with_rocks_at_rest_the_ground_carries_the_weight_along_local_normals() {
+    // The normals are the ground's and the rocks' own, not one plane's: they differ by degrees.
+    let spread = rests_on_local_normals("rocky8_rough.ron");
+    assert!(spread > 5f64.to_radians(), "normals within {spread} rad");
+}
+
+#[test]
+fn on_the_dem_terrain_at_rest_the_ground_carries_the_weight_along_local_normals() {
+    rests_on_local_normals("rocky8_dem.ron");
 }
 
 #[test]
