@@ -34,13 +34,6 @@ fn vs_main(in: VertexIn) -> VertexOut {
     return out;
 }
 
-// Linear → sRGB encoding (IEC 61966-2-1): the target is plain Rgba8Unorm holding display values.
-fn to_srgb(c: vec3<f32>) -> vec3<f32> {
-    let lo = c * 12.92;
-    let hi = 1.055 * pow(max(c, vec3<f32>(0.0)), vec3<f32>(1.0 / 2.4)) - 0.055;
-    return select(hi, lo, c <= vec3<f32>(0.0031308));
-}
-
 // Shared by the opaque pass and the see-through pass for occluded arrows (alpha 0.5).
 fn shade(in: VertexOut) -> vec3<f32> {
     let n = normalize(in.normal);

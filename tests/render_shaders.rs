@@ -55,6 +55,11 @@ fn shaders_declare_the_entry_points_the_pipelines_use() {
             coresim::render::TERRAIN_WGSL,
             &["vs_main", "fs_main"],
         ),
+        (
+            "ground.wgsl",
+            coresim::render::GROUND_WGSL,
+            &["vs_main", "fs_main"],
+        ),
     ] {
         let module = validate(file, source);
         let names: Vec<&str> = module

@@ -63,7 +63,11 @@ fn sim_arm_extended_with_grf_arrows_and_push() {
     let model = common::prepared("rocky8_flat.ron");
     let snap = simulated(&model, Some(80.0), 3.0);
     let f = frame(&model, &snap, CameraPreset::Iso);
-    assert_eq!(f.arrows.len(), 7, "six ground reaction forces and the push");
+    assert_eq!(
+        f.arrows.len(),
+        13,
+        "six ground reaction normal and six friction components, and the push"
+    );
     check("sim_arm_extended_push", &f);
 }
 

@@ -283,11 +283,12 @@ fn frames_with_more_instances_than_the_first_buffer_are_drawn_whole() {
 
 #[test]
 fn thumbnails_get_no_legend() {
-    // Below 320×200 px the legend would hide the scene: the top-left corner shows the sky (sRGB #9ea3ab).
+    // Below 320×200 px the legend would hide the scene: the top-left corner shows the Mars sky (sRGB
+    // #c4a07a).
     let frame = RoverScene::default().frame();
     let small = Renderer::new(200, 150).unwrap().render(&frame).unwrap();
     let big = renderer().render(&frame).unwrap();
-    let sky = [158, 163, 171];
+    let sky = [196, 160, 122];
     let near_sky = |p: [u8; 4]| {
         p[..3]
             .iter()

@@ -7,6 +7,8 @@ use super::frame::{Camera, CameraPreset, Frame};
 
 /// Distance from the focus to a preset camera's eye, m (frames a 1.5 m rover with its arm extended).
 pub const PRESET_DISTANCE_M: f32 = 2.6;
+/// Distance from the anchor to the world-fixed camera's eye, m (leaves room for the rover to slide).
+pub const WORLD_DISTANCE_M: f32 = 3.4;
 /// Vertical field of view of the presets, degrees.
 pub const PRESET_FOV_Y_DEG: f32 = 40.0;
 /// Near and far clip distances, m.
@@ -32,6 +34,11 @@ impl ViewCamera {
     /// Resolves `frame.camera` (presets around `frame.focus`) for a `width` × `height` image.
     pub fn new(frame: &Frame, width: u32, height: u32) -> Self {
         let (eye, target, fov_deg) = match frame.camera {
+            Camera::Preset(CameraPreset::World) => (
+                frame.anchor + preset_direction(CameraPreset::World) * WORLD_DISTANCE_M,
+                frame.anchor,
+                PRESET_FOV_Y_DEG,
+            ),
             Camera::Preset(p) => (
                 frame.focus + preset_direction(p) * PRESET_DISTANCE_M,
                 frame.focus,
@@ -88,7 +95,7 @@ impl ViewCamera {
 /// Unit vector from the focus to a preset's eye.
 fn preset_direction(preset: CameraPreset) -> Vec3 {
     match preset {
-        CameraPreset::Iso => Vec3::new(0.9, 1.0, 0.75).normalize(),
+        CameraPreset::Iso | CameraPreset::World => Vec3::new(0.9, 1.0, 0.75).normalize(),
         CameraPreset::Side => Vec3::new(0.0, 1.0, 0.18).normalize(),
         CameraPreset::Top => Vec3::Z,
         CameraPreset::Follow => Vec3::new(-1.0, -0.15, 0.5).normalize(),

@@ -1,10 +1,16 @@
-//! Model + Snapshot → [`Frame`]: what the simulation looks like. Static parts (the rock, the terrain)
-//! are built once per model; everything else is read from the snapshot, never from the live state.
+//! Model + Snapshot → [`Frame`]: what the simulation looks like. Static parts (the rock, the terrain,
+//! the ground mesh, the start marker) are built once per model; everything else is read from the
+//! snapshot, never from the live state. Each wheel's ground reaction is drawn as its normal (blue) and
+//! friction (green) components from the contact point, beside the tread; a lifted wheel gets a yellow
+//! marker; the legend gives the chassis's displacement from its start.
+
+use std::sync::Arc;
 
 use glam::{DQuat, DVec3, Vec3};
 
 use super::frame::{Arrow, ArrowKind, Camera, Frame, Primitive, Shape, Terrain};
-use super::palette::{ARM, CHASSIS, LINKAGE, ROCK, SLIPPING, TOOL, WHEEL};
+use super::ground::GroundMesh;
+use super::palette::{ARM, CHASSIS, LIFTED, LINKAGE, ROCK, SLIPPING, START, TOOL, WHEEL};
 use crate::math::Pose;
 use crate::model::layout::{WHEEL_COUNT, WHEEL_NAMES};
 use crate::model::{Model, VisualShape, body};
@@ -17,26 +23,55 @@ pub const FORCE_SCALE_M_PER_N: f32 = 0.005;
 pub struct Extractor {
     rock: Option<Primitive>,
     terrain: Terrain,
+    ground: Option<Arc<GroundMesh>>,
     title: String,
+    /// Chassis position at the start, m, world.
+    start: DVec3,
+    /// Markers of the start position on the ground.
+    start_marker: [Primitive; 2],
 }
 
 fn v3(v: DVec3) -> Vec3 {
     v.as_vec3()
 }
 
+/// Gap between a wheel's outer face and its ground-force arrows, m: the arrows stand beside the tread,
+/// not inside the wheel.
+const ARROW_OUTBOARD_M: f64 = 0.03;
+
 impl Extractor {
     /// The extractor for runs of `model` that start at `start` (where the rock is placed).
     pub fn new(model: &Model, start: &Snapshot) -> Self {
+        let chassis = start.body_poses[body::CHASSIS];
+        let at = chassis.position;
+        let ground = model.terrain.ground_z(at.truncate()).unwrap_or(at.z) + 0.004;
+        let heading = chassis.rotation * DVec3::X;
+        let yaw = DQuat::from_rotation_z(heading.y.atan2(heading.x));
+        let bar = |half: DVec3| {
+            Primitive::at_pose(
+                Shape::Box {
+                    half_extents: v3(half),
+                },
+                &Pose::new(DVec3::new(at.x, at.y, ground), yaw),
+                START,
+            )
+        };
         Self {
             rock: rock(model, start),
             terrain: terrain(model),
+            ground: GroundMesh::of(&model.terrain),
             title: model.name.clone(),
+            start: at,
+            start_marker: [
+                bar(DVec3::new(0.12, 0.006, 0.003)),
+                bar(DVec3::new(0.006, 0.12, 0.003)),
+            ],
         }
     }
 
     /// The frame for `snap`, seen from `camera`.
     pub fn frame(&self, model: &Model, snap: &Snapshot, camera: Camera) -> Frame {
-        let mut primitives = Vec::with_capacity(32);
+        let mut primitives = Vec::with_capacity(40);
         for (i, (b, pose)) in model.bodies.iter().zip(&snap.body_poses).enumerate() {
             let color = color_of(i, snap);
             for shape in &b.shapes {
@@ -44,9 +79,41 @@ impl Extractor {
             }
         }
         primitives.extend(self.rock);
-        let mut arrows = Vec::with_capacity(WHEEL_COUNT + snap.applied_count);
-        for w in snap.wheels.iter().filter(|w| w.in_contact) {
-            arrows.push(Arrow::from_f64(w.point, w.force, ArrowKind::GroundReaction));
+        primitives.extend(self.start_marker);
+        let chassis = snap.body_poses[body::CHASSIS];
+        let left = chassis.rotation * DVec3::Y;
+        let mut arrows = Vec::with_capacity(2 * WHEEL_COUNT + snap.applied_count);
+        let mut lifted = Vec::new();
+        for (w, c) in snap.wheels.iter().enumerate() {
+            let wheel = &model.wheels[w];
+            let pose = snap.body_poses[body::WHEEL_0 + w];
+            if !c.in_contact {
+                // A lifted wheel: a marker above its top.
+                lifted.push(WHEEL_NAMES[w]);
+                let top = pose.position + DVec3::Z * (wheel.radius_m + 0.07);
+                primitives.push(Primitive::at_pose(
+                    Shape::Box {
+                        half_extents: Vec3::splat(0.035),
+                    },
+                    &Pose::new(top, chassis.rotation),
+                    LIFTED,
+                ));
+                continue;
+            }
+            // Normal and friction components from the contact point, moved out beside the tread.
+            let side = if (c.point - chassis.position).dot(left) >= 0.0 {
+                1.0
+            } else {
+                -1.0
+            };
+            let origin = c.point + left * side * (0.5 * wheel.width_m + ARROW_OUTBOARD_M);
+            let normal = c.normal * c.normal_n;
+            arrows.push(Arrow::from_f64(origin, normal, ArrowKind::GroundReaction));
+            arrows.push(Arrow::from_f64(
+                origin,
+                c.force - normal,
+                ArrowKind::GroundFriction,
+            ));
         }
         for a in &snap.applied[..snap.applied_count] {
             arrows.push(Arrow::from_f64(a.point, a.wrench.force, ArrowKind::Applied));
@@ -63,14 +130,26 @@ impl Extractor {
             "GRF sum {grf_z:.1} N  (m·g {:.1} N)",
             model.weight_n()
         ));
+        let moved = chassis.position - self.start;
+        overlay_lines.push(format!(
+            "moved {:.1} mm from start (x {:+.1}, y {:+.1} mm)",
+            1e3 * moved.truncate().length(),
+            1e3 * moved.x,
+            1e3 * moved.y
+        ));
         if !slipping.is_empty() {
             overlay_lines.push(format!("slip: {}", slipping.join(", ")));
+        }
+        if !lifted.is_empty() {
+            overlay_lines.push(format!("lifted: {}", lifted.join(", ")));
         }
         Frame {
             primitives,
             arrows,
             terrain: self.terrain,
-            focus: v3(snap.body_poses[body::CHASSIS].position) + Vec3::new(0.25, 0.0, 0.0),
+            ground: self.ground.clone(),
+            focus: v3(chassis.position) + Vec3::new(0.25, 0.0, 0.0),
+            anchor: v3(self.start) + Vec3::new(0.25, 0.0, 0.0),
             camera,
             force_scale_m_per_n: FORCE_SCALE_M_PER_N,
             time_s: snap.time_s,
@@ -135,11 +214,12 @@ fn primitive(position: DVec3, rotation: DQuat, shape: &VisualShape, color: [f32;
     Primitive::at_pose(shape, &Pose::new(position + rotation * center, rot), color)
 }
 
+/// The plane drawn: 40 m across, so a sliding rover stays on it.
 fn terrain(model: &Model) -> Terrain {
     Terrain {
-        point: Vec3::ZERO,
+        point: v3(model.terrain.origin),
         normal: v3(model.terrain.normal),
-        extent_m: 6.0,
+        extent_m: 40.0,
         grid_spacing_m: 0.25,
     }
 }

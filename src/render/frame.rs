@@ -3,10 +3,12 @@
 //! World frame: z up, x forward (rover heading), y left; metres and newtons. Colours are sRGB in 0..=1.
 
 use std::str::FromStr;
+use std::sync::Arc;
 
 use glam::{Quat, Vec3};
 
 use super::RenderError;
+use super::ground::GroundMesh;
 use crate::math::{DVec3, Pose};
 
 /// The shape of a [`Primitive`], in its local frame (centred on the local origin).
@@ -34,8 +36,11 @@ pub struct Primitive {
 /// What a force arrow shows; sets its colour.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ArrowKind {
-    /// Ground reaction force at a wheel contact: blue, as in the paper's Fig. 9.
+    /// Ground reaction force at a wheel contact, or its component along the contact normal: blue, as in
+    /// the paper's Fig. 9.
     GroundReaction,
+    /// The friction (tangential) component of a ground reaction force: green.
+    GroundFriction,
     /// A force applied by the user, a script or the tool: orange.
     Applied,
 }
@@ -68,6 +73,7 @@ impl ArrowKind {
     pub fn color(self) -> [f32; 3] {
         match self {
             ArrowKind::GroundReaction => [0.10, 0.32, 1.00],
+            ArrowKind::GroundFriction => [0.15, 0.78, 0.22],
             ArrowKind::Applied => [1.00, 0.50, 0.00],
         }
     }
@@ -99,7 +105,8 @@ pub struct Terrain {
     pub grid_spacing_m: f32,
 }
 
-/// Camera positions framed around [`Frame::focus`]. Parsed from "iso", "side", "top", "follow".
+/// Camera positions framed around [`Frame::focus`] (`world`: [`Frame::anchor`]). Parsed from "iso",
+/// "side", "top", "follow", "world".
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CameraPreset {
     /// From front-left and above, where the arm is mounted.
@@ -110,6 +117,9 @@ pub enum CameraPreset {
     Top,
     /// From behind (−x) and above, as a chase camera.
     Follow,
+    /// As `iso`, but around [`Frame::anchor`] (the rover's start), fixed in the world: a slide is seen
+    /// as the rover moving through the picture.
+    World,
 }
 
 /// Where the picture is taken from.
@@ -132,10 +142,14 @@ pub struct Frame {
     pub primitives: Vec<Primitive>,
     /// Force arrows (ground reaction per wheel contact, applied forces).
     pub arrows: Vec<Arrow>,
-    /// The ground plane with its grid.
+    /// The ground plane (not drawn where `ground` replaces it).
     pub terrain: Terrain,
+    /// The heightfield and rocks, built once per model (shared between frames).
+    pub ground: Option<Arc<GroundMesh>>,
     /// Rover centre, m, world; presets look at it.
     pub focus: Vec3,
+    /// A point fixed in the world (the rover's start), m; the `world` preset looks at it.
+    pub anchor: Vec3,
     /// Where the picture is taken from.
     pub camera: Camera,
     /// Drawn arrow length per newton, m/N (> 0).
@@ -165,7 +179,9 @@ impl Default for Frame {
             primitives: Vec::new(),
             arrows: Vec::new(),
             terrain: Terrain::default(),
+            ground: None,
             focus: Vec3::new(0.0, 0.0, 0.3),
+            anchor: Vec3::new(0.0, 0.0, 0.3),
             camera: Camera::Preset(CameraPreset::Iso),
             force_scale_m_per_n: 0.01,
             time_s: 0.0,
@@ -182,9 +198,10 @@ impl FromStr for CameraPreset {
             "side" => Ok(CameraPreset::Side),
             "top" => Ok(CameraPreset::Top),
             "follow" => Ok(CameraPreset::Follow),
+            "world" => Ok(CameraPreset::World),
             _ => Err(RenderError::ParseCamera {
                 input: s.into(),
-                reason: "expected iso|side|top|follow",
+                reason: "expected iso|side|top|follow|world",
             }),
         }
     }

@@ -1,7 +1,7 @@
 //! Offscreen wgpu renderer: draws a [`Frame`] (plain data) into an RGBA8 [`Image`].
 //!
 //! Layout: [`frame`] is the contract with the simulation side; [`camera`] turns a camera into matrices;
-//! `mesh` and `instances` build the geometry; `gpu`, `pipeline` and `renderer` own the wgpu objects
+//! `mesh` and `instances` build the geometry, [`ground`] the heightfield and rock mesh; `gpu`, `pipeline` and `renderer` own the wgpu objects
 //! (created once, re-used every frame); `readback` copies the resolved target to the CPU; `overlay` draws the
 //! legend on the read-back image; [`compare`] and [`snapshot`] are the perceptual image tests; [`demo`]
 //! builds rover-like frames by hand for tests, benchmarks and checking the renderer without physics.
@@ -12,6 +12,7 @@ pub mod demo;
 pub mod extract;
 pub mod frame;
 mod gpu;
+pub mod ground;
 mod image;
 mod instances;
 mod mesh;
@@ -27,7 +28,7 @@ pub mod window;
 
 pub use frame::{Arrow, ArrowKind, Camera, CameraPreset, Frame, Primitive, Shape, Terrain};
 pub use image::Image;
-pub use pipeline::{MESH_WGSL, TERRAIN_WGSL};
+pub use pipeline::{GROUND_WGSL, MESH_WGSL, TERRAIN_WGSL};
 pub use renderer::{RenderOptions, Renderer};
 
 /// What can go wrong when rendering; messages name the field/value or what to install.

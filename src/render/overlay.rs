@@ -177,7 +177,11 @@ impl Overlay {
         let fixed = [
             (
                 Lead::Swatch(srgb_bytes(ArrowKind::GroundReaction.color())),
-                "ground reaction force",
+                "ground reaction: normal",
+            ),
+            (
+                Lead::Swatch(srgb_bytes(ArrowKind::GroundFriction.color())),
+                "ground reaction: friction",
             ),
             (
                 Lead::Swatch(srgb_bytes(ArrowKind::Applied.color())),
@@ -200,7 +204,8 @@ impl Overlay {
         for text in &frame.overlay_lines {
             width = width.max(self.text_width(text));
         }
-        let rows = 3 + bar.is_some() as i32 + frame.overlay_lines.len() as i32;
+        let first_free = 1 + fixed.len() as i32;
+        let rows = first_free + bar.is_some() as i32 + frame.overlay_lines.len() as i32;
         fill(
             image,
             MARGIN,
@@ -214,7 +219,7 @@ impl Overlay {
         for (row, (lead, text)) in fixed.into_iter().enumerate() {
             self.draw_line(image, lead, text, 1 + row as i32);
         }
-        let mut row = 3;
+        let mut row = first_free;
         if let Some((_, len)) = bar {
             self.draw_line(image, Lead::Bar(len), &line[bar_start..], row);
             row += 1;

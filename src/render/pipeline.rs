@@ -1,8 +1,10 @@
-//! The three render pipelines, created once: terrain, lit meshes, and see-through arrows (the parts of force
-//! arrows hidden behind bodies, drawn faintly so a force is never lost inside a wheel).
+//! The render pipelines, created once: the terrain plane, the ground mesh (heightfield and rocks), lit
+//! meshes, and see-through arrows (the parts of force arrows hidden behind bodies, drawn faintly so a
+//! force is never lost inside a wheel).
 
 use std::mem::size_of;
 
+use super::ground::GroundVertex;
 use super::instances::Instance;
 use super::mesh::Vertex;
 
@@ -16,17 +18,24 @@ pub const TERRAIN_WGSL: &str = concat!(
     include_str!("../../shaders/globals.wgsl"),
     include_str!("../../shaders/terrain.wgsl")
 );
+pub const GROUND_WGSL: &str = concat!(
+    include_str!("../../shaders/globals.wgsl"),
+    include_str!("../../shaders/ground.wgsl")
+);
 
 /// Pipelines and the bind group layout they share.
 pub struct Pipelines {
     pub layout: wgpu::BindGroupLayout,
     pub terrain: wgpu::RenderPipeline,
+    pub ground: wgpu::RenderPipeline,
     pub mesh: wgpu::RenderPipeline,
     pub ghost: wgpu::RenderPipeline,
 }
 
 const VERTEX_ATTRS: [wgpu::VertexAttribute; 2] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+const GROUND_ATTRS: [wgpu::VertexAttribute; 3] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32];
 const INSTANCE_ATTRS: [wgpu::VertexAttribute; 8] = wgpu::vertex_attr_array![
     2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
     6 => Float32x4, 7 => Float32x4, 8 => Float32x4, 9 => Float32x4
@@ -75,6 +84,7 @@ impl Pipelines {
         };
         let mesh_module = module("mesh.wgsl", MESH_WGSL);
         let terrain_module = module("terrain.wgsl", TERRAIN_WGSL);
+        let ground_module = module("ground.wgsl", GROUND_WGSL);
         let mesh_buffers = [
             Some(wgpu::VertexBufferLayout {
                 array_stride: size_of::<Vertex>() as u64,
@@ -145,6 +155,16 @@ impl Pipelines {
                 ..opaque("fs_main")
             },
         );
+        let ground = build(
+            "ground",
+            &ground_module,
+            &[Some(wgpu::VertexBufferLayout {
+                array_stride: size_of::<GroundVertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &GROUND_ATTRS,
+            })],
+            opaque("fs_main"),
+        );
         let mesh = build("mesh", &mesh_module, &mesh_buffers, opaque("fs_main"));
         let ghost = build(
             "arrows seen through bodies",
@@ -161,6 +181,7 @@ impl Pipelines {
         Self {
             layout,
             terrain,
+            ground,
             mesh,
             ghost,
         }

@@ -1,9 +1,12 @@
 //! [`Renderer`]: owns the device, pipelines, buffers and targets; draws frames and reads them back.
 
+use std::sync::Arc;
+
 use wgpu::util::DeviceExt;
 
 use super::camera::ViewCamera;
 use super::gpu::{self, Gpu};
+use super::ground::GroundMesh;
 use super::instances::{Globals, Instance, InstanceList};
 use super::mesh::{MeshKind, MeshSet};
 use super::overlay::Overlay;
@@ -11,13 +14,22 @@ use super::pipeline::Pipelines;
 use super::readback::{COLOR_FORMAT, DEPTH_FORMAT, Targets};
 use super::{Frame, Image, RenderError};
 
-/// Background colour, sRGB #9ea3ab (a hazy neutral sky), written as-is to the sRGB-encoded target.
+/// Background colour, sRGB #c4a07a: the butterscotch of the Martian daytime sky (dust-scattered light,
+/// as in the Viking and Pathfinder colour images), written as-is to the sRGB-encoded target.
 const CLEAR: wgpu::Color = wgpu::Color {
-    r: 158.0 / 255.0,
-    g: 163.0 / 255.0,
-    b: 171.0 / 255.0,
+    r: 196.0 / 255.0,
+    g: 160.0 / 255.0,
+    b: 122.0 / 255.0,
     a: 1.0,
 };
+
+/// A ground mesh on the GPU, kept while frames share it.
+struct GroundBuffers {
+    mesh: Arc<GroundMesh>,
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    count: u32,
+}
 
 /// How to open the renderer.
 #[derive(Clone, Copy, Debug, Default)]
@@ -41,6 +53,7 @@ pub struct Renderer {
     targets: Targets,
     instances: InstanceList,
     overlay: Overlay,
+    ground: Option<GroundBuffers>,
 }
 
 fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
@@ -137,6 +150,7 @@ impl Renderer {
             bind_group,
             instances: InstanceList::default(),
             overlay: Overlay::new(),
+            ground: None,
         })
     }
 
@@ -177,6 +191,35 @@ impl Renderer {
             self.instance_capacity = self.instances.instances.len().next_power_of_two();
             self.instance_buffer = instance_buffer(device, self.instance_capacity);
         }
+        if let Some(mesh) = &frame.ground
+            && !self
+                .ground
+                .as_ref()
+                .is_some_and(|g| Arc::ptr_eq(&g.mesh, mesh))
+        {
+            let upload = |label, contents: &[u8], usage| {
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(label),
+                    contents,
+                    usage,
+                })
+            };
+            self.ground = Some(GroundBuffers {
+                mesh: mesh.clone(),
+                vertices: upload(
+                    "ground vertices",
+                    bytemuck::cast_slice(&mesh.vertices),
+                    wgpu::BufferUsages::VERTEX,
+                ),
+                indices: upload(
+                    "ground indices",
+                    bytemuck::cast_slice(&mesh.indices),
+                    wgpu::BufferUsages::INDEX,
+                ),
+                count: mesh.indices.len() as u32,
+            });
+        }
+        let ground = frame.ground.as_ref().and(self.ground.as_ref());
         let queue = &self.gpu.queue;
         queue.write_buffer(
             &self.instance_buffer,
@@ -224,8 +267,16 @@ impl Renderer {
                 multiview_mask: None,
             });
             pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.set_pipeline(&self.pipelines.terrain);
-            pass.draw(0..6, 0..1);
+            if !ground.is_some_and(|g| g.mesh.replaces_plane) {
+                pass.set_pipeline(&self.pipelines.terrain);
+                pass.draw(0..6, 0..1);
+            }
+            if let Some(g) = ground {
+                pass.set_pipeline(&self.pipelines.ground);
+                pass.set_vertex_buffer(0, g.vertices.slice(..));
+                pass.set_index_buffer(g.indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..g.count, 0, 0..1);
+            }
             pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
             pass.set_vertex_buffer(1, self.instance_buffer.slice(..));
             pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint16);

@@ -1,0 +1,134 @@
+//! The Mars scene: heightfield and rocks drawn as meshes, ground reaction forces as normal and friction
+//! components beside each tread, a marker on a lifted wheel, and a world-fixed camera that shows a
+//! slide. Snapshots in `tests/snapshots/terrain_*.png`.
+
+mod common;
+
+use std::path::Path;
+use std::sync::{Mutex, MutexGuard, OnceLock};
+
+use coresim::math::DVec3;
+use coresim::render::camera::ViewCamera;
+use coresim::render::compare::Tolerance;
+use coresim::render::extract::Extractor;
+use coresim::render::palette::LIFTED;
+use coresim::render::snapshot::{self, Outcome, SNAPSHOT_DIR};
+use coresim::render::{ArrowKind, Camera, CameraPreset, Frame, Image, Renderer};
+use coresim::runtime::Prepared;
+use coresim::sim::snapshot::Snapshot;
+
+fn renderer() -> MutexGuard<'static, Renderer> {
+    static R: OnceLock<Mutex<Renderer>> = OnceLock::new();
+    R.get_or_init(|| {
+        Mutex::new(Renderer::new(640, 480).expect("a Vulkan or GL adapter (lavapipe is enough)"))
+    })
+    .lock()
+    .unwrap_or_else(|e| e.into_inner())
+}
+
+fn frame(p: &Prepared, snap: &Snapshot, camera: Camera) -> Frame {
+    Extractor::new(&p.model, &p.start.snapshot).frame(&p.model, snap, camera)
+}
+
+fn check(name: &str, frame: &Frame) -> Image {
+    let image = renderer().render(frame).expect("render");
+    match snapshot::check(Path::new(SNAPSHOT_DIR), name, &image, &Tolerance::default()) {
+        Ok(Outcome::Matched(c)) => eprintln!(
+            "{name}: matched, {} px over, mean ΔE {}",
+            c.pixels_over, c.mean_delta_e
+        ),
+        Ok(other) => eprintln!("{name}: {other:?}"),
+        Err(e) => panic!("{e}"),
+    }
+    image
+}
+
+#[test]
+fn rough_ground_with_rocks_is_drawn_as_a_mesh_with_split_ground_forces() {
+    let p = common::prepared("rocky8_rough.ron");
+    let snap = common::run(&p, None, 1.0, |_| {}).snapshot;
+    let f = frame(&p, &snap, Camera::Preset(CameraPreset::Iso));
+    let ground = f.ground.as_ref().expect("a ground mesh");
+    assert!(ground.replaces_plane);
+    // Every wheel: a normal arrow along its contact normal and a friction arrow across it, both from
+    // one point beside the tread (not inside the wheel).
+    let normals: Vec<_> = f
+        .arrows
+        .iter()
+        .filter(|a| a.kind == ArrowKind::GroundReaction)
+        .collect();
+    let frictions: Vec<_> = f
+        .arrows
+        .iter()
+        .filter(|a| a.kind == ArrowKind::GroundFriction)
+        .collect();
+    assert_eq!((normals.len(), frictions.len()), (6, 6));
+    for (w, (n, t)) in normals.iter().zip(&frictions).enumerate() {
+        assert_eq!(n.origin, t.origin);
+        assert!(n.force_n.dot(t.force_n).abs() < 1e-3 * n.force_n.length_squared().max(1.0));
+        let beside = (n.origin.as_dvec3() - snap.wheels[w].point).length();
+        assert!(
+            beside > 0.5 * p.model.wheels[w].width_m,
+            "wheel {w}: arrow inside the tread"
+        );
+    }
+    check("terrain_rough", &f);
+}
+
+#[test]
+fn a_lifted_wheel_is_marked_and_named() {
+    // Lifting the tool tip (ahead of the left front wheel) by 120 N raises the left front wheel.
+    let p = common::prepared("rocky8_flat.ron");
+    let lift = common::tool_push(DVec3::new(0.0, 0.0, 120.0));
+    let snap = common::run(&p, Some(lift), 2.6, |_| {}).snapshot;
+    assert!(!snap.wheels[0].in_contact, "lf must be off the ground");
+    let f = frame(&p, &snap, Camera::Preset(CameraPreset::Iso));
+    assert!(
+        f.overlay_lines.iter().any(|l| l.starts_with("lifted: lf")),
+        "{:?}",
+        f.overlay_lines
+    );
+    let marker = f
+        .primitives
+        .iter()
+        .find(|q| q.color == LIFTED)
+        .expect("a marker");
+    let image = renderer().render(&f).expect("render");
+    let at = ViewCamera::new(&f, 640, 480)
+        .project(marker.position)
+        .unwrap();
+    let yellow = |px: [u8; 4]| px[0] > 200 && px[1] > 170 && px[2] < 90;
+    let n = (-4..=4)
+        .flat_map(|dy| (-4..=4).map(move |dx| (at.x as i32 + dx, at.y as i32 + dy)))
+        .filter(|&(x, y)| image.pixel(x as u32, y as u32).is_some_and(yellow))
+        .count();
+    assert!(n >= 20, "only {n} yellow pixels at the marker");
+}
+
+#[test]
+fn the_world_camera_stays_put_while_the_rover_slides_through_the_picture() {
+    let p = common::prepared("rocky8_flat.ron");
+    let push = common::tool_push(DVec3::new(-160.0, 0.0, 0.0));
+    let snap = common::run(&p, Some(push), 3.0, |_| {}).snapshot;
+    let world = frame(&p, &snap, Camera::Preset(CameraPreset::World));
+    let start = frame(&p, &p.start.snapshot, Camera::Preset(CameraPreset::World));
+    let (a, b) = (
+        ViewCamera::new(&world, 640, 480),
+        ViewCamera::new(&start, 640, 480),
+    );
+    assert_eq!(a.eye, b.eye, "the world camera moved");
+    let moved = world.focus - start.focus;
+    assert!(moved.length() > 0.05, "the rover slid only {moved}");
+    // The rover's centre has moved across the image; the legend says how far.
+    let (pa, pb) = (
+        a.project(world.focus).unwrap(),
+        b.project(start.focus).unwrap(),
+    );
+    assert!(pa.distance(pb) > 10.0, "{pa} vs {pb}");
+    assert!(
+        world.overlay_lines.iter().any(|l| l.starts_with("moved ")),
+        "{:?}",
+        world.overlay_lines
+    );
+    check("terrain_world_camera_slide", &world);
+}
