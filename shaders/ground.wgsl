@@ -34,6 +34,12 @@ fn fs_main(in: GroundOut) -> @location(0) vec4<f32> {
     let speckle = value_noise(in.world.xy / 0.02 + in.world.z * 7.0);
     let rock = vec3<f32>(0.13, 0.10, 0.085) * (0.8 + 0.4 * speckle);
     let albedo = select(regolith(in.world.xy), rock, in.material > 0.5);
-    let diffuse = max(dot(n, globals.light_dir.xyz), 0.0);
+    let diffuse = max(dot(n, globals.light_dir.xyz), 0.0) * sunlit(in.world, n);
     return vec4<f32>(to_srgb(albedo * (0.35 + 0.65 * diffuse)), 1.0);
+}
+
+// Depth from the sun, for the shadow map.
+@vertex
+fn vs_shadow(in: GroundIn) -> @builtin(position) vec4<f32> {
+    return globals.light_view_proj * vec4<f32>(in.position, 1.0);
 }

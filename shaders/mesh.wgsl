@@ -21,23 +21,33 @@ struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) normal: vec3<f32>,
     @location(1) color: vec4<f32>,
+    @location(2) world: vec3<f32>,
 };
 
 @vertex
 fn vs_main(in: VertexIn) -> VertexOut {
     let model = mat4x4<f32>(in.model_0, in.model_1, in.model_2, in.model_3);
     let normal_m = mat3x3<f32>(in.normal_0.xyz, in.normal_1.xyz, in.normal_2.xyz);
+    let world = model * vec4<f32>(in.position, 1.0);
     var out: VertexOut;
-    out.clip = globals.view_proj * model * vec4<f32>(in.position, 1.0);
+    out.clip = globals.view_proj * world;
     out.normal = normal_m * in.normal;
     out.color = in.color;
+    out.world = world.xyz;
     return out;
+}
+
+// Depth from the sun, for the shadow map.
+@vertex
+fn vs_shadow(in: VertexIn) -> @builtin(position) vec4<f32> {
+    let model = mat4x4<f32>(in.model_0, in.model_1, in.model_2, in.model_3);
+    return globals.light_view_proj * model * vec4<f32>(in.position, 1.0);
 }
 
 // Shared by the opaque pass and the see-through pass for occluded arrows (alpha 0.5).
 fn shade(in: VertexOut) -> vec3<f32> {
     let n = normalize(in.normal);
-    let diffuse = max(dot(n, globals.light_dir.xyz), 0.0);
+    let diffuse = max(dot(n, globals.light_dir.xyz), 0.0) * sunlit(in.world, n);
     let ambient = in.color.w;
     return to_srgb(in.color.rgb * (ambient + (1.0 - ambient) * diffuse));
 }

@@ -30,6 +30,6 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     // Regolith at the world point (world-fixed, so a sliding rover is seen moving over it).
     let world = globals.terrain_origin.xyz + in.plane.x * globals.terrain_u.xyz + in.plane.y * globals.terrain_v.xyz;
     let diffuse = max(dot(globals.terrain_n.xyz, globals.light_dir.xyz), 0.0);
-    let lit = 0.35 + 0.65 * diffuse;
+    let lit = 0.35 + 0.65 * diffuse * sunlit(world, globals.terrain_n.xyz);
     return vec4<f32>(to_srgb(regolith(world.xy) * lit), 1.0);
 }

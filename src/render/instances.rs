@@ -9,6 +9,7 @@ use glam::{Mat3, Mat4, Quat, Vec3};
 
 use super::camera::ViewCamera;
 use super::frame::{Frame, Shape};
+use super::shadow::light_view_proj;
 
 /// Direction towards the sun, world (front-left-above, so the three visible faces of a box differ).
 pub const LIGHT_DIR: Vec3 = Vec3::new(0.3, 0.6, 1.0);
@@ -51,6 +52,8 @@ pub struct Globals {
     pub terrain_u: [f32; 4],
     pub terrain_v: [f32; 4],
     pub terrain_n: [f32; 4],
+    /// World → the sun's clip space (the shadow map's projection).
+    pub light_view_proj: [[f32; 4]; 4],
 }
 
 /// Instance ranges per draw, into the instance list built by [`InstanceList::build`].
@@ -204,6 +207,7 @@ impl Globals {
             terrain_u: [u.x, u.y, u.z, t.grid_spacing_m],
             terrain_v: [v.x, v.y, v.z, 0.0],
             terrain_n: [n.x, n.y, n.z, 0.0],
+            light_view_proj: light_view_proj(frame).to_cols_array_2d(),
         }
     }
 }

@@ -21,6 +21,7 @@ pub mod palette;
 mod pipeline;
 mod readback;
 mod renderer;
+mod shadow;
 pub mod snapshot;
 mod validate;
 #[cfg(feature = "window")]
@@ -58,7 +59,7 @@ pub enum RenderError {
         value: String,
         reason: &'static str,
     },
-    /// A camera string did not parse (`iso|side|top|follow` or `eye=x,y,z;target=x,y,z[;fov=deg]`).
+    /// A camera string did not parse (`iso|side|top|follow|world` or `eye=x,y,z;target=x,y,z[;fov=deg]`).
     #[error("camera `{input}`: {reason}")]
     ParseCamera { input: String, reason: &'static str },
     /// Mapping the staging buffer failed.

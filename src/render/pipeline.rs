@@ -7,6 +7,7 @@ use std::mem::size_of;
 use super::ground::GroundVertex;
 use super::instances::Instance;
 use super::mesh::Vertex;
+use super::shadow::SHADOW_FORMAT;
 
 /// Embedded shaders, each with the shared `Globals` prepended (validated by naga in
 /// `tests/render_shaders.rs`).
@@ -30,6 +31,9 @@ pub struct Pipelines {
     pub ground: wgpu::RenderPipeline,
     pub mesh: wgpu::RenderPipeline,
     pub ghost: wgpu::RenderPipeline,
+    /// Depth-only from the sun: the ground mesh and the instanced bodies.
+    pub shadow_ground: wgpu::RenderPipeline,
+    pub shadow_mesh: wgpu::RenderPipeline,
 }
 
 const VERTEX_ATTRS: [wgpu::VertexAttribute; 2] =
@@ -51,12 +55,14 @@ struct PassKind {
 }
 
 impl Pipelines {
-    /// Compiles the shaders and builds the pipelines for `color`/`depth` targets with `samples` MSAA.
+    /// Compiles the shaders and builds the pipelines for `color`/`depth` targets with `samples` MSAA;
+    /// the lit ones read the shadow map through `shadow` (bind group 1).
     pub fn new(
         device: &wgpu::Device,
         color: wgpu::TextureFormat,
         depth: wgpu::TextureFormat,
         samples: u32,
+        shadow: &wgpu::BindGroupLayout,
     ) -> Self {
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("globals"),
@@ -72,6 +78,11 @@ impl Pipelines {
             }],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("globals and shadow"),
+            bind_group_layouts: &[Some(&layout), Some(shadow)],
+            immediate_size: 0,
+        });
+        let sun_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("globals"),
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
@@ -155,16 +166,12 @@ impl Pipelines {
                 ..opaque("fs_main")
             },
         );
-        let ground = build(
-            "ground",
-            &ground_module,
-            &[Some(wgpu::VertexBufferLayout {
-                array_stride: size_of::<GroundVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &GROUND_ATTRS,
-            })],
-            opaque("fs_main"),
-        );
+        let ground_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: size_of::<GroundVertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &GROUND_ATTRS,
+        })];
+        let ground = build("ground", &ground_module, &ground_buffers, opaque("fs_main"));
         let mesh = build("mesh", &mesh_module, &mesh_buffers, opaque("fs_main"));
         let ghost = build(
             "arrows seen through bodies",
@@ -178,12 +185,41 @@ impl Pipelines {
                 cull: Some(wgpu::Face::Back),
             },
         );
+        let sun =
+            |label, module: &wgpu::ShaderModule, buffers: &[Option<wgpu::VertexBufferLayout>]| {
+                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(label),
+                    layout: Some(&sun_layout),
+                    vertex: wgpu::VertexState {
+                        module,
+                        entry_point: Some("vs_shadow"),
+                        compilation_options: Default::default(),
+                        buffers,
+                    },
+                    primitive: Default::default(),
+                    depth_stencil: Some(wgpu::DepthStencilState {
+                        format: SHADOW_FORMAT,
+                        depth_write_enabled: Some(true),
+                        depth_compare: Some(wgpu::CompareFunction::Less),
+                        stencil: Default::default(),
+                        bias: Default::default(),
+                    }),
+                    multisample: Default::default(),
+                    fragment: None,
+                    multiview_mask: None,
+                    cache: None,
+                })
+            };
+        let shadow_ground = sun("ground from the sun", &ground_module, &ground_buffers);
+        let shadow_mesh = sun("bodies from the sun", &mesh_module, &mesh_buffers);
         Self {
             layout,
             terrain,
             ground,
             mesh,
             ghost,
+            shadow_ground,
+            shadow_mesh,
         }
     }
 }

@@ -12,6 +12,7 @@ use super::mesh::{MeshKind, MeshSet};
 use super::overlay::Overlay;
 use super::pipeline::Pipelines;
 use super::readback::{COLOR_FORMAT, DEPTH_FORMAT, Targets};
+use super::shadow::ShadowMap;
 use super::{Frame, Image, RenderError};
 
 /// Background colour, sRGB #c4a07a: the butterscotch of the Martian daytime sky (dust-scattered light,
@@ -54,6 +55,7 @@ pub struct Renderer {
     instances: InstanceList,
     overlay: Overlay,
     ground: Option<GroundBuffers>,
+    shadow: ShadowMap,
 }
 
 fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
@@ -106,7 +108,14 @@ impl Renderer {
         let device = &gpu.device;
         // wgpu panics on errors outside an error scope; inside one they become a `RenderError`.
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let pipelines = Pipelines::new(device, COLOR_FORMAT, DEPTH_FORMAT, gpu.samples);
+        let shadow = ShadowMap::new(device);
+        let pipelines = Pipelines::new(
+            device,
+            COLOR_FORMAT,
+            DEPTH_FORMAT,
+            gpu.samples,
+            &shadow.layout,
+        );
         let meshes = MeshSet::new();
         let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("mesh vertices"),
@@ -151,6 +160,7 @@ impl Renderer {
             instances: InstanceList::default(),
             overlay: Overlay::new(),
             ground: None,
+            shadow,
         })
     }
 
@@ -237,6 +247,49 @@ impl Renderer {
             label: Some("frame"),
         });
         {
+            // The sun's view first: ground and bodies (not the arrows, not the plane) into the shadow map.
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("shadow"),
+                color_attachments: &[],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &self.shadow.view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            if let Some(g) = ground {
+                pass.set_pipeline(&self.pipelines.shadow_ground);
+                pass.set_vertex_buffer(0, g.vertices.slice(..));
+                pass.set_index_buffer(g.indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..g.count, 0, 0..1);
+            }
+            pass.set_pipeline(&self.pipelines.shadow_mesh);
+            pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+            pass.set_vertex_buffer(1, self.instance_buffer.slice(..));
+            pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint16);
+            let r = &self.instances.ranges;
+            for (kind, instances) in [
+                (MeshKind::Box, r.boxes.clone()),
+                (MeshKind::Cylinder, r.cylinders.start..r.arrow_shafts.start),
+            ] {
+                if !instances.is_empty() {
+                    let m = self.meshes.ranges[kind as usize];
+                    pass.draw_indexed(
+                        m.first_index..m.first_index + m.index_count,
+                        m.base_vertex,
+                        instances,
+                    );
+                }
+            }
+        }
+        {
             let t = &self.targets;
             // With MSAA only the resolved image is kept; the multisampled one is discarded.
             let (view, resolve_target, store) = match &t.msaa {
@@ -267,6 +320,7 @@ impl Renderer {
                 multiview_mask: None,
             });
             pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.set_bind_group(1, &self.shadow.bind_group, &[]);
             if !ground.is_some_and(|g| g.mesh.replaces_plane) {
                 pass.set_pipeline(&self.pipelines.terrain);
                 pass.draw(0..6, 0..1);
