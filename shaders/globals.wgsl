@@ -18,25 +18,18 @@ struct Globals {
 @group(1) @binding(0) var shadow_map: texture_depth_2d;
 @group(1) @binding(1) var shadow_sampler: sampler_comparison;
 
-// Share of sunlight reaching world point `p` with surface normal `n`: 3 × 3 percentage-closer filter
-// over the shadow map (Reeves, Salesin & Cook 1987); 1 outside the map. The depth bias grows with the
-// angle to the sun against self-shadowing.
+// Share of sunlight reaching world point `p` with surface normal `n`: one comparison through the
+// linear comparison sampler, a 2 × 2 percentage-closer filter (Reeves, Salesin & Cook 1987); 1 outside
+// the map. The depth bias grows with the angle to the sun against self-shadowing.
 fn sunlit(p: vec3<f32>, n: vec3<f32>) -> f32 {
     let clip = globals.light_view_proj * vec4<f32>(p, 1.0);
     let ndc = clip.xyz / clip.w;
     let uv = vec2<f32>(0.5 * ndc.x + 0.5, 0.5 - 0.5 * ndc.y);
     let cos_sun = clamp(dot(normalize(n), globals.light_dir.xyz), 0.05, 1.0);
-    let bias = 0.0004 + 0.0015 * sqrt(1.0 - cos_sun * cos_sun) / cos_sun;
-    let texel = 1.0 / f32(textureDimensions(shadow_map).x);
-    var lit = 0.0;
-    for (var dy = -1; dy <= 1; dy++) {
-        for (var dx = -1; dx <= 1; dx++) {
-            let at = uv + vec2<f32>(f32(dx), f32(dy)) * texel;
-            lit += textureSampleCompareLevel(shadow_map, shadow_sampler, at, ndc.z - bias);
-        }
-    }
+    let bias = 0.0006 + 0.0015 * sqrt(1.0 - cos_sun * cos_sun) / cos_sun;
+    let lit = textureSampleCompareLevel(shadow_map, shadow_sampler, uv, ndc.z - bias);
     let inside = all(uv >= vec2<f32>(0.0)) && all(uv <= vec2<f32>(1.0)) && ndc.z <= 1.0;
-    return select(1.0, lit / 9.0, inside);
+    return select(1.0, lit, inside);
 }
 
 // Linear → sRGB encoding (IEC 61966-2-1): the target is plain Rgba8Unorm holding display values.

@@ -1,7 +1,7 @@
 //! The sun's shadow map (Williams 1978, "Casting curved shadows on curved surfaces"): each frame the
 //! ground mesh and the bodies are drawn depth-only from the sun through an orthographic projection
-//! around the rover; the lit pipelines compare against it with a 3 × 3 percentage-closer filter (Reeves,
-//! Salesin & Cook 1987).
+//! around the rover; the lit pipelines compare against it through a linear comparison sampler, a 2 × 2
+//! percentage-closer filter (Reeves, Salesin & Cook 1987).
 
 use glam::camera::rh::{proj::directx, view};
 use glam::{Mat4, Vec3};
@@ -9,11 +9,11 @@ use glam::{Mat4, Vec3};
 use super::frame::Frame;
 use super::instances::LIGHT_DIR;
 
-/// Side of the shadow map, texels (the downlevel texture limit).
-pub const SHADOW_SIZE: u32 = 2048;
+/// Side of the shadow map, texels.
+pub const SHADOW_SIZE: u32 = 1024;
 /// Format of the shadow map.
 pub const SHADOW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// Half the side of the square the shadow map covers around the rover, m (2048 texels: 3 mm each).
+/// Half the side of the square the shadow map covers around the rover, m (1024 texels: 6 mm each).
 const HALF_EXTENT_M: f32 = 3.0;
 /// Distance of the sun's eye from the focus along the light direction, and its far plane, m.
 const SUN_DISTANCE_M: f32 = 15.0;

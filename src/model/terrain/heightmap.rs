@@ -68,11 +68,6 @@ impl HeightMap {
         (self.nx, self.ny)
     }
 
-    /// Sample spacing, m.
-    pub fn cell_m(&self) -> f64 {
-        self.cell_m
-    }
-
     /// World x, y of the grid's south-west corner and north-east corner, m.
     pub fn bounds(&self) -> (DVec2, DVec2) {
         (
@@ -120,12 +115,6 @@ impl HeightMap {
             height_m,
             normal: DVec3::new(n.z, n.x, n.y),
         })
-    }
-
-    /// Lowest and highest sample, m.
-    pub fn height_range(&self) -> (f64, f64) {
-        let h = self.field.heights();
-        (h.min(), h.max())
     }
 }
 

@@ -68,13 +68,7 @@ impl Rock {
         &self.planes
     }
 
-    /// Corners, m, world.
-    pub fn vertices(&self) -> &[DVec3] {
-        self.hull.points()
-    }
-
-    /// Triangles of its surface (indices into [`Self::vertices`]'s copy returned alongside), for
-    /// drawing.
+    /// Its surface as triangles (corners, m, world, and index triples into them), for drawing.
     pub fn triangles(&self) -> (Vec<DVec3>, Vec<[u32; 3]>) {
         self.hull.to_trimesh()
     }
