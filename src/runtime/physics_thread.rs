@@ -3,13 +3,13 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::mpsc::{Receiver, sync_channel};
+use std::sync::mpsc::{Receiver, TrySendError, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
 use super::force_source::ForceSource;
 use super::latest::LatestSnapshot;
-use super::pacing::{Pacing, wait};
+use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
 use super::summary::Summary;
 use crate::model::Model;
@@ -32,6 +32,8 @@ pub struct RunOptions {
     pub latest: Option<LatestSnapshot>,
     /// Ticks done so far, for progress display.
     pub progress: Option<Arc<AtomicU64>>,
+    /// Pin the physics thread to this CPU.
+    pub cpu: Option<usize>,
 }
 
 impl RunOptions {
@@ -44,6 +46,7 @@ impl RunOptions {
             tap_every: None,
             latest: None,
             progress: None,
+            cpu: None,
         }
     }
 }
@@ -95,15 +98,16 @@ pub fn run(
     mut sources: Vec<Box<dyn ForceSource>>,
     opts: RunOptions,
 ) -> Result<Running, RunError> {
-    let recorder = match &opts.record {
-        Some(path) => Some(
-            CsvRecorder::create(path).map_err(|source| RunError::Record {
-                path: path.display().to_string(),
-                source,
-            })?,
-        ),
-        None => None,
-    };
+    let recorder =
+        match &opts.record {
+            Some(path) => Some(CsvRecorder::create(path, model.clone()).map_err(|source| {
+                RunError::Record {
+                    path: path.display().to_string(),
+                    source,
+                }
+            })?),
+            None => None,
+        };
     let (tap_tx, taps) = match opts.tap_every {
         Some(_) => {
             let (tx, rx) = sync_channel(64);
@@ -135,13 +139,22 @@ pub fn run(
                     (Some(tx), Some(handle))
                 }
             };
+            let pinning = opts.cpu.map(|cpu| match super::pacing::pin_to_cpu(cpu) {
+                Ok(()) => format!("pinned to CPU {cpu}"),
+                Err(refused) => format!("not pinned: {refused}"),
+            });
             let start_base = state.base;
             let start = Instant::now();
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
             let mut input_error = None;
+            let mut pacer = (opts.pacing == Pacing::Realtime)
+                .then(|| Pacer::new(PacerConfig::for_period(model.tick), start, state.tick));
+            let mut frames_dropped = 0u64;
             while state.tick < end_tick {
-                wait(opts.pacing, start, model.tick, state.tick);
+                if let Some(p) = pacer.as_mut() {
+                    p.wait(state.tick);
+                }
                 match tick_once(&model, &mut state, &mut sources) {
                     Ok(()) => {}
                     Err(TickError::Diverged(d)) => {
@@ -161,9 +174,23 @@ pub fn run(
                 }
                 if let (Some(tx), Some(every)) = (&tap_tx, opts.tap_every)
                     && snap.tick.is_multiple_of(every)
-                    && tx.send(*snap).is_err()
                 {
-                    break;
+                    // Paced, a slow consumer costs frames, never ticks; free-running, it is waited
+                    // for, so headless frames are all there and deterministic.
+                    let sent = if pacer.is_some() {
+                        match tx.try_send(*snap) {
+                            Err(TrySendError::Full(_)) => {
+                                frames_dropped += 1;
+                                Ok(())
+                            }
+                            other => other.map_err(|_| ()),
+                        }
+                    } else {
+                        tx.send(*snap).map_err(|_| ())
+                    };
+                    if sent.is_err() {
+                        break;
+                    }
                 }
                 if let Some(latest) = &opts.latest {
                     latest.offer(snap);
@@ -180,13 +207,16 @@ pub fn run(
             if let Some(e) = input_error {
                 return Err(e);
             }
-            let summary = Summary::new(
+            let mut summary = Summary::new(
                 &model,
                 &start_base,
                 &state,
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );
+            summary.pacing = pacer.map(|p| p.report());
+            summary.frames_dropped = frames_dropped;
+            summary.cpu_pinning = pinning;
             Ok(RunOutcome {
                 summary,
                 state,

@@ -7,6 +7,7 @@
 mod error;
 mod spec;
 mod terrain_spec;
+mod tool_file;
 
 pub use error::ScenarioError;
 pub use spec::*;
@@ -14,6 +15,7 @@ pub use terrain_spec::{
     CraterSpec, DemSource, GeneratedSpec, HeightFieldSpec, RockShape, RockSpec, SoilRegionSpec,
     SurfaceSpec,
 };
+pub use tool_file::{load_tool, parse_tool};
 
 use std::path::Path;
 

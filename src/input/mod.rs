@@ -1,0 +1,32 @@
+//! Force input (issue 13): force programs, haptic devices with a virtual coupling, and the UDP
+//! device link; pure and allocation-free per tick. Programs are wired (the run script's `pushes`
+//! and `--push`, `coresim inject`, through `runtime::ProgramSource`); the device, the coupling and
+//! the link are meant to be wired like this:
+//!
+//! - [`program`]: compiled with [`program::compile_loads`] / [`program::Program::compile`] against
+//!   `layout::WHEEL_NAMES`, [`program::body_names`] and the model's tick; the old single push is
+//!   [`program::Program::from_push`] (`push.point.into()`). `runtime::ProgramSource` evaluates each
+//!   [`program::Load::value_at`] at the tick's time, turns a `Frame::Body` vector into the world
+//!   with the body's pose from the last snapshot, and writes `ForcePoint` loads (a wheel's contact
+//!   patch as a `ForcePoint::Body` on the wheel).
+//! - [`device`] + [`coupling`]: a runtime source holds a [`device::HapticDevice`] (scripted, the
+//!   UDP link, later the window) and a [`coupling::VirtualCoupling`] compiled from a
+//!   [`coupling::CouplingSpec`] (a scenario field or a file) against the device's limits. Per
+//!   tick, before the step: `hand = device.state(t)`, `terms = coupling.update(t, &hand, point)`
+//!   with the coupled point's world position from the last snapshot, then
+//!   `inputs.add_spring(terms.spring(force_point))` (the step's implicit spring). After the step:
+//!   `feedback = coupling.feedback(snapshot.spring_forces[i])`, `device.render(feedback.force_n)`
+//!   (`tests/input_coupling_step.rs` does exactly this). Guidance along the tool axis:
+//!   `coupling.set_guidance(Some(Guidance::Line { .. }))` from the snapshot's tool pose on engage.
+//! - [`udp`] + [`wire`]: `--device udp:HOST:PORT` ([`udp::parse_device`]) binds a
+//!   [`udp::UdpLink`]. Per tick: `status = link.poll(now_s)` (the pacer's monotonic clock),
+//!   `coupling.set_gain(status.gain)`, and `status.device` is the hand; after the step
+//!   `link.reply(&FeedbackDatagram { .. })` with the coupling's flags, `status.sequence`, the tick,
+//!   the device force, the point and the GRF sum. [`udp::LinkCounters`] go into the summary as
+//!   `device_link`.
+
+pub mod coupling;
+pub mod device;
+pub mod program;
+pub mod udp;
+pub mod wire;
