@@ -84,7 +84,7 @@ fn a_lifted_wheel_is_marked_and_named() {
     assert!(!snap.wheels[0].in_contact, "lf must be off the ground");
     let f = frame(&p, &snap, Camera::Preset(CameraPreset::Iso));
     assert!(
-        f.overlay_lines.iter().any(|l| l.starts_with("lifted: lf")),
+        f.overlay_lines.iter().any(|l| l.contains("lifted: lf")),
         "{:?}",
         f.overlay_lines
     );
@@ -125,9 +125,11 @@ fn the_world_camera_stays_put_while_the_rover_slides_through_the_picture() {
         b.project(start.focus).unwrap(),
     );
     assert!(pa.distance(pb) > 10.0, "{pa} vs {pb}");
+    // `focus` is the chassis plus a fixed offset: its horizontal motion is the chassis's.
+    let readout = format!("moved {:.1} mm", 1e3 * moved.truncate().length());
     assert!(
-        world.overlay_lines.iter().any(|l| l.starts_with("moved ")),
-        "{:?}",
+        world.overlay_lines.iter().any(|l| l.ends_with(&readout)),
+        "{:?} lacks {readout}",
         world.overlay_lines
     );
     check("terrain_world_camera_slide", &world);

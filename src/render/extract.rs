@@ -2,7 +2,7 @@
 //! the ground mesh, the start marker) are built once per model; everything else is read from the
 //! snapshot, never from the live state. Each wheel's ground reaction is drawn as its normal (blue) and
 //! friction (green) components from the contact point, beside the tread; a lifted wheel gets a yellow
-//! marker; the legend gives the chassis's displacement from its start.
+//! marker; the legend gives the chassis's horizontal displacement from its start.
 
 use std::sync::Arc;
 
@@ -126,22 +126,21 @@ impl Extractor {
             .collect();
         let mut overlay_lines = vec![self.title.clone()];
         let grf_z: f64 = snap.wheels.iter().map(|w| w.force.z).sum();
-        overlay_lines.push(format!(
-            "GRF sum {grf_z:.1} N  (m·g {:.1} N)",
-            model.weight_n()
-        ));
         let moved = chassis.position - self.start;
         overlay_lines.push(format!(
-            "moved {:.1} mm from start (x {:+.1}, y {:+.1} mm)",
-            1e3 * moved.truncate().length(),
-            1e3 * moved.x,
-            1e3 * moved.y
+            "GRF sum {grf_z:.1} N  (m·g {:.1} N)  moved {:.1} mm",
+            model.weight_n(),
+            1e3 * moved.truncate().length()
         ));
+        let mut status = Vec::new();
         if !slipping.is_empty() {
-            overlay_lines.push(format!("slip: {}", slipping.join(", ")));
+            status.push(format!("slip: {}", slipping.join(", ")));
         }
         if !lifted.is_empty() {
-            overlay_lines.push(format!("lifted: {}", lifted.join(", ")));
+            status.push(format!("lifted: {}", lifted.join(", ")));
+        }
+        if !status.is_empty() {
+            overlay_lines.push(status.join("  "));
         }
         Frame {
             primitives,

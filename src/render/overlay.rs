@@ -41,6 +41,8 @@ struct Glyph {
 enum Lead {
     None,
     Swatch([u8; 3]),
+    /// Two swatches side by side (a force's two components).
+    Swatches([u8; 3], [u8; 3]),
     Bar(i32),
 }
 
@@ -140,6 +142,12 @@ impl Overlay {
                 fill(image, x, y + 5, SWATCH_PX, 7, rgb, 1.0);
                 x + SWATCH_PX + 6
             }
+            Lead::Swatches(a, b) => {
+                let half = SWATCH_PX / 2;
+                fill(image, x, y + 5, half - 1, 7, a, 1.0);
+                fill(image, x + half + 1, y + 5, half - 1, 7, b, 1.0);
+                x + SWATCH_PX + 6
+            }
             Lead::Bar(len) => {
                 fill(image, x, y + 7, len, 3, [255, 255, 255], 1.0);
                 fill(image, x, y + 3, 2, 11, [255, 255, 255], 1.0);
@@ -154,7 +162,7 @@ impl Overlay {
     fn line_width(&mut self, lead: Lead, text: &str) -> i32 {
         let lead_px = match lead {
             Lead::None => 0,
-            Lead::Swatch(_) => SWATCH_PX + 6,
+            Lead::Swatch(_) | Lead::Swatches(..) => SWATCH_PX + 6,
             Lead::Bar(len) => len + 6,
         };
         lead_px + self.text_width(text)
@@ -176,12 +184,11 @@ impl Overlay {
         });
         let fixed = [
             (
-                Lead::Swatch(srgb_bytes(ArrowKind::GroundReaction.color())),
-                "ground reaction: normal",
-            ),
-            (
-                Lead::Swatch(srgb_bytes(ArrowKind::GroundFriction.color())),
-                "ground reaction: friction",
+                Lead::Swatches(
+                    srgb_bytes(ArrowKind::GroundReaction.color()),
+                    srgb_bytes(ArrowKind::GroundFriction.color()),
+                ),
+                "ground reaction: normal, friction",
             ),
             (
                 Lead::Swatch(srgb_bytes(ArrowKind::Applied.color())),
