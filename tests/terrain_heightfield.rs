@@ -49,13 +49,9 @@ fn a_flat_heightfield_gives_the_planes_wheel_loads_and_slip_force_to_1e_6() {
     let field = common::prepared("rocky8_heightfield_flat.ron");
     // At rest (before the push starts at 0.5 s).
     let (a, b) = (pushed(&plane, 0.0, 0.4), pushed(&field, 0.0, 0.4));
-    for w in 0..6 {
+    for (w, name) in WHEEL_NAMES.iter().enumerate() {
         let (na, nb) = (a.snapshot.wheels[w].normal_n, b.snapshot.wheels[w].normal_n);
-        assert!(
-            rel(nb, na) < 1e-6,
-            "{}: {nb} N vs the plane's {na} N",
-            WHEEL_NAMES[w]
-        );
+        assert!(rel(nb, na) < 1e-6, "{name}: {nb} N vs the plane's {na} N");
     }
     // Pushed through slip: the same tick and the same applied force at slip.
     let (a, b) = (pushed(&plane, 130.0, 3.0), pushed(&field, 130.0, 3.0));
@@ -78,18 +74,18 @@ fn a_tilted_heightfield_reproduces_the_25_degree_slope_within_half_a_percent() {
     assert!((field.model.terrain.normal - n).length() < 1e-9);
     let (a, b) = (pushed(&plane, 0.0, 1.0), pushed(&field, 0.0, 1.0));
     let weight = plane.model.weight_n();
-    for w in 0..6 {
+    for (w, name) in WHEEL_NAMES.iter().enumerate() {
         let (wa, wb) = (&a.snapshot.wheels[w], &b.snapshot.wheels[w]);
         assert!(
             (wb.normal - n).length() < 1e-9,
             "{}: normal {:?}",
-            WHEEL_NAMES[w],
+            name,
             wb.normal
         );
         assert!(
             rel(wb.normal_n, wa.normal_n) < 5e-3,
             "{}: {} N vs the plane's {} N",
-            WHEEL_NAMES[w],
+            name,
             wb.normal_n,
             wa.normal_n
         );
@@ -98,10 +94,10 @@ fn a_tilted_heightfield_reproduces_the_25_degree_slope_within_half_a_percent() {
         assert!(
             (ta - tb).length() < 5e-3 * weight,
             "{}: {tb:?} vs {ta:?}",
-            WHEEL_NAMES[w]
+            name
         );
     }
-    // A push up the slope's tool-tip: slips at the same force within 0.5 %.
+    // A backward (downhill) push at the tool tip: slips at the same force within 0.5 %.
     let (a, b) = (pushed(&plane, 60.0, 3.0), pushed(&field, 60.0, 3.0));
     let fa = a.events.slip.expect("plane slips").applied_force_n.length();
     let fb = b.events.slip.expect("field slips").applied_force_n.length();
