@@ -9,7 +9,7 @@ use crate::math::DVec3;
 use crate::model::{Surface, Terrain};
 
 /// Most vertices drawn along a heightfield's side: a finer grid is drawn at every k-th sample.
-const MAX_DRAWN_SAMPLES: usize = 128;
+const MAX_DRAWN_SAMPLES: usize = 64;
 
 /// What a ground vertex is made of; selects its shading.
 pub const REGOLITH: f32 = 0.0;
