@@ -7,7 +7,7 @@ use anyhow::Context;
 
 use crate::model::Model;
 use crate::render::extract::Extractor;
-use crate::render::{Camera, Image, Renderer};
+use crate::render::{Camera, Image, RenderError, Renderer};
 use crate::sim::snapshot::Snapshot;
 
 /// Renders snapshots to `DIR/frame_00000.png`, `frame_00001.png`, ...
@@ -31,7 +31,7 @@ impl FrameWriter {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         Ok(Self {
             dir: dir.to_path_buf(),
-            renderer: Renderer::new(w, h)?,
+            renderer: open_renderer(w, h)?,
             extractor: Extractor::new(model, start),
             camera,
             image: Image::filled(w, h, [0; 4]),
@@ -58,6 +58,16 @@ impl FrameWriter {
     }
 }
 
+/// A renderer for `w` × `h` images; a size the adapter cannot take is reported against `--size`.
+pub fn open_renderer(w: u32, h: u32) -> anyhow::Result<Renderer> {
+    Renderer::new(w, h).map_err(|e| match e {
+        RenderError::Size { .. } | RenderError::TooLarge { .. } => {
+            anyhow::Error::new(e).context(format!("--size {w}x{h}"))
+        }
+        e => e.into(),
+    })
+}
+
 /// Ticks between frames for `fps` frames per second at `tick_rate_hz`; they must divide exactly so frame
 /// times are exact.
 pub fn ticks_per_frame(tick_rate_hz: u32, fps: u32) -> anyhow::Result<u64> {
@@ -68,8 +78,23 @@ pub fn ticks_per_frame(tick_rate_hz: u32, fps: u32) -> anyhow::Result<u64> {
     Ok(u64::from(tick_rate_hz / fps))
 }
 
-/// Encodes `dir/frame_%05d.png` into `out` with ffmpeg (H.264, yuv420p).
+/// Encodes `dir/frame_%05d.png` into `out` with ffmpeg (H.264, yuv420p), under a temporary name that
+/// is renamed to `out` only when ffmpeg succeeds.
 pub fn encode_video(dir: &Path, fps: u32, out: &Path) -> anyhow::Result<()> {
+    let temp = crate::output::atomic::temp_path(out);
+    let encoded = ffmpeg(dir, fps, &temp);
+    match encoded {
+        Ok(()) => std::fs::rename(&temp, out)
+            .with_context(|| format!("--video {}: renaming the encoded file", out.display())),
+        Err(e) => {
+            // Best effort: the encoding error is the one worth reporting.
+            let _ = std::fs::remove_file(&temp);
+            Err(e)
+        }
+    }
+}
+
+fn ffmpeg(dir: &Path, fps: u32, out: &Path) -> anyhow::Result<()> {
     let status = Command::new("ffmpeg")
         .args([
             "-y",

@@ -8,7 +8,10 @@ pub use common::ScenarioOverrides;
 mod frames;
 pub mod inject;
 pub mod min_mass;
+mod outputs;
+pub mod process;
 pub mod render;
+mod report;
 pub mod run;
 pub mod sweep;
 pub mod tool;
@@ -43,6 +46,8 @@ pub enum Command {
     /// Wheel–soil traction: the paper's Table 2, critical slopes, traction vs slope.
     Traction(traction::Args),
 }
+
+pub use report::error_chain;
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {

@@ -56,6 +56,10 @@ pub struct Args {
     /// Pin the physics thread to this CPU (with --realtime; a clear line when the OS refuses).
     #[arg(long, value_name = "N")]
     pub cpu: Option<usize>,
+    /// Run the physics thread at this SCHED_FIFO real-time priority, 1–99 (where the OS allows; a
+    /// clear line when it does not).
+    #[arg(long, value_name = "PRIORITY", value_parser = clap::value_parser!(i32).range(1..=99))]
+    pub rt: Option<i32>,
     /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
     /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.
     #[arg(long, value_name = "RUN.csv")]
@@ -63,6 +67,9 @@ pub struct Args {
     /// Show the live simulation in a window (paced in real time; needs the `window` cargo feature).
     #[arg(long)]
     pub window: bool,
+    /// Let --frames replace the frames in a folder that is not empty.
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -90,13 +97,12 @@ pub fn execute(
         Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
         None => args.duration.unwrap_or(script.duration_s),
     };
-    anyhow::ensure!(
-        duration.is_finite() && duration > 0.0,
-        "--duration {duration}: must be > 0"
-    );
-    let ticks = (duration * f64::from(model.tick_rate_hz)).round() as u64;
+    let ticks = crate::model::plausibility::run_ticks(duration, model.tick_rate_hz)
+        .map_err(|reason| anyhow::anyhow!("--duration {duration}: {reason}"))?;
     let camera: Camera = args.camera.parse()?;
     let size = parse_size(&args.size)?;
+    super::outputs::run_plan(args).prepare()?;
+    let stop = runtime::StopFlag::on_signals()?;
     let mut frames = match &args.frames {
         Some(dir) => Some(FrameWriter::new(
             dir,
@@ -143,7 +149,9 @@ pub fn execute(
             tap_every,
             latest: latest.clone(),
             progress: Some(progress.clone()),
+            stop: Some(stop.clone()),
             cpu: args.cpu,
+            rt_priority: args.rt,
         },
     )?;
     let bar = progress_bar(
@@ -156,6 +164,9 @@ pub fn execute(
     );
     if let (Some(writer), Some(taps)) = (frames.as_mut(), running.taps.take()) {
         for snap in taps {
+            if stop.requested() {
+                break;
+            }
             writer.write(&model, &snap)?;
             bar.set_position(snap.tick);
         }
@@ -171,7 +182,15 @@ pub fn execute(
     if let Some(report) = device {
         outcome.summary.device = Some(*report.lock().unwrap_or_else(|e| e.into_inner()));
     }
+    // Files first, then stdout: `coresim run ... | head` must not lose the summary.
+    let json = report(&outcome.summary);
+    if let Some(path) = &args.summary {
+        super::common::write_json(path, &json)?;
+    }
     println!("{}", outcome.summary);
+    if let Some(warning) = runtime::fell_behind(&outcome.summary, model.dt_s) {
+        eprintln!("warning: {warning}");
+    }
     if ramped && outcome.summary.slipped {
         println!(
             "  note: under a rising push the force at slip includes what was added while the wheels slid {:.1} mm;\n        \
@@ -186,9 +205,7 @@ pub fn execute(
             outcome.summary.ticks
         );
     }
-    let json = report(&outcome.summary);
     if let Some(path) = &args.summary {
-        super::common::write_json(path, &json)?;
         println!("  summary: {}", path.display());
     }
     if let Some(writer) = &frames {
@@ -198,14 +215,25 @@ pub fn execute(
             writer.dir().display(),
             args.fps
         );
-        if let Some(video) = &args.video {
+        if let Some(video) = &args.video
+            && !outcome.summary.interrupted
+        {
             encode_video(writer.dir(), args.fps, video)?;
             println!("  video: {}", video.display());
         }
     }
-    match outcome.divergence {
-        Some(d) => Err(anyhow::anyhow!(d)
-            .context("the run stopped early; everything before the divergence was recorded")),
-        None => Ok(()),
+    if outcome.summary.interrupted {
+        return Err(runtime::Interrupted::new(
+            stop.signal(),
+            outcome.summary.sim_time_s,
+            outcome.summary.ticks,
+        )
+        .into());
     }
+    if let Some(d) = outcome.divergence {
+        let cause = outcome.summary.divergence_cause.unwrap_or_default();
+        return Err(anyhow::anyhow!("{d}; likely cause: {cause}")
+            .context("the run stopped early; everything before the divergence was recorded"));
+    }
+    Ok(())
 }

@@ -80,6 +80,60 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let points: Vec<BoundaryPoint> = points.into_iter().filter_map(Result::ok).collect();
     let failed: Vec<_> = failed.into_iter().filter_map(Result::err).collect();
 
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let csv_path = args.out.join("slip_boundary.csv");
+    crate::output::write_atomic(&csv_path, |csv| {
+        writeln!(
+            csv,
+            "mu,slip_force_n,resolution_n,failure,quasi_static_n,mu_weight_n"
+        )?;
+        for p in &points {
+            writeln!(
+                csv,
+                "{},{},{},{},{},{}",
+                p.mu,
+                p.slip_force_n,
+                p.resolution_n,
+                match p.failure {
+                    Failure::Slip => "slip",
+                    Failure::Tip => "tip",
+                },
+                p.quasi_static_n.map_or(String::new(), |q| q.to_string()),
+                p.mu_weight_n
+            )?;
+        }
+        Ok(())
+    })
+    .with_context(|| format!("writing {}", csv_path.display()))?;
+    write_json(&args.out.join("slip_boundary.json"), &points)?;
+    let series = |f: fn(&BoundaryPoint) -> Option<f64>| {
+        points
+            .iter()
+            .filter_map(|p| f(p).map(|y| (p.mu, y)))
+            .collect()
+    };
+    let png = args.out.join("slip_boundary.png");
+    LinePlot::new(
+        "Slip boundary: horizontal tool force the braked rover resists",
+        "wheel–ground friction μ",
+        "force at the tool tip (N)",
+    )
+    .series(
+        "simulated slip force (slips above)",
+        series(|p| (p.failure == Failure::Slip).then_some(p.slip_force_n)),
+    )
+    .series(
+        "simulated tip-over force (a wheel lifts)",
+        series(|p| (p.failure == Failure::Tip).then_some(p.slip_force_n)),
+    )
+    .series("quasi-static limit", series(|p| p.quasi_static_n))
+    .series(
+        "μ·m·g (push through the wheel centre)",
+        series(|p| Some(p.mu_weight_n)),
+    )
+    .write_png(&png)?;
+    // The files are written before anything is printed, so `coresim sweep | head` loses none of them.
     println!(
         "Slip boundary: {} — force at the tool tip along ({:.2}, {:.2}, {:.2}){}",
         scenario.name,
@@ -122,57 +176,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     for e in &failed {
         println!("  no point for {e}");
     }
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
-    let csv_path = args.out.join("slip_boundary.csv");
-    let mut csv = std::fs::File::create(&csv_path)
-        .with_context(|| format!("writing {}", csv_path.display()))?;
-    writeln!(
-        csv,
-        "mu,slip_force_n,resolution_n,failure,quasi_static_n,mu_weight_n"
-    )?;
-    for p in &points {
-        writeln!(
-            csv,
-            "{},{},{},{},{},{}",
-            p.mu,
-            p.slip_force_n,
-            p.resolution_n,
-            match p.failure {
-                Failure::Slip => "slip",
-                Failure::Tip => "tip",
-            },
-            p.quasi_static_n.map_or(String::new(), |q| q.to_string()),
-            p.mu_weight_n
-        )?;
-    }
-    write_json(&args.out.join("slip_boundary.json"), &points)?;
-    let series = |f: fn(&BoundaryPoint) -> Option<f64>| {
-        points
-            .iter()
-            .filter_map(|p| f(p).map(|y| (p.mu, y)))
-            .collect()
-    };
-    let png = args.out.join("slip_boundary.png");
-    LinePlot::new(
-        "Slip boundary: horizontal tool force the braked rover resists",
-        "wheel–ground friction μ",
-        "force at the tool tip (N)",
-    )
-    .series(
-        "simulated slip force (slips above)",
-        series(|p| (p.failure == Failure::Slip).then_some(p.slip_force_n)),
-    )
-    .series(
-        "simulated tip-over force (a wheel lifts)",
-        series(|p| (p.failure == Failure::Tip).then_some(p.slip_force_n)),
-    )
-    .series("quasi-static limit", series(|p| p.quasi_static_n))
-    .series(
-        "μ·m·g (push through the wheel centre)",
-        series(|p| Some(p.mu_weight_n)),
-    )
-    .write_png(&png)?;
     println!(
         "wrote {}, slip_boundary.json, {}",
         csv_path.display(),

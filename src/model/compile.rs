@@ -137,6 +137,8 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             law: soil_law(&format!("{field}.soil"), &region.soil)?,
         });
     }
+    super::plausibility::check(s, &c)?;
+
     let layout = layout(r, a, chassis_mass);
     let mut terrain = build_terrain(s, &c)?;
     let gravity = DVec3::new(0.0, 0.0, -s.gravity_mps2);

@@ -2,6 +2,7 @@
 
 mod compile;
 pub mod layout;
+pub mod plausibility;
 mod rover;
 mod soil_map;
 pub mod terrain;

@@ -39,6 +39,12 @@ pub enum Pacing {
 /// margin (spinning whole periods) did no better at normal priority (README, "Force input").
 pub const DEFAULT_SPIN_MARGIN: Duration = Duration::from_micros(200);
 
+/// A paced run whose simulated time falls behind the wall clock by more than this (deadlines the
+/// pacer skipped × the tick) has not run in real time and is warned about, s. A warning, not a
+/// failure: a loaded machine (CI) falls behind without the run being wrong; a person watching, or a
+/// haptic loop, notices a lag this size.
+pub const REALTIME_LAG_LIMIT_S: f64 = 0.1;
+
 /// Deadline of tick `tick` for a run that started at `start` with ticks of `period`: computed from
 /// the tick count, so pacing error never accumulates.
 pub fn deadline(start: Instant, period: Duration, tick: u64) -> Instant {

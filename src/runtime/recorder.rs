@@ -1,10 +1,11 @@
 //! Writes every snapshot to CSV: one row per tick, nothing dropped. Numbers are printed in Rust's
 //! shortest round-trip form, so two identical runs give byte-identical files.
 
-use std::fs::File;
-use std::io::{BufWriter, Write};
-use std::path::{Path, PathBuf};
+use std::io::Write;
+use std::path::Path;
 use std::sync::Arc;
+
+use crate::output::PartialFile;
 
 use super::load_columns;
 use crate::model::Model;
@@ -95,33 +96,30 @@ pub fn csv_header() -> String {
     cols.join(",")
 }
 
-/// Appends snapshots to a CSV file.
+/// Appends snapshots to a CSV file, streamed to `PATH.partial` and renamed to `PATH` by
+/// [`CsvRecorder::finish`] (see [`crate::output::partial`]).
 pub struct CsvRecorder {
-    path: PathBuf,
-    out: BufWriter<File>,
+    out: PartialFile,
     model: Arc<Model>,
     /// The row's input fields, reused from row to row.
     inputs: String,
 }
 
 impl CsvRecorder {
-    /// Creates (or truncates) `path` and writes the header; `model` names the bodies loads act on.
+    /// Creates (or truncates) `PATH.partial` and writes the header; `model` names the bodies loads act on.
     pub fn create(path: &Path, model: Arc<Model>) -> std::io::Result<Self> {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)?;
-        }
-        let mut out = BufWriter::new(File::create(path)?);
+        let mut out = PartialFile::create(path)?;
         writeln!(out, "{}", csv_header())?;
         Ok(Self {
-            path: path.to_path_buf(),
             out,
             model,
             inputs: String::new(),
         })
     }
 
+    /// The final path (the rows are in `PATH.partial` until [`CsvRecorder::finish`]).
     pub fn path(&self) -> &Path {
-        &self.path
+        self.out.target()
     }
 
     /// Writes one row.
@@ -185,8 +183,8 @@ impl CsvRecorder {
         writeln!(o, "{}", self.inputs)
     }
 
-    /// Flushes buffered rows to disk.
-    pub fn finish(mut self) -> std::io::Result<()> {
-        self.out.flush()
+    /// Flushes buffered rows to disk and gives the file its final name.
+    pub fn finish(self) -> std::io::Result<()> {
+        self.out.finish()
     }
 }

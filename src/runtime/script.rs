@@ -58,7 +58,9 @@ impl RunScript {
     /// errors naming `file` and the field.
     pub fn compile(s: &Scenario, model: &Model, file: &str) -> Result<Self, ScenarioError> {
         let c = Checker { file };
-        c.positive("duration_s", s.duration_s)?;
+        crate::model::plausibility::run_ticks(s.duration_s, s.tick_rate_hz).map_err(|reason| {
+            c.custom("duration_s", crate::number::shown(s.duration_s), &reason)
+        })?;
         c.non_negative("tool_start_s", s.tool_start_s)?;
         if let Some(tool) = &s.tool {
             tool.validate()
