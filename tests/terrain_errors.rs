@@ -123,3 +123,10 @@ fn a_rover_pushed_to_the_terrains_edge_stops_there_with_a_message() {
     assert!(moved.z.abs() < 0.01, "chassis fell {:.4} m", moved.z);
     assert!(d.time_s > 0.2, "stopped at {} s", d.time_s);
 }
+
+#[test]
+fn a_dem_path_to_an_endless_device_is_refused_not_read_into_memory() {
+    let dir = common::scratch("terrain_errors_device");
+    let e = refusal(&dir, r#"Csv(path: "/dev/zero")"#);
+    assert!(e.contains("/dev/zero") && e.contains("larger than"), "{e}");
+}

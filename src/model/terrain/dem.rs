@@ -1,12 +1,16 @@
 //! Reading a digital elevation model: a 16-bit greyscale PNG or a CSV of heights. Row 0 of a file is
 //! the north edge (largest y), column 0 the west edge (smallest x), as on a map.
 
+use std::io::Read;
 use std::path::Path;
 
 use super::heightmap::Grid;
 
 /// Most samples along either side of a DEM (a 2049 × 2049 grid of f64 is 34 MB).
 pub const MAX_SAMPLES: usize = 2049;
+/// Largest CSV DEM read, bytes (2049² heights of up to 15 characters): reading stops here, so a device
+/// such as `/dev/zero` or a wrong file is refused instead of filling memory.
+pub const MAX_CSV_BYTES: u64 = 64 << 20;
 
 /// Why a DEM could not be used.
 #[derive(Debug, thiserror::Error)]
@@ -89,10 +93,18 @@ pub fn read_png(path: &Path, scale_m: f64, offset_m: f64) -> Result<Grid, DemErr
 /// A CSV of heights, one grid row a line, `scale` metres per unit.
 pub fn read_csv(path: &Path, scale: f64) -> Result<Grid, DemError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| DemError::Read {
+    let fail = |message: String| DemError::Read {
         file: file.clone(),
-        message: e.to_string(),
-    })?;
+        message,
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_CSV_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| fail(e.to_string()))?;
+    if bytes.len() as u64 > MAX_CSV_BYTES {
+        return Err(fail(format!("larger than {MAX_CSV_BYTES} bytes")));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| fail(format!("not UTF-8 text: {e}")))?;
     let mut rows: Vec<Vec<f64>> = Vec::new();
     for (r, line) in text.lines().filter(|l| !l.trim().is_empty()).enumerate() {
         let mut row = Vec::new();
