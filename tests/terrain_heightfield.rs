@@ -8,7 +8,8 @@ use coresim::math::DVec3;
 use coresim::model::layout::WHEEL_NAMES;
 use coresim::runtime::Prepared;
 use coresim::scenario::{
-    DemSource, GeneratedSpec, HeightFieldSpec, RockShape, RockSpec, Scenario, SurfaceSpec,
+    DemSource, GeneratedSpec, HeightFieldSpec, Scenario, SurfaceSpec, TerrainRockShape,
+    TerrainRockSpec,
 };
 use coresim::sim::State;
 
@@ -185,10 +186,10 @@ fn a_wheel_on_a_wedge_rock_carries_its_load_through_the_wedge_face_normal() {
         }
     }
     let mut s = common::scenario("rocky8_flat.ron");
-    s.terrain.rocks.push(RockSpec {
+    s.terrain.rocks.push(TerrainRockSpec {
         at_m: [0.38, 0.33],
         yaw_deg: 0.0,
-        shape: RockShape::Hull { points_m: points },
+        shape: TerrainRockShape::Hull { points_m: points },
     });
     let p = common::prepared_from(&s, "wedge under lf");
     let state = pushed(&p, 0.0, 2.0);

@@ -108,16 +108,16 @@ impl GroundMesh {
 mod tests {
     use super::*;
     use crate::runtime::prepare;
-    use crate::scenario::{RockShape, RockSpec, Scenario};
+    use crate::scenario::{Scenario, TerrainRockShape, TerrainRockSpec};
 
     #[test]
     fn a_bare_plane_has_no_mesh_and_a_rock_on_it_is_a_closed_outward_hull() {
         let mut s = Scenario::default();
         assert!(GroundMesh::of(&prepare(&s, "plane").unwrap().model.terrain).is_none());
-        s.terrain.rocks.push(RockSpec {
+        s.terrain.rocks.push(TerrainRockSpec {
             at_m: [2.0, 0.0],
             yaw_deg: 0.0,
-            shape: RockShape::Block {
+            shape: TerrainRockShape::Block {
                 size_m: [0.2, 0.2, 0.1],
                 sink_m: 0.0,
             },

@@ -12,9 +12,10 @@ use crate::sim::{ExternalLoad, Inputs, LoadError};
 /// slips pulls the tool off the rock and the tool's load vanishes; a servo that yields does the same.
 pub const LOSE_ROCK_M: f64 = 0.02;
 
-/// How long the arm takes to press the tool onto the rock, s: the tool's load is scaled from 0 to 1 over
-/// this time (the tool model itself runs at its full preload), as an arm servo would load it.
-pub const PRESS_ON_S: f64 = 0.5;
+/// How long the arm takes to press the tool onto the rock, s: without a rock body the tool's load is
+/// scaled from 0 to 1 over this time (the tool model itself runs at its full preload), as an arm servo
+/// would load it; with one, the operational-space controller ramps its preload over the same time.
+pub use crate::model::PRESS_ON_S;
 
 /// A coring tool pressed against the rock from `start_s` on. Its state (the tool model's, the hole, whether
 /// it has left the rock) is part of a run's state: cloning it saves it.
@@ -26,6 +27,8 @@ pub struct ToolSource {
     hole: Option<(DVec3, DVec3)>,
     /// The tool has left the hole; it stays off.
     off_rock: bool,
+    /// The tool's preload, N.
+    preload_n: f64,
 }
 
 impl ToolSource {
@@ -36,6 +39,7 @@ impl ToolSource {
             start_s,
             hole: None,
             off_rock: false,
+            preload_n: spec.preload_n(),
         })
     }
 }
@@ -51,6 +55,13 @@ impl ForceSource for ToolSource {
         inputs: &mut Inputs,
     ) -> Result<(), LoadError> {
         if time_s < self.start_s || self.off_rock {
+            return Ok(());
+        }
+        // With a rock body the arm's push is the preload, through the tool–rock contact; the tool adds
+        // what its model puts on top (impacts, lateral forces, the drive's torque), and only while the
+        // bit is on the rock, in proportion to how far it is pressed on.
+        let on_rock = model.rock.is_some();
+        if on_rock && !last.rock.in_contact {
             return Ok(());
         }
         let pose = last.body_poses[body::TOOL];
@@ -71,10 +82,16 @@ impl ForceSource for ToolSource {
                 torque_nm: load.torque_nm,
             });
         }
-        let k = ((time_s - self.start_s) / PRESS_ON_S).min(1.0);
-        let force =
-            (-x * load.axial_force_n + y * load.lateral_force_n[0] + z * load.lateral_force_n[1])
-                * k;
+        let (k, axial) = if on_rock {
+            let pressed = last.rock.normal_n / self.preload_n.max(f64::MIN_POSITIVE);
+            (pressed.min(1.0), load.axial_force_n - self.preload_n)
+        } else {
+            (
+                ((time_s - self.start_s) / PRESS_ON_S).min(1.0),
+                load.axial_force_n,
+            )
+        };
+        let force = (-x * axial + y * load.lateral_force_n[0] + z * load.lateral_force_n[1]) * k;
         inputs.push(ExternalLoad {
             point: ForcePoint::ToolTip,
             force,

@@ -4,16 +4,18 @@
 //! Units are in the field names (`_kg`, `_m`, `_deg`, `_n_per_m`, ...); angles in files are degrees and
 //! become radians in the model.
 
+mod arm_control;
 mod error;
 mod spec;
 mod terrain_spec;
 mod tool_file;
 
+pub use arm_control::*;
 pub use error::ScenarioError;
 pub use spec::*;
 pub use terrain_spec::{
-    CraterSpec, DemSource, GeneratedSpec, HeightFieldSpec, RockShape, RockSpec, SoilRegionSpec,
-    SurfaceSpec,
+    CraterSpec, DemSource, GeneratedSpec, HeightFieldSpec, SoilRegionSpec, SurfaceSpec,
+    TerrainRockShape, TerrainRockSpec,
 };
 pub use tool_file::{load_tool, parse_tool};
 

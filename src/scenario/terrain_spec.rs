@@ -17,7 +17,7 @@ pub struct TerrainSpec {
     pub surface: SurfaceSpec,
     /// Convex rocks lying on the ground; each wheel rests on whichever of ground and rocks it sinks
     /// into deepest.
-    pub rocks: Vec<RockSpec>,
+    pub rocks: Vec<TerrainRockSpec>,
     /// Soil by region: each wheel's traction uses the first region whose polygon holds its contact
     /// point, and the scenario's `soil` (or the Coulomb `friction`) elsewhere.
     pub soil_regions: Vec<SoilRegionSpec>,
@@ -139,19 +139,19 @@ pub struct CraterSpec {
 /// A rock: a convex shape placed on the ground.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RockSpec {
+pub struct TerrainRockSpec {
     /// World x, y where it lies, m. The shape's z = 0 is the ground height there.
     pub at_m: [f64; 2],
     /// Turn about the vertical, degrees.
     #[serde(default)]
     pub yaw_deg: f64,
     /// Its shape, in its own frame (z up from the ground).
-    pub shape: RockShape,
+    pub shape: TerrainRockShape,
 }
 
 /// Shape of a rock, in the rock's frame.
 #[derive(Clone, Debug, Deserialize)]
-pub enum RockShape {
+pub enum TerrainRockShape {
     /// A block of size (x, y, z), m, standing on its base, buried by `sink_m` (m).
     Block {
         size_m: [f64; 3],

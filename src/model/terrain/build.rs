@@ -13,7 +13,8 @@ use crate::math::{DMat3, DQuat, DVec2, DVec3, Pose};
 use crate::model::layout::WHEEL_NAMES;
 use crate::model::validate::Checker;
 use crate::scenario::{
-    DemSource, GeneratedSpec, HeightFieldSpec, RockShape, Scenario, ScenarioError, SurfaceSpec,
+    DemSource, GeneratedSpec, HeightFieldSpec, Scenario, ScenarioError, SurfaceSpec,
+    TerrainRockShape,
 };
 
 /// The terrain of `s`, its reference plane still the nominal one (see [`place_on`]).
@@ -140,7 +141,7 @@ fn check_finite(g: &Grid, c: &Checker) -> Result<(), ScenarioError> {
 
 fn rock(
     terrain: &Terrain,
-    r: &crate::scenario::RockSpec,
+    r: &crate::scenario::TerrainRockSpec,
     i: usize,
     c: &Checker,
 ) -> Result<Rock, ScenarioError> {
@@ -157,7 +158,7 @@ fn rock(
         )
     })?;
     let local: Vec<DVec3> = match &r.shape {
-        RockShape::Block { size_m, sink_m } => {
+        TerrainRockShape::Block { size_m, sink_m } => {
             for (k, v) in size_m.iter().enumerate() {
                 c.positive(&format!("{field}.shape.size_m[{k}]"), *v)?;
             }
@@ -170,7 +171,7 @@ fn rock(
                 })
                 .collect()
         }
-        RockShape::Hull { points_m } => {
+        TerrainRockShape::Hull { points_m } => {
             for (k, p) in points_m.iter().enumerate() {
                 for (a, v) in p.iter().enumerate() {
                     c.finite(&format!("{field}.shape.points_m[{k}][{a}]"), *v)?;
@@ -178,7 +179,7 @@ fn rock(
             }
             points_m.iter().map(|p| DVec3::from(*p)).collect()
         }
-        RockShape::Boulder { semi_axes_m, seed } => {
+        TerrainRockShape::Boulder { semi_axes_m, seed } => {
             for (k, v) in semi_axes_m.iter().enumerate() {
                 c.positive(&format!("{field}.shape.semi_axes_m[{k}]"), *v)?;
             }

@@ -5,16 +5,22 @@
 
 mod actuate;
 mod applied_loads;
+mod arm_ground;
 mod assemble;
 mod contacts;
+mod limits;
 mod publish;
+mod rock_contact;
 mod solve;
 mod update;
 
 pub(super) use actuate::actuate;
 pub(super) use applied_loads::{applied_loads, locate, resolve_springs};
+pub(super) use arm_ground::arm_ground;
 pub(super) use assemble::assemble;
 pub(super) use contacts::contacts;
+pub(super) use limits::limits;
 pub(super) use publish::{publish, publish_pose};
+pub(super) use rock_contact::{rock_contact, rock_update};
 pub(super) use solve::solve;
 pub(super) use update::{integrate, update};
