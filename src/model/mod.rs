@@ -9,7 +9,8 @@ mod limits;
 pub mod plausibility;
 mod rock;
 mod rover;
-mod terrain;
+mod soil_map;
+pub mod terrain;
 mod validate;
 
 pub use arm::{PRESS_ON_S, anchor_to_start};
@@ -18,7 +19,8 @@ pub use layout::{body, dof};
 pub use limits::Limits;
 pub use rock::{Rock, RockShape, RockTouch};
 pub use rover::non_chassis_mass_kg;
-pub use terrain::Terrain;
+pub use soil_map::{SoilMap, SoilRegion};
+pub use terrain::{Surface, Terrain};
 pub use validate::Checker;
 
 use std::time::Duration;
@@ -178,7 +180,10 @@ pub struct Model {
     pub tool_dyn_body: usize,
     pub tool: ToolBody,
     pub friction: Friction,
+    /// Traction where no soil region holds a wheel's contact point.
     pub traction: TractionLaw,
+    /// Soil by region over the terrain.
+    pub soil_map: SoilMap,
     pub contact: Contact,
     /// Where the rover is placed before it settles: chassis pose with every wheel sunk by its static
     /// share of the weight (`runtime::prepare` settles it from here).
@@ -198,5 +203,11 @@ impl Model {
     /// Weight, N.
     pub fn weight_n(&self) -> f64 {
         self.mass_kg() * self.gravity.length()
+    }
+
+    /// The traction law at world point `p`: its soil region's, or the scenario's own.
+    #[inline]
+    pub fn traction_at(&self, p: DVec3) -> &TractionLaw {
+        self.soil_map.at(p).unwrap_or(&self.traction)
     }
 }

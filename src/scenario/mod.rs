@@ -7,11 +7,16 @@
 mod arm_control;
 mod error;
 mod spec;
+mod terrain_spec;
 mod tool_file;
 
 pub use arm_control::*;
 pub use error::ScenarioError;
 pub use spec::*;
+pub use terrain_spec::{
+    CraterSpec, DemSource, GeneratedSpec, HeightFieldSpec, SoilRegionSpec, SurfaceSpec,
+    TerrainRockShape, TerrainRockSpec,
+};
 pub use tool_file::{load_tool, parse_tool};
 
 use std::path::Path;
@@ -54,7 +59,9 @@ pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
 
 /// Reads and parses a scenario file. Syntax errors and unknown fields carry the file, line and column.
 pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-    parse(&read_text(path)?, &path.display().to_string())
+    let mut s = parse(&read_text(path)?, &path.display().to_string())?;
+    s.base_dir = path.parent().map(Path::to_path_buf);
+    Ok(s)
 }
 
 /// Parses scenario text; `file` names it in errors.

@@ -19,7 +19,7 @@ use crate::model::Model;
 pub fn step(model: &Model, state: &mut State) -> Result<(), Divergence> {
     assemble(model, state); //      kinematics, M, bias, gravity           (mj_fwdPosition/Velocity)
     actuate(model, state); //       the arm controller's command           (control, fwdActuation)
-    contacts(model, state); //      terrain query, contact springs         (fwdConstraint, implicit)
+    contacts(model, state)?; //     terrain query, contact springs         (fwdConstraint, implicit)
     rock_contact(model, state); //  tool tip in the rock face              (fwdConstraint, implicit)
     limits(model, state); //        joint stops, rate brakes               (fwdConstraint, implicit)
     arm_ground(model, state); //    arm links against the ground           (fwdConstraint, implicit)
