@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs what coresim needs beyond a Rust toolchain: a CPU Vulkan/GL driver for headless rendering
-# (Mesa's lavapipe and llvmpipe). Safe to run again; installs only what is missing.
+# (Mesa's lavapipe and llvmpipe), and for the window's tests a virtual X display (Xvfb) with the X
+# libraries winit loads. Safe to run again; installs only what is missing.
 set -euo pipefail
 
-packages=(mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri)
+packages=(mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri
+  xvfb xauth libx11-xcb1 libxcursor1 libxi6 libxrandr2 libxkbcommon-x11-0)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -24,3 +24,4 @@ pub mod scenario;
 pub mod sim;
 pub mod soil;
 pub mod statics;
+pub mod window;

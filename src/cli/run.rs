@@ -9,7 +9,7 @@ use std::time::Duration;
 use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
 use crate::render::Camera;
-use crate::runtime::{self, LatestSnapshot, Pacing, Prepared, RunOptions};
+use crate::runtime::{self, Pacing, Prepared, RunOptions};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -48,9 +48,17 @@ pub struct Args {
     /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.
     #[arg(long, value_name = "RUN.csv")]
     pub replay: Option<PathBuf>,
-    /// Show the live simulation in a window (paced in real time; needs the `window` cargo feature).
-    #[arg(long)]
+    /// Show the live simulation in a window: drag a body to push it, pause, step, reset (F1 lists the
+    /// keys). Paced in real time, until closed or --duration; needs the `window` cargo feature.
+    #[arg(long, conflicts_with = "frames")]
     pub window: bool,
+    /// Replay the timed input events of this script in the window, the physics in lockstep with its
+    /// frames (see assets/window/drag_chassis.ron).
+    #[arg(long, requires = "window", value_name = "FILE.ron")]
+    pub window_script: Option<PathBuf>,
+    /// Save the window's last frame to this PNG (F12 screenshots are numbered beside it).
+    #[arg(long, requires = "window", value_name = "FILE.png")]
+    pub window_screenshot: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -63,6 +71,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
         None => None,
     };
+    if args.window {
+        let prepared = Prepared {
+            model,
+            script,
+            start,
+        };
+        return super::window::run(&args, prepared, replay);
+    }
     let duration = match &replay {
         Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
         None => args.duration.unwrap_or(script.duration_s),
@@ -88,7 +104,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(_) => Some(ticks_per_frame(model.tick_rate_hz, args.fps)?),
         None => None,
     };
-    let latest = args.window.then(LatestSnapshot::default);
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
     let ramped = replay.is_none() && script.pushes.iter().any(|p| p.ramp_s > 0.0);
@@ -102,15 +117,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         sources,
         RunOptions {
             ticks,
-            pacing: if args.realtime || args.window {
+            pacing: if args.realtime {
                 Pacing::Realtime
             } else {
                 Pacing::Free
             },
             record: args.record.clone(),
             tap_every,
-            latest: latest.clone(),
+            latest: None,
             progress: Some(progress.clone()),
+            control: None,
         },
     )?;
     let bar = progress_bar(
@@ -126,8 +142,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             writer.write(&model, &snap)?;
             bar.set_position(snap.tick);
         }
-    } else if let Some(latest) = latest {
-        super::window::show(&model, &start.snapshot, &latest, &running, camera, size)?;
     }
     while !running.is_finished() {
         bar.set_position(progress.load(Ordering::Relaxed));

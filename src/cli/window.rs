@@ -1,41 +1,154 @@
-//! `coresim run --window`: the live simulation in a winit window (cargo feature `window`).
+//! `coresim run --window`: the live simulation in a winit window (cargo feature `window`): drag to push,
+//! pause/step/reset, HUD; `--window-script` replays input in lockstep, `--window-screenshot` saves the
+//! last frame. The summary JSON gets a `window` section (frames, drags, the coupling force's history,
+//! pacing lateness).
 
-use crate::model::Model;
-use crate::render::Camera;
-use crate::runtime::{LatestSnapshot, Running};
-use crate::sim::snapshot::Snapshot;
+use super::run::Args;
+use crate::runtime::{Prepared, Replay};
+
+/// The summary of a window run: the run's fields and the window's.
+#[cfg(feature = "window")]
+#[derive(serde::Serialize)]
+struct WindowRunSummary<'a> {
+    #[serde(flatten)]
+    run: &'a crate::runtime::Summary,
+    window: &'a crate::window::WindowReport,
+}
 
 #[cfg(feature = "window")]
-pub fn show(
-    model: &Model,
-    start: &Snapshot,
-    latest: &LatestSnapshot,
-    running: &Running,
-    camera: Camera,
-    (w, h): (u32, u32),
-) -> anyhow::Result<()> {
-    let extractor = crate::render::extract::Extractor::new(model, start);
-    let mut shown_last = false;
-    crate::render::window::show(w, h, &model.name, || {
-        // One more frame after the run ends, so the window closes on the final state.
-        if shown_last {
-            return None;
+pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::Result<()> {
+    use std::sync::Arc;
+
+    use super::common::parse_size;
+    use crate::render::Camera;
+    use crate::runtime::{self, LatestSnapshot, Pacing, RunControl, RunOptions};
+    use crate::window::{DragHandle, Session, SessionParts, WindowScript};
+
+    let Prepared {
+        model,
+        script,
+        start,
+    } = prepared;
+    let window_script = match &args.window_script {
+        Some(path) => Some(WindowScript::load(path)?),
+        None => None,
+    };
+    let camera_text = window_script
+        .as_ref()
+        .and_then(|s| s.camera.clone())
+        .unwrap_or_else(|| args.camera.clone());
+    let camera: Camera = camera_text.parse()?;
+    let size = match window_script.as_ref().and_then(|s| s.size) {
+        Some(s) => s,
+        None => parse_size(&args.size)?,
+    };
+    let lockstep = window_script.as_ref().is_some_and(|s| s.lockstep);
+    // Until closed, unless --duration.
+    let ticks = match args.duration {
+        Some(d) => {
+            anyhow::ensure!(d.is_finite() && d > 0.0, "--duration {d}: must be > 0");
+            (d * f64::from(model.tick_rate_hz)).round() as u64
         }
-        shown_last = running.is_finished();
-        latest.get().map(|s| extractor.frame(model, &s, camera))
-    })?;
-    Ok(())
+        None => u64::MAX / 2,
+    };
+    let (drag, drag_source) = DragHandle::new();
+    let mut sources: Vec<Box<dyn runtime::ForceSource>> = vec![Box::new(drag_source)];
+    match replay {
+        Some(r) => sources.push(Box::new(r)),
+        None => sources.extend(script.sources()?),
+    }
+    let model = Arc::new(model);
+    let latest = LatestSnapshot::default();
+    let control = RunControl::new(lockstep);
+    let running = runtime::run(
+        model.clone(),
+        start.clone(),
+        sources,
+        RunOptions {
+            ticks,
+            pacing: if lockstep {
+                Pacing::Free
+            } else {
+                Pacing::Realtime
+            },
+            record: args.record.clone(),
+            tap_every: None,
+            latest: Some(latest.clone()),
+            progress: None,
+            control: Some(control.clone()),
+        },
+    )?;
+    let mut session = Session::new(SessionParts {
+        model: model.clone(),
+        start: start.snapshot,
+        latest,
+        control: control.clone(),
+        drag,
+        camera,
+        size,
+        script: window_script,
+        screenshot: args.window_screenshot.clone(),
+    });
+    let shown = crate::render::window::show(size.0, size.1, &model.name, &mut session);
+    // However the window ended (closed, script done, error), stop the physics and report.
+    control.stop();
+    let outcome = running.join()?;
+    shown?;
+    let mut report = session.finish()?;
+    report.lateness = control.lateness();
+    println!("{}", outcome.summary);
+    println!(
+        "  window: {} frames at {:.1} frames/s ({}x{}); coupling peak {:.2} N, mean {:.2} N over {} ticks",
+        report.frames,
+        report.frames_per_s,
+        report.size.0,
+        report.size.1,
+        report.coupling.peak_magnitude_n,
+        report.coupling.mean_magnitude_n,
+        report.coupling.active_ticks
+    );
+    if let Some(l) = &report.lateness {
+        println!(
+            "  pacing lateness over {} ticks: p50 {:.3} ms, p99 {:.3} ms, p99.9 {:.3} ms, max {:.3} ms",
+            l.ticks,
+            1e3 * l.p50_s,
+            1e3 * l.p99_s,
+            1e3 * l.p999_s,
+            1e3 * l.max_s
+        );
+    }
+    if let Some(path) = &args.summary {
+        let summary = WindowRunSummary {
+            run: &outcome.summary,
+            window: &report,
+        };
+        super::common::write_json(path, &summary)?;
+        println!("  summary: {}", path.display());
+    }
+    match outcome.divergence {
+        Some(d) => Err(anyhow::anyhow!(d).context("the run stopped early")),
+        None => Ok(()),
+    }
+}
+
+#[cfg(feature = "window")]
+impl crate::render::window::WindowApp for crate::window::Session {
+    fn input(&mut self, event: crate::window::controls::InputEvent) {
+        crate::window::Session::input(self, event);
+    }
+    fn next_frame(&mut self) -> Option<crate::render::Frame> {
+        crate::window::Session::next_frame(self)
+    }
+    fn drawn(&mut self, image: &mut crate::render::Image) {
+        crate::window::Session::drawn(self, image);
+    }
+    fn take_resize(&mut self) -> Option<(u32, u32)> {
+        crate::window::Session::take_resize(self)
+    }
 }
 
 #[cfg(not(feature = "window"))]
-pub fn show(
-    _: &Model,
-    _: &Snapshot,
-    _: &LatestSnapshot,
-    _: &Running,
-    _: Camera,
-    _: (u32, u32),
-) -> anyhow::Result<()> {
+pub fn run(_: &Args, _: Prepared, _: Option<Replay>) -> anyhow::Result<()> {
     anyhow::bail!(
         "--window needs coresim built with the `window` feature: cargo run --release --features window -- run ..."
     )

@@ -15,7 +15,7 @@ mod gpu;
 mod image;
 mod instances;
 mod mesh;
-mod overlay;
+pub(crate) mod overlay;
 pub mod palette;
 mod pipeline;
 mod readback;

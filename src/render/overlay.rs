@@ -107,7 +107,7 @@ impl Overlay {
     }
 
     /// Width of `text` in pixels.
-    fn text_width(&mut self, text: &str) -> i32 {
+    pub(crate) fn text_width(&mut self, text: &str) -> i32 {
         text.chars()
             .map(|c| self.glyph(c).advance)
             .sum::<f32>()
@@ -115,7 +115,7 @@ impl Overlay {
     }
 
     /// Draws `text` in white with its top-left at (`x`, `y`).
-    fn draw_text(&mut self, image: &mut Image, text: &str, x: i32, y: i32) {
+    pub(crate) fn draw_text(&mut self, image: &mut Image, text: &str, x: i32, y: i32) {
         let mut pen = x as f32;
         for c in text.chars() {
             let (gx, gy) = (pen.round() as i32, y);
@@ -240,7 +240,7 @@ fn blend(image: &mut Image, x: i32, y: i32, rgb: [u8; 3], alpha: f32) {
 }
 
 /// Blends a `w` × `h` rectangle with its top-left at (`x`, `y`).
-fn fill(image: &mut Image, x: i32, y: i32, w: i32, h: i32, rgb: [u8; 3], alpha: f32) {
+pub(crate) fn fill(image: &mut Image, x: i32, y: i32, w: i32, h: i32, rgb: [u8; 3], alpha: f32) {
     for py in y..y + h {
         for px in x..x + w {
             blend(image, px, py, rgb, alpha);

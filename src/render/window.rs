@@ -1,16 +1,32 @@
-//! Optional live window (cargo feature `window`): shows frames pulled from a callback until it returns
-//! `None` or the window is closed. Each frame is drawn by the offscreen [`Renderer`] and the image is copied
-//! into the window's surface, so what the window shows is exactly what `render` writes to PNG.
+//! Optional live window (cargo feature `window`): shows the frames of a [`WindowApp`] until it returns
+//! `None` or the window is closed, and turns winit's input into the app's plain events. Each frame is
+//! drawn by the offscreen [`Renderer`], the app draws its HUD on the image, and the image is copied into
+//! the window's surface, so what the window shows is exactly what a screenshot saves. A window resized
+//! smaller shows the image's top-left part (down to 1×1); larger, the rest stays black.
 
 use std::sync::Arc;
 
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
-use winit::event::WindowEvent;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::keyboard::{Key as WKey, NamedKey};
 use winit::window::{Window, WindowId};
 
 use super::{Frame, Image, RenderError, Renderer};
+use crate::window::controls::{Button, InputEvent, Key, Modifiers};
+
+/// What the window shows and whom it tells about input.
+pub trait WindowApp {
+    /// A user input event.
+    fn input(&mut self, event: InputEvent);
+    /// The next frame; `None` closes the window.
+    fn next_frame(&mut self) -> Option<Frame>;
+    /// The frame as rendered: draw on it (HUD), keep it.
+    fn drawn(&mut self, image: &mut Image);
+    /// A window size the app asks for, px.
+    fn take_resize(&mut self) -> Option<(u32, u32)>;
+}
 
 /// The window's surface and the device that presents to it.
 struct Display {
@@ -25,9 +41,9 @@ struct Display {
     scratch: Vec<u8>,
 }
 
-struct App<F> {
+struct App<'a, A> {
     renderer: Renderer,
-    next_frame: F,
+    app: &'a mut A,
     image: Image,
     title: String,
     display: Option<Display>,
@@ -41,25 +57,43 @@ fn device_error(message: impl ToString) -> RenderError {
     }
 }
 
-/// Shows frames from `next_frame` in a `width` × `height` window titled `title` until the callback returns
-/// `None` or the user closes the window. winit allows one event loop per process, so call this once.
+/// The error for a machine with no display to open a window on.
+fn no_display(detail: impl std::fmt::Display) -> RenderError {
+    RenderError::Device {
+        adapter: "window".into(),
+        message: format!(
+            "no display to open the window on ({detail}): set DISPLAY (or WAYLAND_DISPLAY), or run under \
+             Xvfb: `apt-get install xvfb`, then `xvfb-run -a -s \"-screen 0 1280x1024x24\" coresim run ... \
+             --window`"
+        ),
+    }
+}
+
+/// Shows `app`'s frames in a `width` × `height` window titled `title` until it returns `None` or the user
+/// closes the window. winit allows one event loop per process, so call this once.
 pub fn show(
     width: u32,
     height: u32,
     title: &str,
-    next_frame: impl FnMut() -> Option<Frame>,
+    app: &mut impl WindowApp,
 ) -> Result<(), RenderError> {
+    #[cfg(target_os = "linux")]
+    if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
+        return Err(no_display("neither DISPLAY nor WAYLAND_DISPLAY is set"));
+    }
     let renderer = Renderer::new(width, height)?;
     let mut builder = EventLoop::builder();
     // On Linux the window may run on any thread (e.g. from a test or beside the physics thread); other
     // platforms need the main thread.
     #[cfg(target_os = "linux")]
     winit::platform::x11::EventLoopBuilderExtX11::with_any_thread(&mut builder, true);
-    let event_loop = builder.build().map_err(device_error)?;
+    #[cfg(target_os = "linux")]
+    winit::platform::wayland::EventLoopBuilderExtWayland::with_any_thread(&mut builder, true);
+    let event_loop = builder.build().map_err(no_display)?;
     event_loop.set_control_flow(ControlFlow::Poll);
     let mut app = App {
         renderer,
-        next_frame,
+        app,
         image: Image::filled(width, height, [0; 4]),
         title: title.into(),
         display: None,
@@ -79,7 +113,7 @@ impl Display {
         let attrs = Window::default_attributes()
             .with_title(title)
             .with_inner_size(PhysicalSize::new(width, height))
-            .with_resizable(false);
+            .with_resizable(true);
         let window = Arc::new(event_loop.create_window(attrs).map_err(device_error)?);
         let instance =
             wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
@@ -185,27 +219,73 @@ impl Display {
     }
 }
 
-impl<F: FnMut() -> Option<Frame>> App<F> {
+impl<A: WindowApp> App<'_, A> {
     fn fail(&mut self, event_loop: &ActiveEventLoop, error: RenderError) {
         self.error = Some(error);
         event_loop.exit();
     }
 
     fn redraw(&mut self, event_loop: &ActiveEventLoop) {
-        let Some(frame) = (self.next_frame)() else {
+        let Some(frame) = self.app.next_frame() else {
             event_loop.exit();
             return;
         };
         if let Err(e) = self.renderer.render_into(&frame, &mut self.image) {
             return self.fail(event_loop, e);
         }
+        self.app.drawn(&mut self.image);
         if let Some(display) = &mut self.display {
             display.present(&self.image);
+            if let Some((w, h)) = self.app.take_resize() {
+                let _ = display.window.request_inner_size(PhysicalSize::new(w, h));
+            }
         }
     }
 }
 
-impl<F: FnMut() -> Option<Frame>> ApplicationHandler for App<F> {
+/// The app's event for a winit window event, if it has one.
+fn input_event(event: &WindowEvent) -> Option<InputEvent> {
+    let button = |b: &MouseButton| match b {
+        MouseButton::Left => Some(Button::Left),
+        MouseButton::Right => Some(Button::Right),
+        MouseButton::Middle => Some(Button::Middle),
+        _ => None,
+    };
+    Some(match event {
+        WindowEvent::CursorMoved { position, .. } => InputEvent::PointerMoved {
+            x: position.x,
+            y: position.y,
+        },
+        WindowEvent::MouseInput {
+            state, button: b, ..
+        } => match state {
+            ElementState::Pressed => InputEvent::Pressed(button(b)?),
+            ElementState::Released => InputEvent::Released(button(b)?),
+        },
+        WindowEvent::MouseWheel { delta, .. } => InputEvent::Wheel(match delta {
+            MouseScrollDelta::LineDelta(_, y) => f64::from(*y),
+            MouseScrollDelta::PixelDelta(p) => p.y / 40.0,
+        }),
+        WindowEvent::ModifiersChanged(m) => InputEvent::Modifiers(Modifiers {
+            shift: m.state().shift_key(),
+            ctrl: m.state().control_key(),
+        }),
+        WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+            InputEvent::Key(match &event.logical_key {
+                WKey::Named(NamedKey::Space) => Key::Space,
+                WKey::Named(NamedKey::ArrowRight) => Key::Right,
+                WKey::Named(NamedKey::Escape) => Key::Escape,
+                WKey::Named(NamedKey::F1) => Key::F1,
+                WKey::Named(NamedKey::F12) => Key::F12,
+                WKey::Character(c) => Key::Char(c.chars().next()?.to_ascii_lowercase()),
+                _ => return None,
+            })
+        }
+        _ => return None,
+    })
+}
+
+impl<A: WindowApp> ApplicationHandler for App<'_, A> {
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.display.is_none() {
             let (w, h) = self.renderer.size();
@@ -217,8 +297,14 @@ impl<F: FnMut() -> Option<Frame>> ApplicationHandler for App<F> {
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        if let Some(e) = input_event(&event) {
+            self.app.input(e);
+        }
         match event {
-            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::CloseRequested => {
+                self.app.input(InputEvent::Close);
+                event_loop.exit();
+            }
             WindowEvent::RedrawRequested => self.redraw(event_loop),
             WindowEvent::Resized(size) if size.width > 0 && size.height > 0 => {
                 if let Some(d) = &mut self.display {

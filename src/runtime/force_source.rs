@@ -18,6 +18,10 @@ pub trait ForceSource: Send {
         last: &Snapshot,
         inputs: &mut Inputs,
     ) -> Result<(), LoadError>;
+
+    /// The run went back to its start state (a window's reset): forget what was accumulated since, so the
+    /// run from here repeats the run from the start. Sources that are functions of time need nothing.
+    fn reset(&mut self) {}
 }
 
 /// A constant or ramped force at a point, from the scenario or `--push`.

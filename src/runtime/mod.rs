@@ -2,6 +2,7 @@
 //! Only this module sleeps; the simulation itself never knows about wall-clock time.
 
 mod batch;
+pub mod control;
 mod force_source;
 mod latest;
 pub mod load_columns;
@@ -15,6 +16,7 @@ mod summary;
 mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
+pub use control::{LatenessStats, RunControl};
 pub use force_source::{ForceSource, ScriptedPush};
 pub use latest::LatestSnapshot;
 pub use pacing::Pacing;

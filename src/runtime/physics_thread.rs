@@ -7,9 +7,10 @@ use std::sync::mpsc::{Receiver, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
+use super::control::{Gate, PacingClock, RunControl};
 use super::force_source::ForceSource;
 use super::latest::LatestSnapshot;
-use super::pacing::{Pacing, wait};
+use super::pacing::Pacing;
 use super::recorder::CsvRecorder;
 use super::summary::Summary;
 use crate::model::Model;
@@ -32,6 +33,8 @@ pub struct RunOptions {
     pub latest: Option<LatestSnapshot>,
     /// Ticks done so far, for progress display.
     pub progress: Option<Arc<AtomicU64>>,
+    /// Pause, step, reset, pacing rate and stop, checked once per tick (a window's controls).
+    pub control: Option<RunControl>,
 }
 
 impl RunOptions {
@@ -44,6 +47,7 @@ impl RunOptions {
             tap_every: None,
             latest: None,
             progress: None,
+            control: None,
         }
     }
 }
@@ -141,8 +145,27 @@ pub fn run(
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
             let mut input_error = None;
+            let mut clock = PacingClock::new(opts.pacing, model.tick);
+            // Under control, the start state is kept for resets (a copy, not an allocation per tick).
+            let restart = opts.control.as_ref().map(|_| state.clone());
+            let mut finished = opts.control.as_ref().map(RunControl::finish_guard);
+            let mut c_events = state.events;
             while state.tick < end_tick {
-                wait(opts.pacing, start, model.tick, state.tick);
+                if let (Some(c), Some(restart)) = (&opts.control, &restart) {
+                    match c.gate(&mut clock, state.tick) {
+                        Gate::Tick => {}
+                        Gate::Stop => break,
+                        Gate::Reset => {
+                            state.clone_from(restart);
+                            sources.iter_mut().for_each(|s| s.reset());
+                            if let Some(latest) = &opts.latest {
+                                latest.offer(&state.snapshot);
+                            }
+                            continue;
+                        }
+                    }
+                }
+                clock.wait(state.tick);
                 match tick_once(&model, &mut state, &mut sources) {
                     Ok(()) => {}
                     Err(TickError::Diverged(d)) => {
@@ -153,6 +176,12 @@ pub fn run(
                         input_error = Some(RunError::Input(e));
                         break;
                     }
+                }
+                if let Some(c) = &opts.control
+                    && c_events != state.events
+                {
+                    c_events = state.events;
+                    c.publish_events(&c_events);
                 }
                 let snap = &state.snapshot;
                 if let Some(tx) = &rec_tx
@@ -174,6 +203,9 @@ pub fn run(
                 }
             }
             let wall_s = start.elapsed().as_secs_f64();
+            if let Some(f) = &mut finished {
+                f.set_lateness(&clock);
+            }
             drop(rec_tx);
             if let Some(w) = writer {
                 w.join().map_err(|_| RunError::Panicked)??;

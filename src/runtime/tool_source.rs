@@ -21,6 +21,8 @@ pub const PRESS_ON_S: f64 = 0.5;
 #[derive(Clone, Debug)]
 pub struct ToolSource {
     corer: Corer,
+    /// The tool model as it starts, for a reset.
+    fresh: Corer,
     start_s: f64,
     /// Tool tip (m, world) and axis when coring began.
     hole: Option<(DVec3, DVec3)>,
@@ -31,8 +33,10 @@ pub struct ToolSource {
 impl ToolSource {
     /// The tool of `spec`, starting to press at `start_s` (s).
     pub fn new(spec: &ToolSpec, start_s: f64) -> Result<Self, ToolParamError> {
+        let corer = Corer::new(spec)?;
         Ok(Self {
-            corer: Corer::new(spec)?,
+            fresh: corer.clone(),
+            corer,
             start_s,
             hole: None,
             off_rock: false,
@@ -72,5 +76,11 @@ impl ForceSource for ToolSource {
             force,
             torque: -x * (load.torque_nm * k),
         })
+    }
+
+    fn reset(&mut self) {
+        self.corer.clone_from(&self.fresh);
+        self.hole = None;
+        self.off_rock = false;
     }
 }

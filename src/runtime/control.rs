@@ -1,0 +1,464 @@
+//! Run control: a handle a window (or any controller of a live run) shares with the physics thread, which
+//! checks it once per tick: pause and resume, step N ticks while paused, reset to the start state, the
+//! pacing rate (slow motion, speed-up), stop. The check is one atomic load while nothing is asked; only
+//! then does the physics thread take the lock, and it waits (parks) only while paused with no ticks
+//! granted, between ticks, never inside one.
+//!
+//! *Lockstep*: a run started paused and driven by [`RunControl::advance_and_wait`] takes exactly the ticks
+//! granted between two frames, so what a scripted window shows and does is keyed to simulated ticks and
+//! is the same on a loaded machine as on an idle one.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use super::pacing::{Pacing, deadline, wait};
+use crate::sim::Events;
+
+/// Slowest and fastest pacing rates (simulated seconds per wall second).
+pub const MIN_RATE: f64 = 1.0 / 64.0;
+pub const MAX_RATE: f64 = 8.0;
+
+/// What the controller has asked for; guarded by the mutex.
+#[derive(Debug)]
+struct Asked {
+    paused: bool,
+    /// Ticks granted while paused (single steps, lockstep frames).
+    budget: u64,
+    reset: bool,
+    stop: bool,
+    /// Simulated seconds per wall second.
+    rate: f64,
+    rate_changed: bool,
+    /// The physics thread is waiting at the gate.
+    parked: bool,
+    /// The physics thread has ended.
+    finished: bool,
+    /// Resets carried out so far.
+    resets: u64,
+    /// Tick the physics thread is about to take (after its last gate).
+    tick: u64,
+    /// The run's pacing lateness, once it has ended.
+    lateness: Option<LatenessStats>,
+    /// The run's first break-away, slip and tip so far (published when they change).
+    events: Events,
+}
+
+impl Asked {
+    fn needs_attention(&self) -> bool {
+        self.paused || self.reset || self.stop || self.rate_changed
+    }
+}
+
+struct Inner {
+    asked: Mutex<Asked>,
+    changed: Condvar,
+    /// Mirrors `Asked::needs_attention`, so the tick's check is one atomic load.
+    attention: AtomicBool,
+}
+
+/// The shared handle. Clone it: every clone controls the same run.
+#[derive(Clone)]
+pub struct RunControl {
+    inner: Arc<Inner>,
+}
+
+/// What the physics thread does next.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Gate {
+    /// Take the tick.
+    Tick,
+    /// Restore the start state (and reset the sources), then come back to the gate.
+    Reset,
+    /// End the run now.
+    Stop,
+}
+
+impl RunControl {
+    /// A handle for a run that starts running, or paused (lockstep).
+    pub fn new(paused: bool) -> Self {
+        let asked = Asked {
+            paused,
+            budget: 0,
+            reset: false,
+            stop: false,
+            rate: 1.0,
+            rate_changed: false,
+            parked: false,
+            finished: false,
+            resets: 0,
+            tick: 0,
+            lateness: None,
+            events: Events::default(),
+        };
+        let attention = AtomicBool::new(asked.needs_attention());
+        Self {
+            inner: Arc::new(Inner {
+                asked: Mutex::new(asked),
+                changed: Condvar::new(),
+                attention,
+            }),
+        }
+    }
+
+    fn lock(&self) -> MutexGuard<'_, Asked> {
+        self.inner
+            .asked
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
+    /// Applies `change` and wakes the physics thread.
+    fn ask(&self, change: impl FnOnce(&mut Asked)) {
+        let mut a = self.lock();
+        change(&mut a);
+        self.inner
+            .attention
+            .store(a.needs_attention(), Ordering::Release);
+        self.inner.changed.notify_all();
+    }
+
+    pub fn pause(&self) {
+        self.ask(|a| a.paused = true);
+    }
+
+    pub fn resume(&self) {
+        self.ask(|a| a.paused = false);
+    }
+
+    pub fn toggle_pause(&self) {
+        self.ask(|a| a.paused = !a.paused);
+    }
+
+    pub fn is_paused(&self) -> bool {
+        self.lock().paused
+    }
+
+    /// Grants `ticks` more ticks while paused (no effect on a running run's pace).
+    pub fn step(&self, ticks: u64) {
+        self.ask(|a| a.budget += ticks);
+    }
+
+    /// Asks for the start state back; the physics thread restores it at its next gate.
+    pub fn reset(&self) {
+        self.ask(|a| a.reset = true);
+    }
+
+    /// Ends the run at the next gate (e.g. the window was closed).
+    pub fn stop(&self) {
+        self.ask(|a| a.stop = true);
+    }
+
+    /// Sets the pacing rate, simulated seconds per wall second, clamped to [`MIN_RATE`]..=[`MAX_RATE`].
+    pub fn set_rate(&self, rate: f64) {
+        let rate = if rate.is_finite() {
+            rate.clamp(MIN_RATE, MAX_RATE)
+        } else {
+            1.0
+        };
+        self.ask(|a| {
+            a.rate = rate;
+            a.rate_changed = true;
+        });
+    }
+
+    /// The pacing rate asked for, simulated seconds per wall second.
+    pub fn rate(&self) -> f64 {
+        self.lock().rate
+    }
+
+    /// Resets carried out so far.
+    pub fn resets(&self) -> u64 {
+        self.lock().resets
+    }
+
+    /// Whether the physics thread has ended.
+    pub fn is_finished(&self) -> bool {
+        self.lock().finished
+    }
+
+    /// The run's pacing lateness, once the run has ended (`None` before, or for an unpaced run).
+    pub fn lateness(&self) -> Option<LatenessStats> {
+        self.lock().lateness
+    }
+
+    /// The run's first break-away, slip and tip so far.
+    pub fn events(&self) -> Events {
+        self.lock().events
+    }
+
+    /// Physics side: publishes the run's events (call when they change; a reset clears them).
+    pub fn publish_events(&self, events: &Events) {
+        self.lock().events = *events;
+    }
+
+    /// Lockstep: grants `ticks` ticks (and any reset asked) and waits until the physics thread has taken
+    /// them and parked again, or has ended. Returns the tick it will take next.
+    pub fn advance_and_wait(&self, ticks: u64) -> u64 {
+        let mut a = self.lock();
+        a.budget += ticks;
+        self.inner
+            .attention
+            .store(a.needs_attention(), Ordering::Release);
+        self.inner.changed.notify_all();
+        while !a.finished && !(a.parked && a.budget == 0 && !a.reset) {
+            a = self
+                .inner
+                .changed
+                .wait(a)
+                .unwrap_or_else(|poisoned| poisoned.into_inner());
+        }
+        a.tick
+    }
+
+    /// Physics side, once before every tick: returns at once unless something was asked; parks while
+    /// paused with no ticks granted. `tick` is the tick about to be taken.
+    pub fn gate(&self, clock: &mut PacingClock, tick: u64) -> Gate {
+        if !self.inner.attention.load(Ordering::Acquire) {
+            return Gate::Tick;
+        }
+        let mut a = self.lock();
+        a.tick = tick;
+        loop {
+            if a.stop {
+                return Gate::Stop;
+            }
+            if a.reset {
+                a.reset = false;
+                a.resets += 1;
+                clock.re_anchor();
+                self.inner
+                    .attention
+                    .store(a.needs_attention(), Ordering::Release);
+                return Gate::Reset;
+            }
+            if a.rate_changed {
+                a.rate_changed = false;
+                clock.set_rate(a.rate);
+            }
+            if !a.paused {
+                self.inner
+                    .attention
+                    .store(a.needs_attention(), Ordering::Release);
+                return Gate::Tick;
+            }
+            // Paused: granted ticks run unpaced, and the clock starts afresh on resume.
+            clock.re_anchor();
+            if a.budget > 0 {
+                a.budget -= 1;
+                return Gate::Tick;
+            }
+            a.parked = true;
+            self.inner.changed.notify_all();
+            a = self
+                .inner
+                .changed
+                .wait(a)
+                .unwrap_or_else(|poisoned| poisoned.into_inner());
+            a.parked = false;
+        }
+    }
+
+    /// A guard the physics thread holds for the run: on drop (the run ended, also by a panic) it marks
+    /// the run finished with `clock`'s lateness and wakes anyone waiting.
+    pub fn finish_guard(&self) -> FinishGuard {
+        FinishGuard {
+            control: self.clone(),
+            lateness: None,
+        }
+    }
+}
+
+/// See [`RunControl::finish_guard`].
+pub struct FinishGuard {
+    control: RunControl,
+    lateness: Option<LatenessStats>,
+}
+
+impl FinishGuard {
+    /// Records the run's pacing lateness, published when the guard drops.
+    pub fn set_lateness(&mut self, clock: &PacingClock) {
+        self.lateness = clock.lateness.stats();
+    }
+}
+
+impl Drop for FinishGuard {
+    fn drop(&mut self) {
+        let lateness = self.lateness;
+        self.control.ask(|a| {
+            a.finished = true;
+            a.lateness = lateness;
+        });
+    }
+}
+
+/// Wall-clock pacing of a run whose rate can change and which can pause: deadlines count from the last
+/// re-anchoring (start, resume, reset, rate change), so a pause is not caught up afterwards. Records how
+/// late each paced tick started.
+pub struct PacingClock {
+    pacing: Pacing,
+    /// Tick length at rate 1.
+    tick: Duration,
+    period: Duration,
+    anchor: Option<(Instant, u64)>,
+    lateness: Lateness,
+}
+
+impl PacingClock {
+    pub fn new(pacing: Pacing, tick: Duration) -> Self {
+        Self {
+            pacing,
+            tick,
+            period: tick,
+            anchor: None,
+            lateness: Lateness::default(),
+        }
+    }
+
+    fn re_anchor(&mut self) {
+        self.anchor = None;
+    }
+
+    fn set_rate(&mut self, rate: f64) {
+        self.period = self.tick.div_f64(rate);
+        self.anchor = None;
+    }
+
+    /// Waits until `tick`'s deadline when paced; records its lateness.
+    pub fn wait(&mut self, tick: u64) {
+        if self.pacing == Pacing::Free {
+            return;
+        }
+        let (start, first) = *self.anchor.get_or_insert((Instant::now(), tick));
+        let n = tick - first;
+        wait(self.pacing, start, self.period, n);
+        let late = Instant::now().saturating_duration_since(deadline(start, self.period, n));
+        self.lateness.record(late);
+    }
+}
+
+/// Lateness bins: 1 µs wide up to 1 ms, then 1 ms wide up to 1 s, then one overflow bin.
+const FINE_BINS: usize = 1000;
+const COARSE_BINS: usize = 1000;
+
+/// A histogram of tick lateness (fixed size: recording allocates nothing).
+struct Lateness {
+    bins: Box<[u32; FINE_BINS + COARSE_BINS + 1]>,
+    count: u64,
+    max: Duration,
+}
+
+impl Default for Lateness {
+    fn default() -> Self {
+        Self {
+            bins: Box::new([0; FINE_BINS + COARSE_BINS + 1]),
+            count: 0,
+            max: Duration::ZERO,
+        }
+    }
+}
+
+/// Lateness of the paced ticks of a run: how long after its deadline each tick started.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct LatenessStats {
+    /// Paced ticks measured.
+    pub ticks: u64,
+    /// Median, s (upper edge of its histogram bin: 1 µs bins below 1 ms, 1 ms bins above).
+    pub p50_s: f64,
+    /// 99th percentile, s.
+    pub p99_s: f64,
+    /// 99.9th percentile, s.
+    pub p999_s: f64,
+    /// Largest, s.
+    pub max_s: f64,
+}
+
+impl Lateness {
+    fn record(&mut self, late: Duration) {
+        let us = late.as_micros() as usize;
+        let bin = if us < FINE_BINS {
+            us
+        } else {
+            (FINE_BINS + us / 1000 - 1).min(FINE_BINS + COARSE_BINS)
+        };
+        self.bins[bin] += 1;
+        self.count += 1;
+        self.max = self.max.max(late);
+    }
+
+    /// Upper edge of bin `i`, s.
+    fn edge_s(i: usize) -> f64 {
+        if i < FINE_BINS {
+            (i + 1) as f64 * 1e-6
+        } else {
+            (i - FINE_BINS + 2) as f64 * 1e-3
+        }
+    }
+
+    fn quantile_s(&self, q: f64) -> f64 {
+        let want = ((q * self.count as f64).ceil() as u64).max(1);
+        let mut seen = 0;
+        for (i, &n) in self.bins.iter().enumerate() {
+            seen += u64::from(n);
+            if seen >= want {
+                return Self::edge_s(i).min(self.max.as_secs_f64());
+            }
+        }
+        self.max.as_secs_f64()
+    }
+
+    fn stats(&self) -> Option<LatenessStats> {
+        (self.count > 0).then(|| LatenessStats {
+            ticks: self.count,
+            p50_s: self.quantile_s(0.5),
+            p99_s: self.quantile_s(0.99),
+            p999_s: self.quantile_s(0.999),
+            max_s: self.max.as_secs_f64(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles_come_from_the_bins_and_never_exceed_the_maximum() {
+        let mut l = Lateness::default();
+        for _ in 0..998 {
+            l.record(Duration::from_micros(10));
+        }
+        l.record(Duration::from_micros(500));
+        l.record(Duration::from_millis(30));
+        let s = l.stats().unwrap();
+        assert_eq!(s.ticks, 1000);
+        assert!((s.p50_s - 11e-6).abs() < 1e-12, "{s:?}");
+        assert!((s.p999_s - 501e-6).abs() < 1e-12, "{s:?}");
+        assert!((s.max_s - 0.030).abs() < 1e-12, "{s:?}");
+        assert!(Lateness::default().stats().is_none());
+    }
+
+    #[test]
+    fn a_paused_gate_parks_until_a_step_is_granted() {
+        let control = RunControl::new(true);
+        let physics = control.clone();
+        let handle = std::thread::spawn(move || {
+            let mut clock = PacingClock::new(Pacing::Free, Duration::from_millis(1));
+            let mut tick = 0;
+            loop {
+                match physics.gate(&mut clock, tick) {
+                    Gate::Tick => tick += 1,
+                    Gate::Reset => tick = 0,
+                    Gate::Stop => return tick,
+                }
+            }
+        });
+        assert_eq!(control.advance_and_wait(7), 7);
+        assert_eq!(control.advance_and_wait(0), 7, "no grant, no tick");
+        control.reset();
+        assert_eq!(control.advance_and_wait(3), 3);
+        assert_eq!(control.resets(), 1);
+        control.stop();
+        assert_eq!(handle.join().unwrap(), 3);
+    }
+}
