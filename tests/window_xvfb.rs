@@ -25,6 +25,8 @@ fn bundled_script() -> PathBuf {
 /// Runs `coresim run <scenario> --window <args>` under xvfb-run; fails the test on a hang.
 fn window_run(args: &[&str]) -> Output {
     let mut cmd = Command::new("xvfb-run");
+    // Its own process group, so a hang is ended whole (xvfb-run, Xvfb and coresim).
+    std::os::unix::process::CommandExt::process_group(&mut cmd, 0);
     cmd.args(["-a", "-s", "-screen 0 1280x1024x24"])
         .arg(env!("CARGO_BIN_EXE_coresim"))
         .args([
@@ -46,7 +48,9 @@ fn wait_or_fail(mut child: std::process::Child) -> Output {
     let t0 = Instant::now();
     while child.try_wait().unwrap().is_none() {
         if t0.elapsed() > Duration::from_secs(HANG_S) {
-            let _ = child.kill();
+            let group = format!("-{}", child.id());
+            let _ = Command::new("kill").args(["-KILL", "--", &group]).status();
+            let _ = child.wait();
             panic!("the window run hung for {HANG_S} s");
         }
         std::thread::sleep(Duration::from_millis(50));
@@ -93,9 +97,9 @@ fn a_scripted_drag_pushes_the_chassis_back_with_the_springs_force_and_the_screen
     let drag = &w["drags"][0];
     assert_eq!(drag["body"], "chassis", "{w}");
     assert_eq!(w["drags"].as_array().unwrap().len(), 1);
-    // The script glides the pointer 30 px to the right while the left button is held. The side camera
+    // The script glides the pointer 15 px to the right while the left button is held. The side camera
     // looks along −y, so image-right is world −x (backward); in the plane through the grabbed point
-    // facing the camera, 30 px is 30 / (H / (2·d·tan(fov/2))) m at the point's depth d (pinhole model).
+    // facing the camera, 15 px is 15 / (H / (2·d·tan(fov/2))) m at the point's depth d (pinhole model).
     let p = common::prepared("rocky8_flat.ron");
     let frame = coresim::render::extract::Extractor::new(&p.model, &p.start.snapshot).frame(
         &p.model,
@@ -107,7 +111,7 @@ fn a_scripted_drag_pushes_the_chassis_back_with_the_springs_force_and_the_screen
     let forward = (view.target - view.eye).normalize().as_dvec3();
     let depth = (grab - view.eye.as_dvec3()).dot(forward);
     let px_per_m = 720.0 / (2.0 * depth * (20f64).to_radians().tan());
-    let travel_m = 30.0 / px_per_m;
+    let travel_m = 15.0 / px_per_m;
     let proxy = glam::DVec3::from_array(vec3(&drag["proxy_end_m"]));
     let moved = proxy - grab;
     assert!(
@@ -263,6 +267,7 @@ fn closing_or_shrinking_the_window_mid_run_neither_hangs_nor_panics() {
     // Closed at frame 15 of a 100 s run: the physics stopped there and the run was reported.
     assert_eq!(s["ticks"], 15 * 40, "{s}");
     assert_eq!(s["window"]["frames"], 15);
+    assert_eq!(s["window"]["smallest_window"], serde_json::json!([1, 1]), "it was drawn at 1×1");
 }
 
 #[test]

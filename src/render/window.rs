@@ -307,6 +307,10 @@ impl<A: WindowApp> ApplicationHandler for App<'_, A> {
             }
             WindowEvent::RedrawRequested => self.redraw(event_loop),
             WindowEvent::Resized(size) if size.width > 0 && size.height > 0 => {
+                self.app.input(InputEvent::Resized {
+                    width: size.width,
+                    height: size.height,
+                });
                 if let Some(d) = &mut self.display {
                     d.config.width = size.width;
                     d.config.height = size.height;

@@ -53,6 +53,8 @@ pub enum InputEvent {
         width: u32,
         height: u32,
     },
+    /// The window's size changed to this, px.
+    Resized { width: u32, height: u32 },
 }
 
 /// What a key does.

@@ -63,6 +63,8 @@ pub struct WindowReport {
     pub frames_per_s: f64,
     /// Image size, px.
     pub size: (u32, u32),
+    /// The smallest the window was resized to, px (`None`: never resized).
+    pub smallest_window: Option<(u32, u32)>,
     /// Scripted in lockstep, and its ticks per frame.
     pub lockstep: bool,
     pub ticks_per_frame: Option<u64>,

@@ -84,6 +84,10 @@ pub struct Session {
     last_image: Option<Image>,
     /// A window size a script asked for, px.
     resize: Option<(u32, u32)>,
+    /// This frame's scripted events.
+    due: Vec<InputEvent>,
+    /// The smallest window size seen, px.
+    smallest: Option<(u32, u32)>,
 }
 
 impl Session {
@@ -118,6 +122,8 @@ impl Session {
             drags: Vec::new(),
             last_image: None,
             resize: None,
+            due: Vec::new(),
+            smallest: None,
             p,
         }
     }
@@ -128,7 +134,7 @@ impl Session {
 
     /// A live input event; ignored while a script plays, except the close button.
     pub fn input(&mut self, e: InputEvent) {
-        if self.p.script.is_none() || e == InputEvent::Close {
+        if self.p.script.is_none() || matches!(e, InputEvent::Close | InputEvent::Resized { .. }) {
             self.handle(e);
         }
     }
@@ -166,6 +172,10 @@ impl Session {
             }
             InputEvent::Close => self.act(Action::Quit),
             InputEvent::Resize { width, height } => self.resize = Some((width, height)),
+            InputEvent::Resized { width, height } => {
+                let (w, h) = self.smallest.unwrap_or((u32::MAX, u32::MAX));
+                self.smallest = Some((w.min(width), h.min(height)));
+            }
         }
     }
 
@@ -268,14 +278,15 @@ impl Session {
 
     /// The next frame to draw; `None` closes the window.
     pub fn next_frame(&mut self) -> Option<Frame> {
-        if let Some(s) = self.p.script.take() {
+        if let Some(s) = &self.p.script {
             if self.frame_index > s.last_frame {
                 self.closing = true;
             }
-            for e in s.events_at(self.frame_index) {
-                self.handle(e);
+            self.due.clear();
+            self.due.extend(s.events_at(self.frame_index));
+            for i in 0..self.due.len() {
+                self.handle(self.due[i]);
             }
-            self.p.script = Some(s);
         }
         if self.closing {
             return None;
@@ -429,6 +440,7 @@ impl Session {
                 0.0
             },
             size: self.p.size,
+            smallest_window: self.smallest,
             lockstep: self.lockstep(),
             ticks_per_frame: self.p.script.as_ref().map(|s| s.ticks_per_frame),
             resets: self.p.control.resets(),
