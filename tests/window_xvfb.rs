@@ -267,7 +267,11 @@ fn closing_or_shrinking_the_window_mid_run_neither_hangs_nor_panics() {
     // Closed at frame 15 of a 100 s run: the physics stopped there and the run was reported.
     assert_eq!(s["ticks"], 15 * 40, "{s}");
     assert_eq!(s["window"]["frames"], 15);
-    assert_eq!(s["window"]["smallest_window"], serde_json::json!([1, 1]), "it was drawn at 1×1");
+    assert_eq!(
+        s["window"]["smallest_window"],
+        serde_json::json!([1, 1]),
+        "it was drawn at 1×1"
+    );
 }
 
 #[test]

@@ -48,6 +48,11 @@ impl Asked {
     fn needs_attention(&self) -> bool {
         self.paused || self.reset || self.stop || self.rate_changed
     }
+
+    /// The physics thread has taken every tick granted and is waiting, or has ended.
+    fn settled(&self) -> bool {
+        self.finished || (self.parked && self.budget == 0 && !self.reset)
+    }
 }
 
 struct Inner {
@@ -201,7 +206,7 @@ impl RunControl {
             .attention
             .store(a.needs_attention(), Ordering::Release);
         self.inner.changed.notify_all();
-        while !a.finished && !(a.parked && a.budget == 0 && !a.reset) {
+        while !a.settled() {
             a = self
                 .inner
                 .changed

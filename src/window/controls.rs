@@ -54,7 +54,10 @@ pub enum InputEvent {
         height: u32,
     },
     /// The window's size changed to this, px.
-    Resized { width: u32, height: u32 },
+    Resized {
+        width: u32,
+        height: u32,
+    },
 }
 
 /// What a key does.
