@@ -7,6 +7,7 @@ mod force_source;
 mod latest;
 pub mod load_columns;
 mod pacing;
+mod pacing_clock;
 mod physics_thread;
 mod prepare;
 mod recorder;

@@ -7,10 +7,11 @@ use std::sync::mpsc::{Receiver, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
-use super::control::{Gate, PacingClock, RunControl};
+use super::control::{Gate, RunControl};
 use super::force_source::ForceSource;
 use super::latest::LatestSnapshot;
 use super::pacing::Pacing;
+use super::pacing_clock::PacingClock;
 use super::recorder::CsvRecorder;
 use super::summary::Summary;
 use crate::model::Model;

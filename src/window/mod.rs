@@ -9,6 +9,7 @@ pub mod hud;
 pub mod orbit;
 pub mod pick;
 pub mod report;
+pub mod scene;
 pub mod script;
 pub mod session;
 

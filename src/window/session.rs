@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
-use glam::{DVec3, Vec3};
+use glam::DVec3;
 
 use super::controls::{Action, Button, InputEvent, Modifiers, action_for};
 use super::drag::{Constraint, DragCommand, DragHandle, proxy_point};
@@ -14,24 +14,14 @@ use super::hud::{Hud, HudInfo};
 use super::orbit::Orbit;
 use super::pick::{Pick, pick, ray_through_pixel};
 use super::report::{DragRecord, WindowReport};
+use super::scene::{GrfMode, ground_arrows, spring_line};
 use super::script::WindowScript;
 use crate::model::{ForcePoint, Model};
 use crate::render::camera::ViewCamera;
 use crate::render::extract::Extractor;
-use crate::render::{Arrow, ArrowKind, Camera, Frame, Image, Primitive, Shape};
+use crate::render::{Camera, Frame, Image};
 use crate::runtime::{LatestSnapshot, RunControl};
 use crate::sim::snapshot::Snapshot;
-
-/// Colour of the drag's spring line and proxy, sRGB.
-const DRAG_COLOR: [f32; 3] = [1.0, 0.85, 0.1];
-
-/// Ground reaction arrows shown.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum GrfMode {
-    Total,
-    Split,
-    Off,
-}
 
 /// An active drag.
 #[derive(Clone, Copy, Debug)]
@@ -317,19 +307,7 @@ impl Session {
             .extractor
             .frame(&self.p.model, &self.snap, self.p.camera);
         frame.camera = self.orbit.camera(frame.focus);
-        if self.grf != GrfMode::Total {
-            frame.arrows.retain(|a| a.kind != ArrowKind::GroundReaction);
-        }
-        if self.grf == GrfMode::Split {
-            for w in self.snap.wheels.iter().filter(|w| w.in_contact) {
-                let normal = w.normal * w.normal_n;
-                for f in [normal, w.force - normal] {
-                    frame
-                        .arrows
-                        .push(Arrow::from_f64(w.point, f, ArrowKind::GroundReaction));
-                }
-            }
-        }
+        ground_arrows(&mut frame, &self.snap, self.grf);
         if let Some(g) = &self.grab {
             let at = self.snap.body_poses[g.pick.body].transform_point(g.pick.offset);
             frame
@@ -464,26 +442,4 @@ fn numbered(base: Option<&std::path::Path>, n: u32) -> PathBuf {
         }
         None => PathBuf::from(format!("coresim-screenshot-{n}.png")),
     }
-}
-
-/// The drag's spring line from the grabbed point `at` to the proxy, and the proxy as a small cube.
-fn spring_line(at: Vec3, proxy: Vec3) -> [Primitive; 2] {
-    let d = proxy - at;
-    let line = Primitive {
-        shape: Shape::Box {
-            half_extents: Vec3::new(0.5 * d.length().max(1e-4), 0.004, 0.004),
-        },
-        position: 0.5 * (at + proxy),
-        rotation: glam::Quat::from_rotation_arc(Vec3::X, d.try_normalize().unwrap_or(Vec3::X)),
-        color: DRAG_COLOR,
-    };
-    let marker = Primitive {
-        shape: Shape::Box {
-            half_extents: Vec3::splat(0.012),
-        },
-        position: proxy,
-        rotation: glam::Quat::IDENTITY,
-        color: DRAG_COLOR,
-    };
-    [line, marker]
 }
