@@ -42,8 +42,8 @@ fn pause_holds_simulated_time_and_steps_take_exactly_the_ticks_asked() {
     // Parked: the tick it will take next is the tick it stopped at.
     let at = control.advance_and_wait(0);
     assert!(at > 0, "it ran before the pause");
-    std::thread::sleep(Duration::from_millis(300));
-    assert_eq!(control.advance_and_wait(0), at, "paused: no tick in 300 ms");
+    std::thread::sleep(Duration::from_millis(600));
+    assert_eq!(control.advance_and_wait(0), at, "paused: no tick in 600 ms");
     assert_eq!(control.advance_and_wait(1), at + 1);
     assert_eq!(control.advance_and_wait(10), at + 11);
     assert_eq!(progress.load(Ordering::Relaxed), at + 11);
@@ -53,8 +53,10 @@ fn pause_holds_simulated_time_and_steps_take_exactly_the_ticks_asked() {
     control.stop();
     let outcome = running.join().unwrap();
     assert!(outcome.state.tick < 60_000, "stopped early");
-    let late = control.lateness().expect("paced ticks measured");
-    assert!(late.ticks > 0 && late.p999_s <= late.max_s);
+    // The pause is not counted as lateness: the pacer restarted its schedule on resume (without the
+    // restart the first tick after it would start 600 ms late).
+    let pacing = outcome.summary.pacing.expect("paced");
+    assert!(pacing.max_s < 0.5, "{pacing:?}");
 }
 
 #[test]

@@ -9,7 +9,7 @@ use std::time::Duration;
 use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
 use crate::render::Camera;
-use crate::runtime::{self, Pacing, Prepared, RunOptions};
+use crate::runtime::{self, Pacing, Prepared, RunOptions, Summary};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -44,6 +44,22 @@ pub struct Args {
     /// Frame size, pixels.
     #[arg(long, default_value = "640x480")]
     pub size: String,
+    /// A haptic device driving a virtual coupling to the rover: `udp:HOST:PORT` (wire format v1, see the
+    /// README; e.g. udp:127.0.0.1:47800) or `script:FILE.ron` (a trajectory, e.g.
+    /// assets/devices/push_tool.ron). Its reaction is rendered back to it.
+    #[arg(long, value_name = "udp:HOST:PORT|script:FILE.ron")]
+    pub device: Option<String>,
+    /// How the device is coupled (RON `Coupling(...)`: point, workspace scale/offset/rotation, gains,
+    /// force scale, homing, guidance); default: at the tool tip, 5× workspace, 2000 N/m.
+    #[arg(long, value_name = "FILE.ron", requires = "device")]
+    pub coupling: Option<PathBuf>,
+    /// Pin the physics thread to this CPU (with --realtime; a clear line when the OS refuses).
+    #[arg(long, value_name = "N")]
+    pub cpu: Option<usize>,
+    /// Run the physics thread at this SCHED_FIFO real-time priority, 1–99 (where the OS allows; a
+    /// clear line when it does not).
+    #[arg(long, value_name = "PRIORITY", value_parser = clap::value_parser!(i32).range(1..=99))]
+    pub rt: Option<i32>,
     /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
     /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.
     #[arg(long, value_name = "RUN.csv")]
@@ -62,11 +78,22 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    let prepared = load_prepared(&args.scenario, &args.overrides)?;
+    execute(&args, prepared, |summary| serde_json::json!(summary))
+}
+
+/// Runs `prepared` as `args` say: prints the summary, then calls `report` with it and writes what it
+/// returns as the summary JSON (`--summary`).
+pub fn execute(
+    args: &Args,
+    prepared: Prepared,
+    report: impl FnOnce(&Summary) -> serde_json::Value,
+) -> anyhow::Result<()> {
     let Prepared {
         model,
         script,
         start,
-    } = load_prepared(&args.scenario, &args.overrides)?;
+    } = prepared;
     let replay = match &args.replay {
         Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
         None => None,
@@ -77,7 +104,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             script,
             start,
         };
-        return super::window::run(&args, prepared, replay);
+        return super::window::run(args, prepared, replay);
     }
     let duration = match &replay {
         Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
@@ -106,10 +133,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
-    let ramped = replay.is_none() && script.pushes.iter().any(|p| p.ramp_s > 0.0);
-    let sources = match replay {
+    let ramped = replay.is_none() && !script.program.loads.is_empty();
+    let mut sources = match replay {
         Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
         None => script.sources()?,
+    };
+    let device = match &args.device {
+        Some(d) => {
+            let (source, report) =
+                super::device::device_source(&model, d, args.coupling.as_deref())?;
+            sources.push(Box::new(source));
+            Some(report)
+        }
+        None => None,
     };
     let mut running = runtime::run(
         model.clone(),
@@ -127,6 +163,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             latest: None,
             progress: Some(progress.clone()),
             control: None,
+            cpu: args.cpu,
+            rt_priority: args.rt,
         },
     )?;
     let bar = progress_bar(
@@ -148,11 +186,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         std::thread::sleep(Duration::from_millis(50));
     }
     bar.finish_and_clear();
-    let outcome = running.join()?;
+    let mut outcome = running.join()?;
+    if let Some(report) = device {
+        outcome.summary.device = Some(*report.lock().unwrap_or_else(|e| e.into_inner()));
+    }
     println!("{}", outcome.summary);
     if ramped && outcome.summary.slipped {
         println!(
-            "  note: under a ramp the force at slip includes what the ramp added while the wheels slid {:.1} mm;\n        \
+            "  note: under a rising push the force at slip includes what was added while the wheels slid {:.1} mm;\n        \
              the force the rover holds (ramp, then hold) is what `coresim sweep` bisects for",
             1e3 * outcome.summary.slip_threshold_m
         );
@@ -164,8 +205,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             outcome.summary.ticks
         );
     }
+    let json = report(&outcome.summary);
     if let Some(path) = &args.summary {
-        super::common::write_json(path, &outcome.summary)?;
+        super::common::write_json(path, &json)?;
         println!("  summary: {}", path.display());
     }
     if let Some(writer) = &frames {

@@ -1,7 +1,7 @@
 //! `coresim run --window`: the live simulation in a winit window (cargo feature `window`): drag to push,
 //! pause/step/reset, HUD; `--window-script` replays input in lockstep, `--window-screenshot` saves the
-//! last frame. The summary JSON gets a `window` section (frames, drags, the coupling force's history,
-//! pacing lateness).
+//! last frame. The summary JSON gets a `window` section (frames, drags, the coupling force's history)
+//! beside the run's own fields (its `pacing` has the physics thread's lateness).
 
 use super::run::Args;
 use crate::runtime::{Prepared, Replay};
@@ -24,6 +24,10 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
     use crate::runtime::{self, LatestSnapshot, Pacing, RunControl, RunOptions};
     use crate::window::{DragHandle, Session, SessionParts, WindowScript};
 
+    anyhow::ensure!(
+        args.device.is_none(),
+        "--device with --window: not supported yet (the window drives its own coupling by the mouse)"
+    );
     let Prepared {
         model,
         script,
@@ -76,6 +80,8 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
             latest: Some(latest.clone()),
             progress: None,
             control: Some(control.clone()),
+            cpu: args.cpu,
+            rt_priority: args.rt,
         },
     )?;
     let mut session = Session::new(SessionParts {
@@ -94,8 +100,7 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
     control.stop();
     let outcome = running.join()?;
     shown?;
-    let mut report = session.finish()?;
-    report.lateness = control.lateness();
+    let report = session.finish()?;
     println!("{}", outcome.summary);
     println!(
         "  window: {} frames at {:.1} frames/s ({}x{}); coupling peak {:.2} N, mean {:.2} N over {} ticks",
@@ -107,15 +112,8 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
         report.coupling.mean_magnitude_n,
         report.coupling.active_ticks
     );
-    if let Some(l) = &report.lateness {
-        println!(
-            "  pacing lateness over {} ticks: p50 {:.3} ms, p99 {:.3} ms, p99.9 {:.3} ms, max {:.3} ms",
-            l.ticks,
-            1e3 * l.p50_s,
-            1e3 * l.p99_s,
-            1e3 * l.p999_s,
-            1e3 * l.max_s
-        );
+    if let Some(p) = &outcome.summary.pacing {
+        println!("  {}", p.line());
     }
     if let Some(path) = &args.summary {
         let summary = WindowRunSummary {

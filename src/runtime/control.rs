@@ -8,11 +8,12 @@
 //! granted between two frames, so what a scripted window shows and does is keyed to simulated ticks and
 //! is the same on a loaded machine as on an idle one.
 
-pub use super::pacing_clock::LatenessStats;
-use super::pacing_clock::PacingClock;
-use crate::sim::Events;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use super::pacing::Pacer;
+use crate::sim::Events;
 
 /// Slowest and fastest pacing rates (simulated seconds per wall second).
 pub const MIN_RATE: f64 = 1.0 / 64.0;
@@ -37,8 +38,6 @@ struct Asked {
     resets: u64,
     /// Tick the physics thread is about to take (after its last gate).
     tick: u64,
-    /// The run's pacing lateness, once it has ended.
-    lateness: Option<LatenessStats>,
     /// The run's first break-away, slip and tip so far (published when they change).
     events: Events,
 }
@@ -70,8 +69,10 @@ pub struct RunControl {
 /// What the physics thread does next.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Gate {
-    /// Take the tick.
+    /// Take the tick, paced.
     Tick,
+    /// Take the tick at once (a step granted while paused).
+    Step,
     /// Restore the start state (and reset the sources), then come back to the gate.
     Reset,
     /// End the run now.
@@ -92,7 +93,6 @@ impl RunControl {
             finished: false,
             resets: 0,
             tick: 0,
-            lateness: None,
             events: Events::default(),
         };
         let attention = AtomicBool::new(asked.needs_attention());
@@ -181,11 +181,6 @@ impl RunControl {
         self.lock().finished
     }
 
-    /// The run's pacing lateness, once the run has ended (`None` before, or for an unpaced run).
-    pub fn lateness(&self) -> Option<LatenessStats> {
-        self.lock().lateness
-    }
-
     /// The run's first break-away, slip and tip so far.
     pub fn events(&self) -> Events {
         self.lock().events
@@ -216,13 +211,15 @@ impl RunControl {
     }
 
     /// Physics side, once before every tick: returns at once unless something was asked; parks while
-    /// paused with no ticks granted. `tick` is the tick about to be taken.
-    pub fn gate(&self, clock: &mut PacingClock, tick: u64) -> Gate {
+    /// paused with no ticks granted. `tick` is the tick about to be taken; `pacer` (a paced run's)
+    /// restarts its schedule after a pause or a rate change, at `base_period` / rate.
+    pub fn gate(&self, mut pacer: Option<&mut Pacer>, base_period: Duration, tick: u64) -> Gate {
         if !self.inner.attention.load(Ordering::Acquire) {
             return Gate::Tick;
         }
         let mut a = self.lock();
         a.tick = tick;
+        let mut restart = false;
         loop {
             if a.stop {
                 return Gate::Stop;
@@ -230,7 +227,6 @@ impl RunControl {
             if a.reset {
                 a.reset = false;
                 a.resets += 1;
-                clock.re_anchor();
                 self.inner
                     .attention
                     .store(a.needs_attention(), Ordering::Release);
@@ -238,19 +234,25 @@ impl RunControl {
             }
             if a.rate_changed {
                 a.rate_changed = false;
-                clock.set_rate(a.rate);
+                if let Some(p) = pacer.as_deref_mut() {
+                    p.set_period(base_period.div_f64(a.rate));
+                }
+                restart = true;
             }
             if !a.paused {
                 self.inner
                     .attention
                     .store(a.needs_attention(), Ordering::Release);
+                // After a pause or at a new rate the schedule starts at this tick, now.
+                if let (true, Some(p)) = (restart, pacer.as_deref_mut()) {
+                    p.restart(Instant::now(), tick);
+                }
                 return Gate::Tick;
             }
-            // Paused: granted ticks run unpaced, and the clock starts afresh on resume.
-            clock.re_anchor();
+            restart = true;
             if a.budget > 0 {
                 a.budget -= 1;
-                return Gate::Tick;
+                return Gate::Step;
             }
             a.parked = true;
             self.inner.changed.notify_all();
@@ -264,11 +266,10 @@ impl RunControl {
     }
 
     /// A guard the physics thread holds for the run: on drop (the run ended, also by a panic) it marks
-    /// the run finished with `clock`'s lateness and wakes anyone waiting.
+    /// the run finished and wakes anyone waiting.
     pub fn finish_guard(&self) -> FinishGuard {
         FinishGuard {
             control: self.clone(),
-            lateness: None,
         }
     }
 }
@@ -276,42 +277,27 @@ impl RunControl {
 /// See [`RunControl::finish_guard`].
 pub struct FinishGuard {
     control: RunControl,
-    lateness: Option<LatenessStats>,
-}
-
-impl FinishGuard {
-    /// Records the run's pacing lateness, published when the guard drops.
-    pub fn set_lateness(&mut self, clock: &PacingClock) {
-        self.lateness = clock.lateness();
-    }
 }
 
 impl Drop for FinishGuard {
     fn drop(&mut self) {
-        let lateness = self.lateness;
-        self.control.ask(|a| {
-            a.finished = true;
-            a.lateness = lateness;
-        });
+        self.control.ask(|a| a.finished = true);
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::runtime::Pacing;
-    use std::time::Duration;
 
     #[test]
     fn a_paused_gate_parks_until_a_step_is_granted() {
         let control = RunControl::new(true);
         let physics = control.clone();
         let handle = std::thread::spawn(move || {
-            let mut clock = PacingClock::new(Pacing::Free, Duration::from_millis(1));
             let mut tick = 0;
             loop {
-                match physics.gate(&mut clock, tick) {
-                    Gate::Tick => tick += 1,
+                match physics.gate(None, Duration::from_millis(1), tick) {
+                    Gate::Tick | Gate::Step => tick += 1,
                     Gate::Reset => tick = 0,
                     Gate::Stop => return tick,
                 }

@@ -3,13 +3,14 @@
 
 mod batch;
 pub mod control;
+mod device_source;
 mod force_source;
 mod latest;
 pub mod load_columns;
-mod pacing;
-mod pacing_clock;
+pub mod pacing;
 mod physics_thread;
 mod prepare;
+mod program_source;
 mod recorder;
 mod replay;
 mod script;
@@ -17,12 +18,14 @@ mod summary;
 mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
-pub use control::{LatenessStats, RunControl};
+pub use control::RunControl;
+pub use device_source::{Device, DeviceReport, DeviceSource};
 pub use force_source::{ForceSource, ScriptedPush};
 pub use latest::LatestSnapshot;
 pub use pacing::Pacing;
 pub use physics_thread::{RunError, RunOptions, RunOutcome, Running, run};
 pub use prepare::{Prepared, prepare, prepare_file};
+pub use program_source::{ProgramSource, point_at, resolve as resolve_load_point};
 pub use recorder::{CsvRecorder, csv_header};
 pub use replay::{Replay, ReplayError};
 pub use script::{Push, RunScript};

@@ -3,15 +3,14 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::mpsc::{Receiver, sync_channel};
+use std::sync::mpsc::{Receiver, TrySendError, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
 use super::control::{Gate, RunControl};
 use super::force_source::ForceSource;
 use super::latest::LatestSnapshot;
-use super::pacing::Pacing;
-use super::pacing_clock::PacingClock;
+use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
 use super::summary::Summary;
 use crate::model::Model;
@@ -36,6 +35,10 @@ pub struct RunOptions {
     pub progress: Option<Arc<AtomicU64>>,
     /// Pause, step, reset, pacing rate and stop, checked once per tick (a window's controls).
     pub control: Option<RunControl>,
+    /// Pin the physics thread to this CPU.
+    pub cpu: Option<usize>,
+    /// Run the physics thread at this SCHED_FIFO priority (1–99).
+    pub rt_priority: Option<i32>,
 }
 
 impl RunOptions {
@@ -49,6 +52,8 @@ impl RunOptions {
             latest: None,
             progress: None,
             control: None,
+            cpu: None,
+            rt_priority: None,
         }
     }
 }
@@ -141,24 +146,41 @@ pub fn run(
                     (Some(tx), Some(handle))
                 }
             };
+            let pinning = opts.cpu.map(|cpu| match super::pacing::pin_to_cpu(cpu) {
+                Ok(()) => format!("pinned to CPU {cpu}"),
+                Err(refused) => format!("not pinned: {refused}"),
+            });
+            let priority =
+                opts.rt_priority
+                    .map(|p| match super::pacing::set_realtime_priority(p) {
+                        Ok(()) => format!("at SCHED_FIFO priority {p}"),
+                        Err(refused) => format!("at normal priority: {refused}"),
+                    });
             let start_base = state.base;
             let start = Instant::now();
             let end_tick = state.tick + opts.ticks;
             let mut divergence = None;
             let mut input_error = None;
-            let mut clock = PacingClock::new(opts.pacing, model.tick);
+            let mut pacer = (opts.pacing == Pacing::Realtime)
+                .then(|| Pacer::new(PacerConfig::for_period(model.tick), start, state.tick));
+            let mut frames_dropped = 0u64;
             // Under control, the start state is kept for resets (a copy, not an allocation per tick).
             let restart = opts.control.as_ref().map(|_| state.clone());
-            let mut finished = opts.control.as_ref().map(RunControl::finish_guard);
+            let _finished = opts.control.as_ref().map(RunControl::finish_guard);
             let mut c_events = state.events;
             while state.tick < end_tick {
+                let mut paced = pacer.is_some();
                 if let (Some(c), Some(restart)) = (&opts.control, &restart) {
-                    match c.gate(&mut clock, state.tick) {
+                    match c.gate(pacer.as_mut(), model.tick, state.tick) {
                         Gate::Tick => {}
+                        Gate::Step => paced = false,
                         Gate::Stop => break,
                         Gate::Reset => {
                             state.clone_from(restart);
                             sources.iter_mut().for_each(|s| s.reset());
+                            if let Some(p) = pacer.as_mut() {
+                                p.restart(Instant::now(), state.tick);
+                            }
                             if let Some(latest) = &opts.latest {
                                 latest.offer(&state.snapshot);
                             }
@@ -166,7 +188,9 @@ pub fn run(
                         }
                     }
                 }
-                clock.wait(state.tick);
+                if let Some(p) = pacer.as_mut().filter(|_| paced) {
+                    p.wait(state.tick);
+                }
                 match tick_once(&model, &mut state, &mut sources) {
                     Ok(()) => {}
                     Err(TickError::Diverged(d)) => {
@@ -192,9 +216,23 @@ pub fn run(
                 }
                 if let (Some(tx), Some(every)) = (&tap_tx, opts.tap_every)
                     && snap.tick.is_multiple_of(every)
-                    && tx.send(*snap).is_err()
                 {
-                    break;
+                    // Paced, a slow consumer costs frames, never ticks; free-running, it is waited
+                    // for, so headless frames are all there and deterministic.
+                    let sent = if pacer.is_some() {
+                        match tx.try_send(*snap) {
+                            Err(TrySendError::Full(_)) => {
+                                frames_dropped += 1;
+                                Ok(())
+                            }
+                            other => other.map_err(|_| ()),
+                        }
+                    } else {
+                        tx.send(*snap).map_err(|_| ())
+                    };
+                    if sent.is_err() {
+                        break;
+                    }
                 }
                 if let Some(latest) = &opts.latest {
                     latest.offer(snap);
@@ -204,9 +242,6 @@ pub fn run(
                 }
             }
             let wall_s = start.elapsed().as_secs_f64();
-            if let Some(f) = &mut finished {
-                f.set_lateness(&clock);
-            }
             drop(rec_tx);
             if let Some(w) = writer {
                 w.join().map_err(|_| RunError::Panicked)??;
@@ -214,13 +249,17 @@ pub fn run(
             if let Some(e) = input_error {
                 return Err(e);
             }
-            let summary = Summary::new(
+            let mut summary = Summary::new(
                 &model,
                 &start_base,
                 &state,
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );
+            summary.pacing = pacer.map(|p| p.report());
+            summary.frames_dropped = frames_dropped;
+            summary.cpu_pinning = pinning;
+            summary.rt_priority = priority;
             Ok(RunOutcome {
                 summary,
                 state,

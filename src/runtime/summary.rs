@@ -83,6 +83,17 @@ pub struct Summary {
     pub realtime_factor: f64,
     /// The diagnosis if the run diverged.
     pub diverged: Option<String>,
+    /// Start lateness of the paced ticks (`--realtime`, `--window`); null for a free-running run.
+    pub pacing: Option<super::pacing::PacingReport>,
+    /// Frames a paced run did not hand to a renderer that was still busy (ticks are never held back
+    /// for frames).
+    pub frames_dropped: u64,
+    /// `--cpu`: whether the physics thread was pinned, or why not.
+    pub cpu_pinning: Option<String>,
+    /// `--rt`: the physics thread's scheduling, or why it stayed at normal priority.
+    pub rt_priority: Option<String>,
+    /// The haptic device's figures (`--device`).
+    pub device: Option<super::DeviceReport>,
 }
 
 impl Summary {
@@ -126,6 +137,11 @@ impl Summary {
                 f64::INFINITY
             },
             diverged,
+            pacing: None,
+            frames_dropped: 0,
+            cpu_pinning: None,
+            rt_priority: None,
+            device: None,
         }
     }
 }
@@ -227,6 +243,40 @@ impl std::fmt::Display for Summary {
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;
+        }
+        if let Some(p) = &self.pacing {
+            writeln!(f, "  {}", p.line())?;
+        }
+        for p in self.cpu_pinning.iter().chain(&self.rt_priority) {
+            writeln!(f, "  physics thread {p}")?;
+        }
+        if let Some(d) = &self.device {
+            writeln!(
+                f,
+                "  device: coupled {} ticks; peak force on the rover {:.2} N, on the device {:.2} N ({} ticks at its limit)",
+                d.coupled_ticks, d.peak_rover_force_n, d.peak_device_force_n, d.saturated_ticks
+            )?;
+            if let Some(l) = &d.link {
+                writeln!(
+                    f,
+                    "  device link: {} datagrams, {} accepted, dropped {} short / {} wrong magic / {} malformed / {} stale; {} timeouts; {} replies",
+                    l.received,
+                    l.accepted,
+                    l.short,
+                    l.wrong_magic,
+                    l.malformed,
+                    l.stale,
+                    l.timeouts,
+                    l.replies
+                )?;
+            }
+        }
+        if self.frames_dropped > 0 {
+            writeln!(
+                f,
+                "  {} frames dropped: the renderer fell behind the paced physics",
+                self.frames_dropped
+            )?;
         }
         write!(
             f,

@@ -1,6 +1,6 @@
 //! What a window session did, for the run's summary JSON (`window` beside the run's own fields): frames
 //! and frame rate, resets, each drag (what was grabbed, where, where the proxy ended), the coupling
-//! force's history and the pacing lateness.
+//! force's history (the physics pacing is the run's own `pacing`).
 
 use glam::DVec3;
 use serde::Serialize;
@@ -8,7 +8,6 @@ use serde::Serialize;
 use super::drag::{Constraint, CouplingStats, DRAG_DAMPING_NS_PER_M, DRAG_STIFFNESS_N_PER_M};
 use super::pick::Pick;
 use crate::model::Model;
-use crate::runtime::LatenessStats;
 
 /// One drag, press to release.
 #[derive(Clone, Debug, Serialize)]
@@ -73,8 +72,6 @@ pub struct WindowReport {
     /// The coupling force on the rover over all drags.
     pub coupling: CouplingStats,
     pub drags: Vec<DragRecord>,
-    /// How late the physics started its paced ticks (`None` in lockstep: unpaced).
-    pub lateness: Option<LatenessStats>,
     /// The last frame, saved here.
     pub screenshot: Option<String>,
 }

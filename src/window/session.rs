@@ -424,7 +424,6 @@ impl Session {
             resets: self.p.control.resets(),
             coupling: self.p.drag.stats(),
             drags: self.drags,
-            lateness: None,
             screenshot: self.p.screenshot.as_ref().map(|p| p.display().to_string()),
         };
         Ok(report)
