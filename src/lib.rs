@@ -18,6 +18,8 @@ pub mod image_io;
 pub mod input;
 pub mod math;
 pub mod model;
+pub mod number;
+pub mod output;
 pub mod plot;
 pub mod render;
 pub mod runtime;

@@ -27,12 +27,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--max {}: must be > 0",
         args.max
     );
+    super::outputs::min_mass_plan(&args).prepare()?;
     let file = args.scenario.display().to_string();
     let s = scenario::load(&args.scenario)?;
     let steps = ((args.max / args.resolution).log2().ceil() as u64).max(1) + 2;
     let bar = progress_bar(steps, "bisecting the rover mass");
     let answer = min_mass(&s, &file, args.max, args.resolution, || bar.inc(1))?;
     bar.finish_and_clear();
+    if let Some(path) = &args.json {
+        write_json(path, &answer)?;
+    }
     println!("{}", s.name);
     match &answer.failure_below {
         Some(failure) => {
@@ -49,7 +53,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         ),
     }
     if let Some(path) = &args.json {
-        write_json(path, &answer)?;
         println!("  wrote {}", path.display());
     }
     Ok(())

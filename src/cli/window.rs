@@ -64,6 +64,8 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
     let model = Arc::new(model);
     let latest = LatestSnapshot::default();
     let control = RunControl::new(lockstep);
+    // SIGINT/SIGTERM: the physics stops at a tick boundary and the window closes.
+    let stop = runtime::StopFlag::on_signals()?;
     let running = runtime::run(
         model.clone(),
         start.clone(),
@@ -80,6 +82,7 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
             latest: Some(latest.clone()),
             progress: None,
             control: Some(control.clone()),
+            stop: Some(stop.clone()),
             cpu: args.cpu,
             rt_priority: args.rt,
         },
@@ -94,6 +97,7 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
         size,
         script: window_script,
         screenshot: args.window_screenshot.clone(),
+        interrupt: Some(stop),
     });
     let shown = crate::render::window::show(size.0, size.1, &model.name, &mut session);
     // However the window ended (closed, script done, error), stop the physics and report.

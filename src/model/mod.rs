@@ -2,6 +2,7 @@
 
 mod compile;
 pub mod layout;
+pub mod plausibility;
 mod rover;
 mod terrain;
 mod validate;

@@ -8,7 +8,9 @@ use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
 use super::control::{Gate, RunControl};
+use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
+use super::interrupt::StopFlag;
 use super::latest::LatestSnapshot;
 use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
@@ -35,6 +37,9 @@ pub struct RunOptions {
     pub progress: Option<Arc<AtomicU64>>,
     /// Pause, step, reset, pacing rate and stop, checked once per tick (a window's controls).
     pub control: Option<RunControl>,
+    /// Stop at the next tick boundary once this is raised (SIGINT/SIGTERM); the outcome is then
+    /// marked interrupted.
+    pub stop: Option<StopFlag>,
     /// Pin the physics thread to this CPU.
     pub cpu: Option<usize>,
     /// Run the physics thread at this SCHED_FIFO priority (1–99).
@@ -52,6 +57,7 @@ impl RunOptions {
             latest: None,
             progress: None,
             control: None,
+            stop: None,
             cpu: None,
             rt_priority: None,
         }
@@ -169,6 +175,9 @@ pub fn run(
             let _finished = opts.control.as_ref().map(RunControl::finish_guard);
             let mut c_events = state.events;
             while state.tick < end_tick {
+                if opts.stop.as_ref().is_some_and(StopFlag::requested) {
+                    break;
+                }
                 let mut paced = pacer.is_some();
                 if let (Some(c), Some(restart)) = (&opts.control, &restart) {
                     match c.gate(pacer.as_mut(), model.tick, state.tick) {
@@ -256,6 +265,10 @@ pub fn run(
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );
+            summary.interrupted = divergence.is_none()
+                && state.tick < end_tick
+                && opts.stop.as_ref().is_some_and(StopFlag::requested);
+            summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
             summary.pacing = pacer.map(|p| p.report());
             summary.frames_dropped = frames_dropped;
             summary.cpu_pinning = pinning;

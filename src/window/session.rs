@@ -20,7 +20,7 @@ use crate::model::{ForcePoint, Model};
 use crate::render::camera::ViewCamera;
 use crate::render::extract::Extractor;
 use crate::render::{Camera, Frame, Image};
-use crate::runtime::{LatestSnapshot, RunControl};
+use crate::runtime::{LatestSnapshot, RunControl, StopFlag};
 use crate::sim::snapshot::Snapshot;
 
 /// An active drag.
@@ -43,6 +43,8 @@ pub struct SessionParts {
     pub script: Option<WindowScript>,
     /// Where F12 screenshots go (numbered beside it) and where the last frame is saved at the end.
     pub screenshot: Option<PathBuf>,
+    /// A signal asked the run to stop: the window closes.
+    pub interrupt: Option<StopFlag>,
 }
 
 /// See the module docs.
@@ -277,6 +279,9 @@ impl Session {
             for i in 0..self.due.len() {
                 self.handle(self.due[i]);
             }
+        }
+        if self.p.interrupt.as_ref().is_some_and(StopFlag::requested) {
+            self.act(Action::Quit);
         }
         if self.closing {
             return None;
