@@ -16,7 +16,7 @@ pub mod ground;
 mod image;
 mod instances;
 mod mesh;
-mod overlay;
+pub(crate) mod overlay;
 pub mod palette;
 mod pipeline;
 mod readback;

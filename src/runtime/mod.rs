@@ -2,6 +2,7 @@
 //! Only this module sleeps; the simulation itself never knows about wall-clock time.
 
 mod batch;
+pub mod control;
 mod coring;
 mod coring_text;
 mod device_source;
@@ -21,6 +22,7 @@ mod summary;
 mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
+pub use control::RunControl;
 pub use coring::{CoreQuality, CoringMonitor, CoringSummary, Reason, Verdict};
 pub use device_source::{Device, DeviceReport, DeviceSource};
 pub use diagnosis::{fell_behind, likely_cause};

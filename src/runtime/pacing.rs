@@ -174,6 +174,21 @@ impl Pacer {
         }
     }
 
+    /// Starts the schedule afresh with `tick` due at `now`: after a pause, a reset or a rate change
+    /// (run control), so the time away is not caught up. Not counted as a re-anchoring.
+    pub fn restart(&mut self, now: Instant, tick: u64) {
+        self.anchor = now;
+        self.anchor_tick = tick;
+        self.late_run = 0;
+    }
+
+    /// Sets the tick length (slow motion or speed-up); call [`Pacer::restart`] with it.
+    pub fn set_period(&mut self, period: Duration) {
+        self.config.period = period;
+        self.config.spin_margin = DEFAULT_SPIN_MARGIN.min(period);
+        self.config.late_threshold = period / 10;
+    }
+
     /// When `tick` is due on the current schedule.
     pub fn deadline(&self, tick: u64) -> Instant {
         deadline(

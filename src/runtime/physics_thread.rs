@@ -7,6 +7,7 @@ use std::sync::mpsc::{Receiver, TrySendError, sync_channel};
 use std::time::Instant;
 
 use super::batch::{TickError, tick_once};
+use super::control::{Gate, RunControl};
 use super::coring::CoringMonitor;
 use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
@@ -35,6 +36,8 @@ pub struct RunOptions {
     pub latest: Option<LatestSnapshot>,
     /// Ticks done so far, for progress display.
     pub progress: Option<Arc<AtomicU64>>,
+    /// Pause, step, reset, pacing rate and stop, checked once per tick (a window's controls).
+    pub control: Option<RunControl>,
     /// Stop at the next tick boundary once this is raised (SIGINT/SIGTERM); the outcome is then
     /// marked interrupted.
     pub stop: Option<StopFlag>,
@@ -56,6 +59,7 @@ impl RunOptions {
             tap_every: None,
             latest: None,
             progress: None,
+            control: None,
             stop: None,
             coring: None,
             cpu: None,
@@ -170,11 +174,34 @@ pub fn run(
             let mut pacer = (opts.pacing == Pacing::Realtime)
                 .then(|| Pacer::new(PacerConfig::for_period(model.tick), start, state.tick));
             let mut frames_dropped = 0u64;
+            // Under control, the start state is kept for resets (a copy, not an allocation per tick).
+            let restart = opts.control.as_ref().map(|_| state.clone());
+            let _finished = opts.control.as_ref().map(RunControl::finish_guard);
+            let mut c_events = state.events;
             while state.tick < end_tick {
                 if opts.stop.as_ref().is_some_and(StopFlag::requested) {
                     break;
                 }
-                if let Some(p) = pacer.as_mut() {
+                let mut paced = pacer.is_some();
+                if let (Some(c), Some(restart)) = (&opts.control, &restart) {
+                    match c.gate(pacer.as_mut(), model.tick, state.tick) {
+                        Gate::Tick => {}
+                        Gate::Step => paced = false,
+                        Gate::Stop => break,
+                        Gate::Reset => {
+                            state.clone_from(restart);
+                            sources.iter_mut().for_each(|s| s.reset());
+                            if let Some(p) = pacer.as_mut() {
+                                p.restart(Instant::now(), state.tick);
+                            }
+                            if let Some(latest) = &opts.latest {
+                                latest.offer(&state.snapshot);
+                            }
+                            continue;
+                        }
+                    }
+                }
+                if let Some(p) = pacer.as_mut().filter(|_| paced) {
                     p.wait(state.tick);
                 }
                 match tick_once(&model, &mut state, &mut sources) {
@@ -190,6 +217,12 @@ pub fn run(
                 }
                 if let Some(c) = &mut opts.coring {
                     c.observe(&model, &state);
+                }
+                if let Some(c) = &opts.control
+                    && c_events != state.events
+                {
+                    c_events = state.events;
+                    c.publish_events(&c_events);
                 }
                 let snap = &state.snapshot;
                 if let Some(tx) = &rec_tx

@@ -22,6 +22,8 @@ pub use crate::model::PRESS_ON_S;
 #[derive(Clone, Debug)]
 pub struct ToolSource {
     corer: Corer,
+    /// The tool model as it starts, for a reset.
+    fresh: Corer,
     start_s: f64,
     /// Tool tip (m, world) and axis when coring began.
     hole: Option<(DVec3, DVec3)>,
@@ -34,8 +36,10 @@ pub struct ToolSource {
 impl ToolSource {
     /// The tool of `spec`, starting to press at `start_s` (s).
     pub fn new(spec: &ToolSpec, start_s: f64) -> Result<Self, ToolParamError> {
+        let corer = Corer::new(spec)?;
         Ok(Self {
-            corer: Corer::new(spec)?,
+            fresh: corer.clone(),
+            corer,
             start_s,
             hole: None,
             off_rock: false,
@@ -97,5 +101,11 @@ impl ForceSource for ToolSource {
             force,
             torque: -x * (load.torque_nm * k),
         })
+    }
+
+    fn reset(&mut self) {
+        self.corer.clone_from(&self.fresh);
+        self.hole = None;
+        self.off_rock = false;
     }
 }
