@@ -83,6 +83,7 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
             progress: None,
             control: Some(control.clone()),
             stop: Some(stop.clone()),
+            coring: script.coring_monitor(&model),
             cpu: args.cpu,
             rt_priority: args.rt,
         },
