@@ -222,11 +222,13 @@ mod tests {
 
     #[test]
     fn the_ray_through_a_pixel_passes_through_the_world_point_drawn_there() {
-        let mut frame = Frame::default();
-        frame.camera = Camera::Free {
-            eye: Vec3::new(2.0, 1.5, 1.0),
-            target: Vec3::new(0.0, 0.0, 0.3),
-            fov_y_deg: 40.0,
+        let frame = Frame {
+            camera: Camera::Free {
+                eye: Vec3::new(2.0, 1.5, 1.0),
+                target: Vec3::new(0.0, 0.0, 0.3),
+                fov_y_deg: 40.0,
+            },
+            ..Frame::default()
         };
         let cam = ViewCamera::new(&frame, 640, 480);
         let world = Vec3::new(0.3, -0.2, 0.4);
