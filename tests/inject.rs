@@ -21,22 +21,31 @@ const SEVERAL: &str = r#"Program(loads: [
     Load(name: "elbow", point: Body(name: "arm_elbow", offset_m: (0.1, 0.0, 0.0)), frame: Body, force: [Step(start_s: 0.3, value: (0.0, 0.0, -7.0))]),
 ])"#;
 
+/// `coresim inject` on the default scenario with `script` for `duration` s, writing the summary JSON.
+fn inject(
+    script: &std::path::Path,
+    duration: &str,
+    summary: &std::path::Path,
+) -> std::process::Output {
+    coresim(&[
+        "inject",
+        common::asset("rocky8_flat.ron").to_str().unwrap(),
+        "--script",
+        script.to_str().unwrap(),
+        "--duration",
+        duration,
+        "--summary",
+        summary.to_str().unwrap(),
+    ])
+}
+
 #[test]
 fn several_loads_at_several_points_are_carried_by_the_ground_in_static_equilibrium() {
     let dir = common::scratch("inject_balance");
     let script = dir.join("several.ron");
     std::fs::write(&script, SEVERAL).unwrap();
     let summary = dir.join("s.json");
-    let out = coresim(&[
-        "inject",
-        common::asset("rocky8_flat.ron").to_str().unwrap(),
-        "--script",
-        script.to_str().unwrap(),
-        "--duration",
-        "3",
-        "--summary",
-        summary.to_str().unwrap(),
-    ]);
+    let out = inject(&script, "3", &summary);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
         out.status.success(),
@@ -82,16 +91,7 @@ fn a_ramp_program_at_the_tool_tip_slips_at_the_force_the_sweep_finds() {
         )
         .unwrap();
         let summary = dir.join(format!("ramp_{f}.json"));
-        let out = coresim(&[
-            "inject",
-            common::asset("rocky8_flat.ron").to_str().unwrap(),
-            "--script",
-            script.to_str().unwrap(),
-            "--duration",
-            "5",
-            "--summary",
-            summary.to_str().unwrap(),
-        ]);
+        let out = inject(&script, "5", &summary);
         assert!(
             out.status.success(),
             "{}",

@@ -3,9 +3,8 @@
 
 mod common;
 
-use coresim::math::DVec3;
-use coresim::model::{ForcePoint, TractionLaw};
-use coresim::runtime::{Prepared, Push};
+use coresim::model::TractionLaw;
+use coresim::runtime::Prepared;
 use coresim::soil::{Rover, SoilSpec, rover_traction_n};
 
 fn on_soil(name: &str) -> Prepared {
@@ -14,14 +13,7 @@ fn on_soil(name: &str) -> Prepared {
     common::prepared_from(&s, name)
 }
 
-fn chassis_pull(force_n: f64) -> Push {
-    Push {
-        point: ForcePoint::Chassis,
-        force_n: DVec3::new(-force_n, 0.0, 0.0),
-        start_s: 0.5,
-        ramp_s: 2.0,
-    }
-}
+use common::chassis_pull;
 
 fn slips(p: &Prepared, force_n: f64) -> bool {
     common::run(p, Some(chassis_pull(force_n)), 5.0, |_| {})

@@ -3,20 +3,12 @@
 
 mod common;
 
-use coresim::math::DVec3;
+use coresim::model::TractionLaw;
 use coresim::model::layout::WHEEL_NAMES;
-use coresim::model::{ForcePoint, TractionLaw};
-use coresim::runtime::{Prepared, Push};
+use coresim::runtime::Prepared;
 use coresim::sim::State;
 
-fn chassis_pull(force_n: f64) -> Push {
-    Push {
-        point: ForcePoint::Chassis,
-        force_n: DVec3::new(-force_n, 0.0, 0.0),
-        start_s: 0.5,
-        ramp_s: 2.0,
-    }
-}
+use common::chassis_pull;
 
 fn pulled(p: &Prepared, force_n: f64) -> State {
     common::run(p, Some(chassis_pull(force_n)), 5.0, |_| {})

@@ -136,9 +136,8 @@ pub enum ParseError {
 
 /// Rebuilds the inputs from the input fields `fields` (in [`header`] order).
 pub fn parse_fields(model: &Model, fields: &[&str], inputs: &mut Inputs) -> Result<(), ParseError> {
-    let names = header();
     let bad = |i: usize, reason| ParseError::Field {
-        column: names[i].clone(),
+        column: header().swap_remove(i),
         value: fields[i].to_string(),
         reason,
     };

@@ -53,6 +53,16 @@ pub fn tool_push(force: DVec3) -> Push {
     }
 }
 
+/// A backward pull on the chassis of `force_n` (N), ramped in over 2 s from t = 0.5 s.
+pub fn chassis_pull(force_n: f64) -> Push {
+    Push {
+        point: ForcePoint::Chassis,
+        force_n: DVec3::new(-force_n, 0.0, 0.0),
+        start_s: 0.5,
+        ramp_s: 2.0,
+    }
+}
+
 /// Runs the `coresim` binary as a user would.
 pub fn coresim(args: &[&str]) -> std::process::Output {
     std::process::Command::new(env!("CARGO_BIN_EXE_coresim"))
