@@ -56,14 +56,17 @@ fn the_osc_holds_a_50_n_preload_on_the_rock_and_the_ground_carries_weight_minus_
 
 #[test]
 fn vertical_coring_under_osc_unloads_the_wheels_by_the_preload() {
+    // The bundled vertical scenario: the cored rock is a terrain rock (a block) under the tool.
     let mut s = common::scenario("rocky8_core_vertical.ron");
     s.tool = None;
-    s.arm.controller = ControllerSpec::Osc(coresim::scenario::OscSpec {
-        preload_n: Some(50.0),
-        ..Default::default()
-    });
-    s.rock = Some(Default::default());
+    if let ControllerSpec::Osc(o) = &mut s.arm.controller {
+        o.preload_n = Some(50.0);
+    }
     let p = common::prepared_from(&s, "vertical_press");
+    assert_eq!(
+        p.model.rock.as_ref().and_then(|r| r.terrain_index()),
+        Some(0)
+    );
     let (rock, grf, _) = means(&p, 2.5);
     let weight = p.model.weight_n();
     eprintln!("vertical: rock on tool {rock:.4?} N, ΣGRF {grf:.4?} N, weight {weight:.3} N");

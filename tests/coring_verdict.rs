@@ -5,13 +5,18 @@ mod common;
 
 use std::process::Command;
 
-/// Runs `coresim run SCENARIO ARGS… --summary FILE` and returns (stdout, the summary JSON).
+/// Runs `coresim run SCENARIO ARGS… --summary FILE` on a bundled scenario and returns (stdout, the
+/// summary JSON).
 fn run(scenario: &str, args: &[&str], name: &str) -> (String, serde_json::Value) {
+    run_file(&common::asset(scenario), args, name)
+}
+
+fn run_file(scenario: &std::path::Path, args: &[&str], name: &str) -> (String, serde_json::Value) {
     let dir = common::scratch(name);
     let summary = dir.join("summary.json");
     let out = Command::new(env!("CARGO_BIN_EXE_coresim"))
         .arg("run")
-        .arg(common::asset(scenario))
+        .arg(scenario)
         .args(args)
         .arg("--summary")
         .arg(&summary)
@@ -81,8 +86,35 @@ fn the_slip_event_is_held_with_accommodation_and_aborted_without_it() {
 }
 
 #[test]
-fn a_rotary_attempt_that_slips_off_the_rock_is_aborted_for_slip_with_the_loads_before() {
+fn the_honeybee_over_the_slip_limit_holds_its_hole_but_the_rock_gets_only_what_the_ground_reacts() {
+    // 155 N commanded; this pose's slip limit is ≈ 106 N: the rover slides back while the arm extends
+    // after it (the hole holds), and from then on the rock gets what the wheels' friction reacts.
     let (text, s) = run("rocky8_core_horizontal_rotary.ron", &[], "rotary");
+    assert!(s["slipped"].as_bool().expect("bool"), "{text}");
+    assert_eq!(s["coring"]["verdict"], "held", "{text}");
+    assert_eq!(f(&s, &["coring", "preload_n"]), 155.0);
+    let axial = f(&s, &["coring", "axial_force_n"]);
+    let grf_x = s["coring"]["grf_sum_n"][0].as_f64().expect("number");
+    assert!(
+        axial < 0.95 * 155.0 && axial > 90.0,
+        "the rock got {axial:.2} N"
+    );
+    assert!(
+        (axial - grf_x).abs() < 0.02 * axial,
+        "what the rock gets ({axial:.2} N) is what the ground reacts ({grf_x:.2} N)"
+    );
+    assert!(
+        text.contains(&format!("the rock got {axial:.1} N of the 155.0 N preload")),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_rotary_attempt_that_slips_off_the_rock_is_aborted_for_slip_with_the_loads_before() {
+    // The ideal tool force on the extended arm under the joint PD: nothing follows the sliding rover.
+    let path = common::scratch("honeybee_ideal").join("honeybee.ron");
+    std::fs::write(&path, common::HONEYBEE_IDEAL_FORCE_RON).unwrap();
+    let (text, s) = run_file(&path, &[], "honeybee_ideal_run");
     assert_eq!(s["coring"]["verdict"], "aborted", "{text}");
     assert_eq!(s["coring"]["reason"], "slip", "{text}");
     // While coring, before the abort, the wheels carried the 155 N preload's reaction.
@@ -97,7 +129,7 @@ fn a_rotary_attempt_that_slips_off_the_rock_is_aborted_for_slip_with_the_loads_b
 fn accommodation_needs_the_operational_space_controller() {
     let out = Command::new(env!("CARGO_BIN_EXE_coresim"))
         .arg("run")
-        .arg(common::asset("rocky8_core_horizontal.ron"))
+        .arg(common::asset("rocky8_flat.ron"))
         .args(["--accommodation", "on"])
         .output()
         .expect("coresim runs");

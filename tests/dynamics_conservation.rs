@@ -475,9 +475,8 @@ fn save_continue_restore_continue_is_bit_identical_with_the_tool_in_the_loop() {
     // Honeybee rotary-friction at 155 N on the extended arm: from 0.5 s the tool presses on; the rover
     // slides back and pulls the tool out of the hole during the continued stretch. The run state is the
     // State *and* the tool source (drill, drive and mount state, the hole, whether it left the rock).
-    let path = common::asset("rocky8_core_horizontal_rotary.ron");
-    let scenario = coresim::scenario::load(&path).expect("bundled scenario parses");
-    let p = coresim::runtime::prepare(&scenario, &path.display().to_string()).expect("compiles");
+    let scenario = common::honeybee_ideal_force();
+    let p = common::prepared_from(&scenario, "honeybee");
     let model = &p.model;
     let spec = scenario.tool.as_ref().expect("the scenario names a tool");
     let tool = Arc::new(Mutex::new(

@@ -443,6 +443,7 @@ const OPTIONAL_KEYS: &[&str] = &[
     "paper_slope",
     "quasi_static_n",
     "pacing",
+    "preload_n",
     "cpu_pinning",
     "rt_priority",
     "device",

@@ -70,3 +70,25 @@ fn a_tick_under_the_operational_space_controller_on_the_rock_does_not_allocate()
         "allocations during 2500 OSC ticks on the rock"
     );
 }
+
+#[test]
+fn a_tick_coring_a_terrain_rock_does_not_allocate() {
+    // The cored rock is one of the terrain's rocks (a parry3d hull): the tip against its faces, the arm's
+    // points against the ground and the other rocks.
+    let p = common::prepared("rocky8_core_vertical.ron");
+    let mut sources = p.script.sources().expect("tool");
+    let (model, mut state) = (p.model, p.start);
+    let (allocations, ()) = allocations_during(|| {
+        for _ in 0..2000 {
+            coresim::runtime::tick_once(&model, &mut state, &mut sources).expect("tick");
+        }
+    });
+    assert!(
+        state.snapshot.rock.in_contact,
+        "the tool was on the rock while counting"
+    );
+    assert_eq!(
+        allocations, 0,
+        "allocations during 2000 ticks on a terrain rock"
+    );
+}

@@ -9,7 +9,8 @@ use common::coresim;
 fn a_replayed_record_is_bit_identical_to_the_original() {
     let dir = common::scratch("replay");
     let (a, b) = (dir.join("a.csv"), dir.join("b.csv"));
-    let scenario = common::asset("rocky8_core_horizontal_rotary.ron");
+    let scenario = dir.join("honeybee.ron");
+    std::fs::write(&scenario, common::HONEYBEE_IDEAL_FORCE_RON).unwrap();
     let s = scenario.to_str().unwrap();
     let first = coresim(&[
         "run",

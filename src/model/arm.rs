@@ -3,6 +3,7 @@
 use super::layout::{ARM_JOINTS, DOF_COUNT};
 use super::limits::Limits;
 use super::rock::Rock;
+use super::terrain::Terrain;
 use super::validate::Checker;
 use crate::control::{Anchor, ArmController, ForceTask, JointPd, Osc};
 use crate::dynamics::{Kinematics, NV, Tree, forward};
@@ -16,6 +17,7 @@ pub const PRESS_ON_S: f64 = 0.5;
 /// What `compile` needs to know of the rover to build the arm's parts.
 pub struct ArmContext<'a> {
     pub tree: &'a Tree,
+    pub terrain: &'a Terrain,
     pub tool_body: usize,
     /// Tool tip in the tool body's frame, m.
     pub tip: DVec3,
@@ -55,7 +57,7 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
     let limits = Limits::compile(c, &s.limits, &ctx.targets_rad)?;
     let (tip, axis, tool_pose) = placed_tool(ctx);
     let rock = match &s.rock {
-        Some(spec) => Some(Rock::compile(c, spec, tip, axis)?),
+        Some(spec) => Some(Rock::compile(c, spec, ctx.terrain, tip, axis)?),
         None => None,
     };
     let controller = match &a.controller {
@@ -179,6 +181,7 @@ pub fn anchor_to_start(
         model.rock = Some(Rock::compile(
             &Checker { file },
             spec,
+            &model.terrain,
             tip,
             pose.rotation * DVec3::X,
         )?);

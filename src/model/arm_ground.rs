@@ -1,7 +1,9 @@
 //! The arm's links against the ground: the points of the arm that can reach the terrain (the joints
-//! from the elbow out, the flange, the tool's middle and tip), each with its link's radius. At
-//! placement an arm in the ground is an error; during a run each such point meets a frictionless,
-//! implicit spring–damper (`sim::stage::arm_ground`).
+//! from the elbow out, the flange, the tool's middle and tip), each with its link's radius, against the
+//! terrain's surface (plane or heightfield, its local normal) and its rocks (`Terrain::sphere_touch`).
+//! The tool tip's own contact with the rock being cored is the rock contact's, not this. At placement
+//! an arm in the ground is an error; during a run each such point meets a frictionless, implicit
+//! spring–damper (`sim::stage::arm_ground`).
 
 use super::layout::{ARM_JOINTS, dyn_body};
 use super::validate::Checker;
@@ -23,6 +25,8 @@ pub struct ArmPoint {
     pub local: DVec3,
     /// Radius of the link there, m.
     pub radius_m: f64,
+    /// Whether this is the tool tip (whose contact with the cored rock is the rock contact's).
+    pub tool_tip: bool,
 }
 
 /// The arm's ground-check points.
@@ -32,6 +36,7 @@ pub fn arm_points(arm: &ArmSpec, tool: &ToolBody) -> [ArmPoint; ARM_GROUND_POINT
         dyn_body: dyn_body::ARM_0 + k,
         local,
         radius_m,
+        tool_tip: name == "tool tip",
     };
     let r = |k: usize| arm.links[k].radius_m;
     [
@@ -49,9 +54,16 @@ pub fn arm_points(arm: &ArmSpec, tool: &ToolBody) -> [ArmPoint; ARM_GROUND_POINT
     ]
 }
 
-/// How far `p` (with radius `radius_m`) is into the ground, m (≤ 0: clear).
-pub fn depth(terrain: &Terrain, p: DVec3, radius_m: f64) -> f64 {
-    radius_m - terrain.height(p)
+/// How far arm point `p`, at world `x`, is into the ground or a rock, m, and the outward normal there;
+/// `None` when clear. `cored` is the terrain rock being cored, if it is one.
+#[inline]
+pub fn touch(
+    terrain: &Terrain,
+    p: &ArmPoint,
+    x: DVec3,
+    cored: Option<usize>,
+) -> Option<(f64, DVec3)> {
+    terrain.sphere_touch(x, p.radius_m, if p.tool_tip { cored } else { None })
 }
 
 /// Refuses a placement that puts an arm point in the ground.
@@ -63,13 +75,13 @@ pub fn check_placement(
     points: &[ArmPoint; ARM_GROUND_POINTS],
     base: &Pose,
     q: &[f64; super::layout::DOF_COUNT],
+    cored: Option<usize>,
 ) -> Result<(), ScenarioError> {
     let mut kin = Kinematics::default();
     forward(tree, base, q, &[0.0; NV], &mut kin);
     for p in points {
         let x = kin.pose[p.dyn_body].transform_point(p.local);
-        let d = depth(terrain, x, p.radius_m);
-        if d > 0.0 {
+        if let Some((d, _)) = touch(terrain, p, x, cored) {
             return Err(c.custom(
                 "arm.joint_targets_deg",
                 format!("{:?}", arm.joint_targets_deg),

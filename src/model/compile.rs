@@ -186,12 +186,14 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         &arm_points,
         &placement,
         &placement_q,
+        s.rock.as_ref().and_then(|r| r.shape.terrain_index()),
     )?;
     let arm = compile_arm(
         &c,
         s,
         &ArmContext {
             tree: &layout.tree,
+            terrain: &terrain,
             tool_body: layout.tool_dyn_body,
             tip: layout.tool.tip,
             placement,

@@ -1,20 +1,27 @@
-//! The rock the tool presses on: a body fixed in the world (a face or a box, parry3d shapes) with a
-//! stiff, damped contact at the tool tip and Coulomb friction across the tool axis.
+//! The rock the tool presses on: a body fixed in the world (a face or a box, parry3d shapes, or one of
+//! the terrain's rocks, a parry3d convex hull the wheels can rest on too) with a stiff, damped contact
+//! at the tool tip and Coulomb friction across the tool axis.
 
 use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::{Cuboid, HalfSpace};
 
+use super::terrain::{self, Terrain};
 use super::validate::Checker;
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{RockPlacementSpec, RockShapeSpec, RockSpec, ScenarioError};
 
 /// The rock's shape in its own frame, where the face is the plane x = 0 and the rock lies at x ≥ 0
-/// (the face's outward normal is −x).
-#[derive(Clone, Copy, Debug)]
+/// (the face's outward normal is −x); a terrain rock's frame is the world.
+#[derive(Clone, Debug)]
 pub enum RockShape {
     Plane(HalfSpace),
     /// A cuboid centred at `(half_extents.x, 0, 0)`.
     Box(Cuboid),
+    /// `terrain.rocks[index]`, a copy of it: the tip meets whichever of its faces it is nearest.
+    Terrain {
+        index: usize,
+        rock: terrain::Rock,
+    },
 }
 
 /// The tool tip inside the rock: where, how deep and which way out.
@@ -27,10 +34,10 @@ pub struct RockTouch {
 }
 
 /// The rock body and its contact law.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Rock {
     pub shape: RockShape,
-    /// The rock frame in the world: origin on the face, +x into the rock.
+    /// The rock frame in the world: origin on the face, +x into the rock (identity for a terrain rock).
     pub pose: Pose,
     /// Normal contact stiffness, N/m.
     pub stiffness_n_per_m: f64,
@@ -46,10 +53,11 @@ pub struct Rock {
 
 impl Rock {
     /// Compiles `spec`; `tip` and `axis` (world) place an `AtToolTip` face (through the tip, facing
-    /// the tool).
+    /// the tool); a `TerrainRock` is taken from `terrain`.
     pub fn compile(
         c: &Checker,
         spec: &RockSpec,
+        terrain: &Terrain,
         tip: DVec3,
         axis: DVec3,
     ) -> Result<Rock, ScenarioError> {
@@ -66,7 +74,33 @@ impl Rock {
                 }
                 RockShape::Box(Cuboid::new(DVec3::from_array(*half_extents_m)))
             }
+            RockShapeSpec::TerrainRock(index) => {
+                let Some(rock) = terrain.rocks.get(*index) else {
+                    return Err(c.custom(
+                        "rock.shape",
+                        format!("TerrainRock({index})"),
+                        &format!(
+                            "names no rock: the terrain has {} (terrain.rocks, counted from 0)",
+                            terrain.rocks.len()
+                        ),
+                    ));
+                };
+                if spec.placement != RockPlacementSpec::AtToolTip {
+                    return Err(c.custom(
+                        "rock.placement",
+                        format!("{:?}", spec.placement),
+                        &format!("a terrain rock lies where terrain.rocks[{index}] puts it; leave placement out"),
+                    ));
+                }
+                RockShape::Terrain {
+                    index: *index,
+                    rock: rock.clone(),
+                }
+            }
         };
+        if let RockShape::Terrain { .. } = shape {
+            return Ok(Self::with_law(shape, Pose::IDENTITY, spec));
+        }
         let (point, normal) = match &spec.placement {
             RockPlacementSpec::AtToolTip => (tip, -axis),
             RockPlacementSpec::At { point_m, normal } => {
@@ -89,15 +123,29 @@ impl Rock {
                 (DVec3::from_array(*point_m), n.normalize())
             }
         };
-        Ok(Rock {
+        let pose = Pose::new(point, DQuat::from_rotation_arc(DVec3::X, -normal));
+        Ok(Self::with_law(shape, pose, spec))
+    }
+
+    fn with_law(shape: RockShape, pose: Pose, spec: &RockSpec) -> Self {
+        Rock {
             shape,
-            pose: Pose::new(point, DQuat::from_rotation_arc(DVec3::X, -normal)),
+            pose,
             stiffness_n_per_m: spec.stiffness_n_per_m,
             damping_ns_per_m: spec.damping_ns_per_m,
             friction_mu: spec.friction_mu,
             grip_n_per_m: spec.grip_n_per_m,
             grip_damping_ns_per_m: spec.grip_damping_ns_per_m,
-        })
+        }
+    }
+
+    /// Which of the terrain's rocks this is, if it is one.
+    #[inline]
+    pub fn terrain_index(&self) -> Option<usize> {
+        match self.shape {
+            RockShape::Terrain { index, .. } => Some(index),
+            _ => None,
+        }
     }
 
     /// Whether world point `p` is inside the rock, and if so how deep below which face (parry3d's
@@ -109,6 +157,11 @@ impl Rock {
             RockShape::Box(b) => {
                 let offset = DVec3::X * b.half_extents.x;
                 (b.project_local_point(local - offset, false), offset)
+            }
+            RockShape::Terrain { rock, .. } => {
+                return rock
+                    .sphere_depth(p, 0.0)
+                    .map(|(depth_m, normal)| RockTouch { depth_m, normal });
             }
         };
         if !proj.is_inside {
@@ -139,7 +192,15 @@ mod tests {
             },
             ..RockSpec::default()
         };
-        Rock::compile(&Checker { file: "t" }, &spec, DVec3::ZERO, DVec3::X).expect("valid")
+        let terrain = Terrain::inclined(0.0, 0.0);
+        Rock::compile(
+            &Checker { file: "t" },
+            &spec,
+            &terrain,
+            DVec3::ZERO,
+            DVec3::X,
+        )
+        .expect("valid")
     }
 
     #[test]

@@ -13,7 +13,7 @@ use super::ground::GroundMesh;
 use super::palette::{ARM, CHASSIS, LIFTED, LINKAGE, ROCK, SLIPPING, START, TOOL, WHEEL};
 use crate::math::Pose;
 use crate::model::layout::{WHEEL_COUNT, WHEEL_NAMES};
-use crate::model::{Model, VisualShape, body};
+use crate::model::{Model, RockShape, VisualShape, body};
 use crate::sim::snapshot::Snapshot;
 
 /// Drawn arrow length per newton, m/N: the rover's 229 N weight spread over six wheels draws ≈ 0.2 m.
@@ -223,9 +223,26 @@ fn terrain(model: &Model) -> Terrain {
     }
 }
 
-/// The rock being cored, where the tool tip starts: a block rising from the ground in front of a
-/// horizontal tool, or a slab under a vertical one.
+/// The rock being cored: a box rock as it is; a terrain rock is drawn with the ground; an unbounded
+/// face, or the ideal tool force's imagined rock, as a block rising from the ground in front of a
+/// horizontal tool where the tip starts, or a slab under a vertical one.
 fn rock(model: &Model, start: &Snapshot) -> Option<Primitive> {
+    match model.rock.as_ref().map(|r| (&r.shape, r.pose)) {
+        Some((RockShape::Terrain { .. }, _)) => return None,
+        Some((RockShape::Box(b), pose)) => {
+            let h = b.half_extents;
+            let center = pose.transform_point(DVec3::X * h.x);
+            let shape = Shape::Box {
+                half_extents: v3(h),
+            };
+            return Some(Primitive::at_pose(
+                shape,
+                &Pose::new(center, pose.rotation),
+                ROCK,
+            ));
+        }
+        Some((RockShape::Plane(_), _)) | None => {}
+    }
     let tip = start.tool_tip;
     let axis = start.body_poses[body::TOOL].rotation * DVec3::X;
     let n = model.terrain.normal;

@@ -66,6 +66,12 @@ pub struct CoringSummary {
     pub rock_force_n: [f64; 3],
     /// Mean sum of the ground reaction forces over the same ticks, N, world.
     pub grf_sum_n: [f64; 3],
+    /// Preload the arm's force control commands along the tool axis, N; `null` without force control
+    /// (the joint PD, or no rock body).
+    pub preload_n: Option<f64>,
+    /// Mean push of the tool on the rock along the hole's axis over the same ticks, N: short of
+    /// `preload_n` when the ground cannot react the preload.
+    pub axial_force_n: f64,
     /// Effective mass of the tool tip along the tool axis at the hole, kg: `1/(aᵀ·Λ⁻¹·a)`; `null`
     /// where the arm is singular along its axis (fully extended: the rock then feels the rover).
     pub tool_effective_mass_kg: Option<f64>,
@@ -101,6 +107,7 @@ pub struct CoringMonitor {
     tilt2: f64,
     tilt_peak: f64,
     rock: DVec3,
+    axial: f64,
     grf: DVec3,
     lambda: Option<(Option<f64>, [[f64; 3]; 3])>,
     last_s: f64,
@@ -121,6 +128,7 @@ impl CoringMonitor {
             tilt2: 0.0,
             tilt_peak: 0.0,
             rock: DVec3::ZERO,
+            axial: 0.0,
             grf: DVec3::ZERO,
             lambda: None,
             last_s: 0.0,
@@ -161,6 +169,7 @@ impl CoringMonitor {
         self.drift_peak = self.drift_peak.max(drift);
         self.tilt_peak = self.tilt_peak.max(tilt);
         self.rock += snap.rock.force;
+        self.axial -= snap.rock.force.dot(hole_axis);
         self.grf += snap.grf_sum();
     }
 
@@ -200,8 +209,8 @@ impl CoringMonitor {
         })
     }
 
-    /// The verdict and the figures, with the run ending at `end_s` (s).
-    pub fn report(&self, end_s: f64) -> (CoringSummary, CoreQuality) {
+    /// The verdict and the figures of a run of `model` ending at `end_s` (s).
+    pub fn report(&self, model: &Model, end_s: f64) -> (CoringSummary, CoreQuality) {
         let n = self.n.max(1.0);
         let (verdict, reason, detail, time_s) = match &self.ended {
             Some((t, r, d)) => (Verdict::Aborted, Some(*r), d.clone(), *t),
@@ -217,6 +226,11 @@ impl CoringMonitor {
                 cored_s: (time_s - self.start_s - PRESS_ON_S).max(0.0),
                 rock_force_n: (self.rock / n).to_array(),
                 grf_sum_n: (self.grf / n).to_array(),
+                preload_n: match &model.controller {
+                    ArmController::Osc(o) => o.force.map(|f| f.preload_n),
+                    ArmController::JointPd(_) => None,
+                },
+                axial_force_n: self.axial / n,
                 tool_effective_mass_kg: mass,
                 lambda_kg: lambda,
             },

@@ -34,6 +34,15 @@ pub fn write(
         f,
         "    while coring: rock on tool ({rx:.2}, {ry:.2}, {rz:.2}) N, GRF sum ({gx:.2}, {gy:.2}, {gz:.2}) N"
     )?;
+    if let Some(p) = c.preload_n
+        && c.axial_force_n < 0.95 * p
+    {
+        writeln!(
+            f,
+            "    the rock got {:.1} N of the {p:.1} N preload: the ground could not react more (the rover slid until the arm could not follow)",
+            c.axial_force_n
+        )?;
+    }
     writeln!(
         f,
         "    tip drift from the hole: peak {:.3} mm, RMS {:.3} mm; tilt: peak {:.4} rad, RMS {:.4} rad",

@@ -277,7 +277,7 @@ pub fn run(
                 && opts.stop.as_ref().is_some_and(StopFlag::requested);
             summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
             if let Some(c) = &opts.coring {
-                summary.add_coring(c.report(state.time_s(&model)));
+                summary.add_coring(c.report(&model, state.time_s(&model)));
             }
             summary.pacing = pacer.map(|p| p.report());
             summary.frames_dropped = frames_dropped;

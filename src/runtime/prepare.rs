@@ -47,8 +47,9 @@ pub fn prepare_file(path: &Path) -> Result<Prepared, ScenarioError> {
 }
 
 /// The scenario the rover settles in: the same plant with frictionless, viscous wheel contacts (no soil),
-/// nothing applied, no rock, and the arm held by its joint servo at its set-points (the
-/// operational-space task is then anchored where the settled arm holds the tool).
+/// nothing applied, no rock face (a cored terrain rock stays: the ground has it, and a tool tip resting
+/// on it is held by it, not by the arm–ground contact), and the arm held by its joint servo at its
+/// set-points (the operational-space task is then anchored where the settled arm holds the tool).
 fn settling_variant(s: &Scenario) -> Scenario {
     let mut v = s.clone();
     v.friction.static_mu = 0.0;
@@ -58,7 +59,7 @@ fn settling_variant(s: &Scenario) -> Scenario {
     v.push = None;
     v.pushes.clear();
     v.tool = None;
-    v.rock = None;
+    v.rock = v.rock.filter(|r| r.shape.terrain_index().is_some());
     v.arm.controller = ControllerSpec::JointPd;
     v
 }

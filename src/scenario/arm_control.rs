@@ -108,6 +108,19 @@ pub enum RockShapeSpec {
     Plane,
     /// A box whose face is at the placement; half extents along the face normal, then across it, m.
     Box { half_extents_m: [f64; 3] },
+    /// `terrain.rocks[i]` (counted from 0): the wheels rest on it too and it is drawn with the ground.
+    /// The tip meets its nearest face; its placement is the terrain's (leave `placement` out).
+    TerrainRock(usize),
+}
+
+impl RockShapeSpec {
+    /// The terrain rock it names, if it names one.
+    pub fn terrain_index(&self) -> Option<usize> {
+        match self {
+            Self::TerrainRock(i) => Some(*i),
+            _ => None,
+        }
+    }
 }
 
 /// Where the rock's face is.

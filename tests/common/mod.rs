@@ -27,6 +27,22 @@ pub fn prepared(name: &str) -> Prepared {
     prepared_from(&scenario(name), name)
 }
 
+/// The Honeybee (rotary-friction, 155 N) on the fully extended arm under the joint PD, with no rock
+/// body: the tool's preload is an ideal force at the tip, and it stops when the slipping rover has pulled
+/// the tip 2 cm from its hole — the tool leaving the rock. (The bundled coring scenarios run under the
+/// operational-space controller on a rock body, where accommodation keeps the hole.)
+pub const HONEYBEE_IDEAL_FORCE_RON: &str = r#"Scenario(
+    name: "Honeybee 155 N, extended arm, joint PD, ideal tool force",
+    duration_s: 4.0,
+    tool: Some(RotaryFriction((preload_n: 155.0, rpm: 200.0))),
+    tool_start_s: 0.5,
+)"#;
+
+/// [`HONEYBEE_IDEAL_FORCE_RON`], parsed.
+pub fn honeybee_ideal_force() -> Scenario {
+    scenario::parse(HONEYBEE_IDEAL_FORCE_RON, "honeybee_ideal_force").expect("parses")
+}
+
 /// A scenario edited by a test, prepared; `name` names it in errors.
 pub fn prepared_from(s: &Scenario, name: &str) -> Prepared {
     prepare(s, name).expect("scenario compiles")

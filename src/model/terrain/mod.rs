@@ -82,6 +82,36 @@ impl Terrain {
         }
     }
 
+    /// How far a sphere of radius `radius_m` (m) centred at world `p` is into the ground or a rock, m,
+    /// and the outward normal there (the surface's local normal, or the rock face's); the deepest of
+    /// them, `None` when clear. Rock `skip` (if any) is left out. Off a heightfield there is no ground.
+    /// On a heightfield the depth is along the normal of the triangle under `p`. Allocates nothing.
+    pub fn sphere_touch(
+        &self,
+        p: DVec3,
+        radius_m: f64,
+        skip: Option<usize>,
+    ) -> Option<(f64, DVec3)> {
+        let ground = match &self.surface {
+            Surface::Plane => Some((radius_m - self.height(p), self.normal)),
+            Surface::Height(map) => map
+                .surface(p.truncate())
+                .map(|s| (radius_m - s.normal.z * (p.z - s.height_m), s.normal)),
+        };
+        let mut deepest = ground.filter(|(d, _)| *d > 0.0);
+        for (i, rock) in self.rocks.iter().enumerate() {
+            if Some(i) == skip {
+                continue;
+            }
+            if let Some(t) = rock.sphere_depth(p, radius_m)
+                && deepest.is_none_or(|(d, _)| t.0 > d)
+            {
+                deepest = Some(t);
+            }
+        }
+        deepest
+    }
+
     /// Whether a wheel centred over world `xy` has ground under its whole footprint (`margin_m` from a
     /// heightfield's edge, m). Always true on the plane.
     #[inline]

@@ -73,6 +73,28 @@ impl Rock {
         self.hull.to_trimesh()
     }
 
+    /// How far a sphere of radius `radius_m` (m) centred at world `p` reaches into the rock, m, and the
+    /// outward normal of the face it leaves by; `None` when clear. Over the face planes (the separating
+    /// axes of `contact::wheel_rock`): exact for a point (`radius_m` = 0: its distance to the nearest
+    /// face) and for a sphere over a face; off an edge a sphere may touch up to r·(1 − cos 45°) early.
+    /// Allocates nothing (parry's own inside projection, EPA, would).
+    pub fn sphere_depth(&self, p: DVec3, radius_m: f64) -> Option<(f64, DVec3)> {
+        if (p - self.center).length() > self.radius_m + radius_m {
+            return None;
+        }
+        let mut best: Option<(f64, DVec3)> = None;
+        for f in &self.planes {
+            let out = f.offset_m + radius_m - f.normal.dot(p);
+            if out <= 0.0 {
+                return None;
+            }
+            if best.is_none_or(|(o, _)| out < o) {
+                best = Some((out, f.normal));
+            }
+        }
+        best
+    }
+
     /// Height of its top surface above world `xy`, m; `None` where it does not cover `xy`.
     pub fn top_z(&self, xy: DVec2) -> Option<f64> {
         let (mut top, mut bottom) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -120,6 +142,32 @@ mod tests {
         assert_eq!(r.top_z(DVec2::new(0.1, 0.05)), Some(0.05));
         assert_eq!(r.top_z(DVec2::new(0.3, 0.0)), None);
         assert!((r.radius_m - DVec3::new(0.2, 0.1, 0.025).length()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_point_inside_is_as_deep_as_its_nearest_face_and_a_sphere_reaches_by_its_radius() {
+        let r = block();
+        // 0.01 m below the top, 0.05 m from the +y side: the top is the way out.
+        let (d, n) = r
+            .sphere_depth(DVec3::new(0.1, 0.05, 0.04), 0.0)
+            .expect("inside");
+        assert!(
+            (d - 0.01).abs() < 1e-12 && (n - DVec3::Z).length() < 1e-12,
+            "{d} {n:?}"
+        );
+        // A sphere of 0.03 m, 0.02 m above the top: 0.01 m in, pushed up.
+        let (d, n) = r
+            .sphere_depth(DVec3::new(0.0, 0.0, 0.07), 0.03)
+            .expect("touching");
+        assert!(
+            (d - 0.01).abs() < 1e-12 && (n - DVec3::Z).length() < 1e-12,
+            "{d} {n:?}"
+        );
+        assert!(r.sphere_depth(DVec3::new(0.0, 0.0, 0.07), 0.01).is_none());
+        assert!(
+            r.sphere_depth(DVec3::new(0.25, 0.0, 0.02), 0.0).is_none(),
+            "beside it"
+        );
     }
 
     #[test]

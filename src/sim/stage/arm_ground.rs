@@ -1,10 +1,10 @@
-//! The arm against the ground: each of the arm's ground-check points (`model::arm_ground`) below the
-//! terrain meets a frictionless spring–damper along the terrain normal with the wheels' contact
-//! stiffness and damping, implicit as theirs are (`h·(c + h·k)` on the left).
+//! The arm against the ground: each of the arm's ground-check points (`model::arm_ground`) in the
+//! terrain or a rock meets a frictionless spring–damper along the local outward normal with the wheels'
+//! contact stiffness and damping, implicit as theirs are (`h·(c + h·k)` on the left).
 
 use crate::dynamics::BodyJacobian;
 use crate::model::Model;
-use crate::model::arm_ground::depth;
+use crate::model::arm_ground::touch;
 use crate::sim::State;
 
 /// Adds each arm point in the ground to the system; records the deepest and the first tick.
@@ -14,15 +14,14 @@ pub fn arm_ground(model: &Model, state: &mut State) {
         model.contact.damping_ns_per_m,
         model.dt_s,
     );
-    let n = model.terrain.normal;
+    let cored = model.rock.as_ref().and_then(|r| r.terrain_index());
     let sc = &mut state.scratch;
     let mut deepest = 0.0_f64;
     for p in &model.arm_points {
         let x = sc.kin.pose[p.dyn_body].transform_point(p.local);
-        let d = depth(&model.terrain, x, p.radius_m);
-        if d <= 0.0 {
+        let Some((d, n)) = touch(&model.terrain, p, x, cored) else {
             continue;
-        }
+        };
         deepest = deepest.max(d);
         let jac = BodyJacobian::at(&model.tree, &sc.kin, p.dyn_body, x);
         jac.add_wrench(n * (k * d), crate::math::DVec3::ZERO, &mut sc.force);
