@@ -134,3 +134,40 @@ fn the_world_camera_stays_put_while_the_rover_slides_through_the_picture() {
     );
     check("terrain_world_camera_slide", &world);
 }
+
+#[test]
+fn coring_a_terrain_rock_draws_the_rock_once_and_its_push_on_the_tool_in_magenta() {
+    let p = common::prepared("rocky8_core_vertical.ron");
+    let snap = common::run(&p, None, 2.0, |_| {}).snapshot;
+    let f = frame(&p, &snap, Camera::Preset(CameraPreset::Side));
+    // The cored block is drawn with the ground (a mesh), not again as a primitive of its own.
+    assert!(f.ground.is_some(), "the terrain rock is in the ground mesh");
+    assert!(
+        !f.primitives
+            .iter()
+            .any(|q| q.color == coresim::render::palette::ROCK),
+        "the rock is drawn twice"
+    );
+    let rock = f
+        .arrows
+        .iter()
+        .find(|a| a.kind == ArrowKind::RockReaction)
+        .expect("an arrow for the rock's push on the tool");
+    assert!(
+        (rock.origin.as_dvec3() - snap.rock.point).length() < 1e-6 && rock.force_n.z > 49.0,
+        "{rock:?}"
+    );
+    let image = check("terrain_coring", &f);
+    // Magenta where the arrow's middle projects (it shows through the tool). The snapshot was accepted
+    // by looking at it: the block under the tool, the arrow up the tool, the legend's "rock on tool".
+    let mid = rock.origin + rock.force_n * (0.5 * f.force_scale_m_per_n);
+    let at = ViewCamera::new(&f, 640, 480).project(mid).unwrap();
+    // Magenta seen through the yellow tool is about (191, 105, 124): red, and more blue than green,
+    // which neither the tool, the regolith (r > g > b) nor the grey rock has.
+    let magenta = |px: [u8; 4]| px[0] > 150 && i32::from(px[2]) > i32::from(px[1]) + 10;
+    let n = (-4..=4)
+        .flat_map(|dy| (-4..=4).map(move |dx| (at.x as i32 + dx, at.y as i32 + dy)))
+        .filter(|&(x, y)| image.pixel(x as u32, y as u32).is_some_and(magenta))
+        .count();
+    assert!(n >= 5, "only {n} magenta pixels at the rock arrow's middle");
+}

@@ -9,8 +9,9 @@ use super::layout::{ARM_JOINTS, dyn_body};
 use super::validate::Checker;
 use super::{Terrain, ToolBody};
 use crate::dynamics::{Kinematics, NV, Tree, forward};
-use crate::math::{DVec3, Pose};
+use crate::math::DVec3;
 use crate::scenario::{ArmSpec, ScenarioError};
+use crate::sim::Configuration;
 
 /// Number of arm points checked against the ground.
 pub const ARM_GROUND_POINTS: usize = 6;
@@ -73,12 +74,11 @@ pub fn check_placement(
     terrain: &Terrain,
     tree: &Tree,
     points: &[ArmPoint; ARM_GROUND_POINTS],
-    base: &Pose,
-    q: &[f64; super::layout::DOF_COUNT],
+    at: &Configuration,
     cored: Option<usize>,
 ) -> Result<(), ScenarioError> {
     let mut kin = Kinematics::default();
-    forward(tree, base, q, &[0.0; NV], &mut kin);
+    forward(tree, &at.base, &at.q, &[0.0; NV], &mut kin);
     for p in points {
         let x = kin.pose[p.dyn_body].transform_point(p.local);
         if let Some((d, _)) = touch(terrain, p, x, cored) {

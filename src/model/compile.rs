@@ -184,8 +184,10 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         &terrain,
         &layout.tree,
         &arm_points,
-        &placement,
-        &placement_q,
+        &crate::sim::Configuration {
+            base: placement,
+            q: placement_q,
+        },
         s.rock.as_ref().and_then(|r| r.shape.terrain_index()),
     )?;
     let arm = compile_arm(

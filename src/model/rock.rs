@@ -20,7 +20,7 @@ pub enum RockShape {
     /// `terrain.rocks[index]`, a copy of it: the tip meets whichever of its faces it is nearest.
     Terrain {
         index: usize,
-        rock: terrain::Rock,
+        rock: std::boxed::Box<terrain::Rock>,
     },
 }
 
@@ -94,7 +94,7 @@ impl Rock {
                 }
                 RockShape::Terrain {
                     index: *index,
-                    rock: rock.clone(),
+                    rock: std::boxed::Box::new(rock.clone()),
                 }
             }
         };

@@ -118,6 +118,13 @@ impl Extractor {
         for a in &snap.applied[..snap.applied_count] {
             arrows.push(Arrow::from_f64(a.point, a.wrench.force, ArrowKind::Applied));
         }
+        if snap.rock.in_contact {
+            arrows.push(Arrow::from_f64(
+                snap.rock.point,
+                snap.rock.force,
+                ArrowKind::RockReaction,
+            ));
+        }
         let slipping: Vec<&str> = WHEEL_NAMES
             .iter()
             .zip(&snap.wheels)

@@ -43,6 +43,8 @@ pub enum ArrowKind {
     GroundFriction,
     /// A force applied by the user, a script or the tool: orange.
     Applied,
+    /// The rock's force on the tool at the tool–rock contact, drawn from the contact outward: magenta.
+    RockReaction,
 }
 
 impl Primitive {
@@ -75,6 +77,7 @@ impl ArrowKind {
             ArrowKind::GroundReaction => [0.10, 0.32, 1.00],
             ArrowKind::GroundFriction => [0.15, 0.78, 0.22],
             ArrowKind::Applied => [1.00, 0.50, 0.00],
+            ArrowKind::RockReaction => [0.85, 0.20, 0.80],
         }
     }
 }

@@ -194,13 +194,23 @@ impl Overlay {
                 Lead::Swatch(srgb_bytes(ArrowKind::Applied.color())),
                 "applied force",
             ),
+            (
+                Lead::Swatch(srgb_bytes(ArrowKind::RockReaction.color())),
+                "rock on tool",
+            ),
         ];
+        // The rock's line only when the rock pushes on the tool in this frame.
+        let on_rock = frame
+            .arrows
+            .iter()
+            .any(|a| a.kind == ArrowKind::RockReaction);
+        let fixed = &fixed[..fixed.len() - usize::from(!on_rock)];
         // Measure: the time line and the bar line are formatted into the re-used `line` buffer.
         let mut line = std::mem::take(&mut self.line);
         line.clear();
         let _ = write!(line, "t = {:.3} s", frame.time_s);
         let mut width = self.text_width(&line);
-        for (lead, text) in fixed {
+        for &(lead, text) in fixed {
             width = width.max(self.line_width(lead, text));
         }
         let bar_start = line.len();
@@ -223,7 +233,7 @@ impl Overlay {
             PANEL_ALPHA,
         );
         self.draw_line(image, Lead::None, &line[..bar_start], 0);
-        for (row, (lead, text)) in fixed.into_iter().enumerate() {
+        for (row, &(lead, text)) in fixed.iter().enumerate() {
             self.draw_line(image, lead, text, 1 + row as i32);
         }
         let mut row = first_free;

@@ -30,10 +30,14 @@ pub fn write(
     }
     let [rx, ry, rz] = c.rock_force_n;
     let [gx, gy, gz] = c.grf_sum_n;
-    writeln!(
-        f,
-        "    while coring: rock on tool ({rx:.2}, {ry:.2}, {rz:.2}) N, GRF sum ({gx:.2}, {gy:.2}, {gz:.2}) N"
-    )?;
+    if c.cored_s > 0.0 {
+        writeln!(
+            f,
+            "    while coring: rock on tool ({rx:.2}, {ry:.2}, {rz:.2}) N, GRF sum ({gx:.2}, {gy:.2}, {gz:.2}) N"
+        )?;
+    } else {
+        writeln!(f, "    no loads while coring: it ended before the tool was pressed on")?;
+    }
     if let Some(p) = c.preload_n
         && c.axial_force_n < 0.95 * p
     {
