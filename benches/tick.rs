@@ -65,23 +65,32 @@ fn bench_coring(c: &mut Criterion) {
     });
 }
 
-/// One tick under the operational-space controller, the tool pressed on the rock face (tool–rock
-/// contact, force-controlled preload, the percussive tool's load through it). Target ≤ 10 µs.
+/// One tick under the operational-space controller, the tool pressed on the rock (tool–rock contact,
+/// force-controlled preload, the percussive tool's load through it): on the rock face ahead
+/// (`tick/osc_rock`) and on a terrain rock below (`tick/osc_terrain_rock`). Target ≤ 10 µs.
 fn bench_osc_rock(c: &mut Criterion) {
-    let Prepared {
-        model,
-        script,
-        start,
-    } = bundled("rocky8_core_osc.ron");
-    let mut sources = script.sources().expect("tool");
-    let mut state = start;
-    for _ in 0..1500 {
-        tick_once(&model, &mut state, &mut sources).expect("tick");
+    for (label, name) in [
+        ("tick/osc_rock", "rocky8_core_osc.ron"),
+        ("tick/osc_terrain_rock", "rocky8_core_vertical.ron"),
+    ] {
+        let Prepared {
+            model,
+            script,
+            start,
+        } = bundled(name);
+        let mut sources = script.sources().expect("tool");
+        let mut state = start;
+        for _ in 0..1500 {
+            tick_once(&model, &mut state, &mut sources).expect("tick");
+        }
+        assert!(
+            state.snapshot.rock.in_contact,
+            "{name}: pressing on the rock"
+        );
+        c.bench_function(label, |b| {
+            b.iter(|| tick_once(black_box(&model), &mut state, &mut sources).expect("tick"))
+        });
     }
-    assert!(state.snapshot.rock.in_contact, "pressing on the rock");
-    c.bench_function("tick/osc_rock", |b| {
-        b.iter(|| tick_once(black_box(&model), &mut state, &mut sources).expect("tick"))
-    });
 }
 
 criterion_group!(benches, bench, bench_coring, bench_osc_rock);

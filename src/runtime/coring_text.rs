@@ -36,7 +36,10 @@ pub fn write(
             "    while coring: rock on tool ({rx:.2}, {ry:.2}, {rz:.2}) N, GRF sum ({gx:.2}, {gy:.2}, {gz:.2}) N"
         )?;
     } else {
-        writeln!(f, "    no loads while coring: it ended before the tool was pressed on")?;
+        writeln!(
+            f,
+            "    no loads while coring: it ended before the tool was pressed on"
+        )?;
     }
     if let Some(p) = c.preload_n
         && c.axial_force_n < 0.95 * p
