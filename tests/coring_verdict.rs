@@ -140,3 +140,50 @@ fn accommodation_needs_the_operational_space_controller() {
         "{err}"
     );
 }
+
+#[test]
+fn the_record_holds_the_rocks_force_on_the_tool_and_the_arms_depth_in_the_ground() {
+    let dir = common::scratch("rock_columns");
+    let record = dir.join("run.csv");
+    let (_, summary) = run(
+        "rocky8_core_vertical.ron",
+        &["--record", record.to_str().unwrap()],
+        "rock_columns_run",
+    );
+    let text = std::fs::read_to_string(&record).expect("record written");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("column {name} in {header:?}"))
+    };
+    let (t, on, fz, depth) = (
+        col("time_s"),
+        col("rock_in_contact"),
+        col("rock_fz_n"),
+        col("arm_in_ground_m"),
+    );
+    let (mut sum, mut n) = (0.0, 0.0);
+    for line in lines {
+        let v: Vec<&str> = line.split(',').collect();
+        let num = |i: usize| v[i].parse::<f64>().expect("a number");
+        assert_eq!(num(depth), 0.0, "the arm stays clear of the ground: {line}");
+        if num(t) >= 1.0 {
+            assert_eq!(v[on], "1", "the bit is on the rock at {} s", v[t]);
+            sum += num(fz);
+            n += 1.0;
+        }
+    }
+    // The record's mean is the verdict's: the rock pushes the tool up by the preload less the impacts.
+    let mean = sum / n;
+    let verdict = summary["coring"]["rock_force_n"][2]
+        .as_f64()
+        .expect("number");
+    assert!(
+        (mean - verdict).abs() < 0.01,
+        "record {mean:.4} N vs summary {verdict:.4} N"
+    );
+    assert!((mean - 49.49).abs() < 0.5, "rock pushes up by {mean:.3} N");
+}

@@ -92,6 +92,17 @@ pub fn csv_header() -> String {
             cols.push(format!("{w}_{c}"));
         }
     }
+    for c in [
+        "rock_in_contact",
+        "rock_fx_n",
+        "rock_fy_n",
+        "rock_fz_n",
+        "rock_normal_n",
+        "rock_slipping",
+        "arm_in_ground_m",
+    ] {
+        cols.push(c.to_string());
+    }
     cols.extend(load_columns::header());
     cols.join(",")
 }
@@ -178,6 +189,18 @@ impl CsvRecorder {
         for w in &s.wheels {
             write!(o, ",{},{},{}", w.velocity.x, w.velocity.y, w.velocity.z)?;
         }
+        let r = &s.rock;
+        write!(
+            o,
+            ",{},{},{},{},{},{},{}",
+            u8::from(r.in_contact),
+            r.force.x,
+            r.force.y,
+            r.force.z,
+            r.normal_n,
+            u8::from(r.slipping),
+            s.arm_in_ground_m
+        )?;
         self.inputs.clear();
         load_columns::write_fields(&self.model, &s.inputs, &mut self.inputs);
         writeln!(o, "{}", self.inputs)
