@@ -37,7 +37,7 @@ pub fn arm_points(arm: &ArmSpec, tool: &ToolBody) -> [ArmPoint; ARM_GROUND_POINT
         dyn_body: dyn_body::ARM_0 + k,
         local,
         radius_m,
-        tool_tip: name == "tool tip",
+        tool_tip: false,
     };
     let r = |k: usize| arm.links[k].radius_m;
     [
@@ -51,7 +51,10 @@ pub fn arm_points(arm: &ArmSpec, tool: &ToolBody) -> [ArmPoint; ARM_GROUND_POINT
             (tool.mount + tool.tip) * 0.5,
             arm.tool.radius_m,
         ),
-        at("tool tip", ARM_JOINTS - 1, tool.tip, 0.0),
+        ArmPoint {
+            tool_tip: true,
+            ..at("tool tip", ARM_JOINTS - 1, tool.tip, 0.0)
+        },
     ]
 }
 
