@@ -169,3 +169,35 @@ fn a_cored_terrain_rock_that_is_not_there_or_is_placed_twice_is_refused() {
     assert!(e.contains("field `rock.placement`"), "{e}");
     assert!(e.contains("where terrain.rocks[0] puts it"), "{e}");
 }
+
+#[test]
+fn coring_a_slab_on_rough_ground_holds_and_the_forces_balance() {
+    // `rocky8_core_rough.ron`: the rover tilted on rough ground, the tool ≈ 7° off the slab's normal.
+    let p = common::prepared("rocky8_core_rough.ron");
+    assert_eq!(
+        p.model.rock.as_ref().and_then(|r| r.terrain_index()),
+        Some(6)
+    );
+    let (mut rock, mut grf, mut along, mut n) = (DVec3::ZERO, DVec3::ZERO, 0.0, 0.0);
+    let state = common::run(&p, None, p.script.duration_s, |st| {
+        if st.time_s(&p.model) > 1.5 {
+            let s = &st.snapshot;
+            assert!(s.rock.in_contact && (s.rock.normal - DVec3::Z).length() < 1e-9);
+            let axis = s.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+            rock += s.rock.force;
+            grf += s.grf_sum();
+            along -= s.rock.force.dot(axis);
+            n += 1.0;
+        }
+    });
+    let (rock, grf, along) = (rock / n, grf / n, along / n);
+    eprintln!("rough coring: rock {rock:.3?} N (along the axis {along:.3} N), ΣGRF {grf:.3?} N");
+    assert!(!state.events.failed(), "50 N coring on rough ground holds");
+    // Force control along the tilted tool axis: 50 N less the impacts' 0.51 N reach the slab that way.
+    assert!((along - 49.49).abs() < 0.5, "along the axis {along:.3} N");
+    let residual = grf + rock + p.model.gravity * p.model.mass_kg();
+    assert!(
+        residual.length() < 0.005 * p.model.weight_n(),
+        "ΣGRF + rock + m·g = {residual:.3?} N"
+    );
+}
