@@ -143,3 +143,71 @@ fn an_actuator_at_its_torque_limit_is_reported_not_silent() {
     assert!(state.snapshot.joint_saturated[1]);
     assert!((state.snapshot.joint_torques[1].abs() - 5.0).abs() < 1e-9);
 }
+
+#[test]
+fn the_record_flags_each_limit_from_the_tick_the_summary_names() {
+    // A 250 N backward push at the tool tip: the yaw actuator saturates first (the summary's `limit`),
+    // then the rockers reach their stops. The record's per-joint flags say the same, tick by tick.
+    let dir = common::scratch("limit_columns");
+    let (record, summary) = (dir.join("run.csv"), dir.join("summary.json"));
+    let out = common::coresim(&[
+        "run",
+        common::asset("rocky8_flat.ron").to_str().unwrap(),
+        "--push=-250,0,0",
+        "--duration",
+        "3",
+        "--record",
+        record.to_str().unwrap(),
+        "--summary",
+        summary.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let limit = &common::json(&summary)["limit"];
+    let (tick, joint) = (
+        limit["tick"].as_u64().expect("a limit was met"),
+        limit["joint"].as_str().expect("named"),
+    );
+    let suffix = match limit["limit"].as_str().expect("kind") {
+        "torque limit" => "_saturated",
+        "rate limit" => "_rate_limited",
+        _ => "_at_stop",
+    };
+    let text = std::fs::read_to_string(&record).expect("record");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let flags: Vec<usize> = (0..header.len())
+        .filter(|&i| {
+            ["_at_stop", "_rate_limited", "_saturated"]
+                .iter()
+                .any(|s| header[i].ends_with(s))
+        })
+        .collect();
+    assert_eq!(flags.len(), 8 + 8 + 5, "{header:?}");
+    let (mut first, mut rocker_stop) = (None, false);
+    for line in lines {
+        let v: Vec<&str> = line.split(',').collect();
+        let on: Vec<&str> = flags
+            .iter()
+            .filter(|&&i| v[i] == "1")
+            .map(|&i| header[i])
+            .collect();
+        if first.is_none() && !on.is_empty() {
+            first = Some((v[0].parse::<u64>().unwrap(), on.clone()));
+        }
+        rocker_stop |= on.contains(&"differential_at_stop");
+    }
+    let (first_tick, names) = first.expect("some flag set");
+    assert_eq!(
+        first_tick, tick,
+        "first flagged tick vs the summary's limit"
+    );
+    assert!(
+        names.contains(&format!("{joint}{suffix}").as_str()),
+        "{names:?}"
+    );
+    assert!(rocker_stop, "the rockers reached their stop");
+}

@@ -103,6 +103,15 @@ pub fn csv_header() -> String {
     ] {
         cols.push(c.to_string());
     }
+    for j in JOINT_NAMES {
+        cols.push(format!("{j}_at_stop"));
+    }
+    for j in JOINT_NAMES {
+        cols.push(format!("{j}_rate_limited"));
+    }
+    for j in &JOINT_NAMES[dof::ARM_0..] {
+        cols.push(format!("{j}_saturated"));
+    }
     cols.extend(load_columns::header());
     cols.join(",")
 }
@@ -201,6 +210,10 @@ impl CsvRecorder {
             u8::from(r.slipping),
             s.arm_in_ground_m
         )?;
+        let flags = s.at_stop.iter().chain(&s.rate_limited);
+        for b in flags.chain(&s.joint_saturated) {
+            write!(o, ",{}", u8::from(*b))?;
+        }
         self.inputs.clear();
         load_columns::write_fields(&self.model, &s.inputs, &mut self.inputs);
         writeln!(o, "{}", self.inputs)
