@@ -138,3 +138,21 @@ fn a_2_cm_tip_step_settles_within_0_4_s_with_under_5_percent_overshoot() {
         assert!(err < 1e-4, "{step:?}: final error {err:.2e} m");
     }
 }
+
+#[test]
+fn force_control_on_an_arm_straight_along_its_axis_is_refused_naming_the_pose() {
+    // The fully extended arm (the paper's Fig. 10 pose): no joint moves the tip along the tool axis, so
+    // τ = Jᵀ·F is zero for the preload and the arm would never press; refused, not a silent abort.
+    let mut s = common::scenario("rocky8_core_horizontal.ron");
+    s.arm.joint_targets_deg = [0.0; 5];
+    let e = coresim::runtime::prepare(&s, "straight.ron")
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.starts_with("straight.ron: field `arm.joint_targets_deg` = [0.0, 0.0, 0.0, 0.0, 0.0]"),
+        "{e}"
+    );
+    assert!(e.contains("cannot press the rock; bend the elbow"), "{e}");
+    // The bundled pose, elbow bent 30°, is accepted.
+    common::prepared("rocky8_core_horizontal.ron");
+}

@@ -187,3 +187,26 @@ fn the_record_holds_the_rocks_force_on_the_tool_and_the_arms_depth_in_the_ground
     );
     assert!((mean - 49.49).abs() < 0.5, "rock pushes up by {mean:.3} N");
 }
+
+#[test]
+fn a_run_that_ends_before_the_press_on_says_coring_did_not_start() {
+    let (text, s) = run("rocky8_core_osc.ron", &["--duration", "0.4"], "not_started");
+    assert!(
+        text.contains("coring: NOT STARTED: the run ended at t = 0.400 s"),
+        "{text}"
+    );
+    assert_eq!(
+        s["coring"]["verdict"], "held",
+        "nothing was lost: {}",
+        s["coring"]
+    );
+    assert!(
+        s["coring"]["detail"]
+            .as_str()
+            .unwrap()
+            .starts_with("not started"),
+        "{}",
+        s["coring"]
+    );
+    assert_eq!(f(&s, &["coring", "cored_s"]), 0.0);
+}

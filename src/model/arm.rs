@@ -1,18 +1,23 @@
 //! The arm's controller, the rock face and the mechanism limits, compiled from the scenario.
 
-use super::layout::{ARM_JOINTS, DOF_COUNT};
+use super::layout::{ARM_JOINTS, DOF_COUNT, dof};
 use super::limits::Limits;
 use super::rock::Rock;
 use super::terrain::Terrain;
 use super::validate::Checker;
 use crate::control::{Anchor, ArmController, ForceTask, JointPd, Osc};
-use crate::dynamics::{Kinematics, NV, Tree, forward};
+use crate::dynamics::{BodyJacobian, Kinematics, NV, Tree, forward};
 use crate::math::{DVec3, Pose};
 use crate::scenario::{ControllerSpec, OscSpec, Scenario, ScenarioError};
 
 /// How long the arm takes to press the tool onto the rock, s: the force-controlled preload ramps over
 /// it, as the ideal tool force does without a rock (`runtime::ToolSource`).
 pub const PRESS_ON_S: f64 = 0.5;
+
+/// Least motion of the tool tip along the tool axis per radian of a task joint, m/rad, for force control
+/// along the axis: below it the arm is straight along its axis (fully extended), `τ = Jᵀ·F` is zero for a
+/// push along it, and the arm could not press the rock. A 30° bend at the elbow gives ≈ 0.1 m/rad.
+const MIN_AXIAL_REACH_M_PER_RAD: f64 = 0.01;
 
 /// What `compile` needs to know of the rover to build the arm's parts.
 pub struct ArmContext<'a> {
@@ -82,6 +87,9 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
                 a.kd_nms_per_rad,
                 a.torque_limit_nm,
             )?;
+            if rock.is_some() {
+                check_axial_reach(c, a, ctx, &tool_pose, &osc.active)?;
+            }
             osc.force = rock.as_ref().map(|_| ForceTask {
                 preload_n: preload,
                 start_s: s.tool_start_s,
@@ -97,6 +105,53 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
         rock,
         limits,
     })
+}
+
+/// Refuses force control along a tool axis the arm cannot push along (see
+/// [`MIN_AXIAL_REACH_M_PER_RAD`]), naming the pose.
+fn check_axial_reach(
+    c: &Checker,
+    a: &crate::scenario::ArmSpec,
+    ctx: &ArmContext,
+    tool_pose: &Pose,
+    active: &[bool; ARM_JOINTS],
+) -> Result<(), ScenarioError> {
+    let mut kin = Kinematics::default();
+    forward(
+        ctx.tree,
+        &ctx.placement,
+        &ctx.placement_q,
+        &[0.0; NV],
+        &mut kin,
+    );
+    let (tip, axis) = (
+        tool_pose.transform_point(ctx.tip),
+        tool_pose.rotation * DVec3::X,
+    );
+    let jac = BodyJacobian::at(ctx.tree, &kin, ctx.tool_body, tip);
+    let reach = (0..ARM_JOINTS)
+        .filter(|&j| active[j])
+        .map(|j| jac.linear[6 + dof::ARM_0 + j].dot(axis).abs())
+        .fold(0.0, f64::max);
+    if reach >= MIN_AXIAL_REACH_M_PER_RAD {
+        return Ok(());
+    }
+    let (field, value) = match &a.tool_target {
+        Some(t) => ("arm.tool_target", format!("{t:?}")),
+        None => (
+            "arm.joint_targets_deg",
+            format!("{:?}", a.joint_targets_deg),
+        ),
+    };
+    Err(c.custom(
+        field,
+        value,
+        &format!(
+            "leaves the arm straight along its tool axis (the tip moves at most {reach:.4} m/rad along \
+             it): the operational-space force control cannot press the rock; bend the elbow, e.g. \
+             (0, -15, 30, -15, 0), or use the joint PD with the tool's ideal force (rock: None)"
+        ),
+    ))
 }
 
 fn osc(

@@ -214,6 +214,12 @@ impl CoringMonitor {
         let n = self.n.max(1.0);
         let (verdict, reason, detail, time_s) = match &self.ended {
             Some((t, r, d)) => (Verdict::Aborted, Some(*r), d.clone(), *t),
+            None if self.hole.is_none() => (
+                Verdict::Held,
+                None,
+                "not started: the run ended before the tool was pressed on".to_string(),
+                end_s,
+            ),
             None => (Verdict::Held, None, "the hole held".to_string(), end_s),
         };
         let (mass, lambda) = self.lambda.unwrap_or((None, [[0.0; 3]; 3]));

@@ -9,6 +9,13 @@ pub fn write(
     q: &CoreQuality,
 ) -> std::fmt::Result {
     match c.verdict {
+        Verdict::Held if c.cored_s <= 0.0 => {
+            return writeln!(
+                f,
+                "  coring: NOT STARTED: the run ended at t = {:.3} s, before the tool was pressed on",
+                c.time_s
+            );
+        }
         Verdict::Held => writeln!(
             f,
             "  coring: HELD the hole for {:.3} s (to t = {:.3} s)",
