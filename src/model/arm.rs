@@ -1,11 +1,11 @@
 //! The arm's controller, the rock face and the mechanism limits, compiled from the scenario.
 
-use super::layout::{ARM_JOINTS, DOF_COUNT, dof};
+use super::layout::{ARM_JOINTS, DOF_COUNT};
 use super::limits::Limits;
 use super::rock::Rock;
 use super::terrain::Terrain;
 use super::validate::Checker;
-use crate::control::{Anchor, ArmController, ForceTask, JointPd, Osc};
+use crate::control::{Anchor, ArmController, ForceTask, JointPd, Osc, arm_col};
 use crate::dynamics::{BodyJacobian, Kinematics, NV, Tree, forward};
 use crate::math::{DVec3, Pose};
 use crate::scenario::{ControllerSpec, OscSpec, Scenario, ScenarioError};
@@ -38,8 +38,18 @@ pub struct ArmParts {
     pub limits: Limits,
 }
 
-/// The tool tip (m) and axis, world, at the placement.
-pub fn placed_tool(ctx: &ArmContext) -> (DVec3, DVec3, Pose) {
+/// The arm at the placement.
+struct PlacedTool {
+    kin: Kinematics,
+    /// The tool body's pose, world.
+    pose: Pose,
+    /// Tool tip, m, world.
+    tip: DVec3,
+    /// Tool axis (toward the rock), unit, world.
+    axis: DVec3,
+}
+
+fn placed_tool(ctx: &ArmContext) -> PlacedTool {
     let mut kin = Kinematics::default();
     forward(
         ctx.tree,
@@ -49,20 +59,27 @@ pub fn placed_tool(ctx: &ArmContext) -> (DVec3, DVec3, Pose) {
         &mut kin,
     );
     let pose = kin.pose[ctx.tool_body];
-    (
-        pose.transform_point(ctx.tip),
-        pose.rotation * DVec3::X,
+    PlacedTool {
+        kin,
         pose,
-    )
+        tip: pose.transform_point(ctx.tip),
+        axis: pose.rotation * DVec3::X,
+    }
 }
 
 /// Compiles `s.arm.controller`, `s.rock` and `s.limits`.
 pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmParts, ScenarioError> {
     let a = &s.arm;
     let limits = Limits::compile(c, &s.limits, &ctx.targets_rad)?;
-    let (tip, axis, tool_pose) = placed_tool(ctx);
+    let placed = placed_tool(ctx);
     let rock = match &s.rock {
-        Some(spec) => Some(Rock::compile(c, spec, ctx.terrain, tip, axis)?),
+        Some(spec) => Some(Rock::compile(
+            c,
+            spec,
+            ctx.terrain,
+            placed.tip,
+            placed.axis,
+        )?),
         None => None,
     };
     let controller = match &a.controller {
@@ -88,7 +105,7 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
                 a.torque_limit_nm,
             )?;
             if rock.is_some() {
-                check_axial_reach(c, a, ctx, &tool_pose, &osc.active)?;
+                check_axial_reach(c, a, ctx, &placed, &osc.active)?;
             }
             osc.force = rock.as_ref().map(|_| ForceTask {
                 preload_n: preload,
@@ -96,7 +113,7 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
                 ramp_s: PRESS_ON_S,
                 damping_ns_per_m: o.axial_damping_ns_per_m,
             });
-            osc.anchor_here(&ctx.placement, &tool_pose, &ctx.targets_rad);
+            osc.anchor_here(&ctx.placement, &placed.pose, &ctx.targets_rad);
             ArmController::Osc(Box::new(osc))
         }
     };
@@ -113,25 +130,13 @@ fn check_axial_reach(
     c: &Checker,
     a: &crate::scenario::ArmSpec,
     ctx: &ArmContext,
-    tool_pose: &Pose,
+    placed: &PlacedTool,
     active: &[bool; ARM_JOINTS],
 ) -> Result<(), ScenarioError> {
-    let mut kin = Kinematics::default();
-    forward(
-        ctx.tree,
-        &ctx.placement,
-        &ctx.placement_q,
-        &[0.0; NV],
-        &mut kin,
-    );
-    let (tip, axis) = (
-        tool_pose.transform_point(ctx.tip),
-        tool_pose.rotation * DVec3::X,
-    );
-    let jac = BodyJacobian::at(ctx.tree, &kin, ctx.tool_body, tip);
+    let jac = BodyJacobian::at(ctx.tree, &placed.kin, ctx.tool_body, placed.tip);
     let reach = (0..ARM_JOINTS)
         .filter(|&j| active[j])
-        .map(|j| jac.linear[6 + dof::ARM_0 + j].dot(axis).abs())
+        .map(|j| jac.linear[arm_col(j)].dot(placed.axis).abs())
         .fold(0.0, f64::max);
     if reach >= MIN_AXIAL_REACH_M_PER_RAD {
         return Ok(());
