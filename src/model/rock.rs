@@ -5,7 +5,7 @@
 use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::{Cuboid, HalfSpace};
 
-use super::terrain::{self, Terrain};
+use super::terrain::Terrain;
 use super::validate::Checker;
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{RockPlacementSpec, RockShapeSpec, RockSpec, ScenarioError};
@@ -17,11 +17,8 @@ pub enum RockShape {
     Plane(HalfSpace),
     /// A cuboid centred at `(half_extents.x, 0, 0)`.
     Box(Cuboid),
-    /// `terrain.rocks[index]`, a copy of it: the tip meets whichever of its faces it is nearest.
-    Terrain {
-        index: usize,
-        rock: std::boxed::Box<terrain::Rock>,
-    },
+    /// `terrain.rocks[index]`: the tip meets whichever of its faces it is nearest.
+    Terrain(usize),
 }
 
 /// The tool tip inside the rock: where, how deep and which way out.
@@ -75,7 +72,7 @@ impl Rock {
                 RockShape::Box(Cuboid::new(DVec3::from_array(*half_extents_m)))
             }
             RockShapeSpec::TerrainRock(index) => {
-                let Some(rock) = terrain.rocks.get(*index) else {
+                if *index >= terrain.rocks.len() {
                     return Err(c.custom(
                         "rock.shape",
                         format!("TerrainRock({index})"),
@@ -84,7 +81,7 @@ impl Rock {
                             terrain.rocks.len()
                         ),
                     ));
-                };
+                }
                 if spec.placement != RockPlacementSpec::AtToolTip {
                     return Err(c.custom(
                         "rock.placement",
@@ -92,13 +89,10 @@ impl Rock {
                         &format!("a terrain rock lies where terrain.rocks[{index}] puts it; leave placement out"),
                     ));
                 }
-                RockShape::Terrain {
-                    index: *index,
-                    rock: std::boxed::Box::new(rock.clone()),
-                }
+                RockShape::Terrain(*index)
             }
         };
-        if let RockShape::Terrain { .. } = shape {
+        if let RockShape::Terrain(_) = shape {
             return Ok(Self::with_law(shape, Pose::IDENTITY, spec));
         }
         let (point, normal) = match &spec.placement {
@@ -143,14 +137,14 @@ impl Rock {
     #[inline]
     pub fn terrain_index(&self) -> Option<usize> {
         match self.shape {
-            RockShape::Terrain { index, .. } => Some(index),
+            RockShape::Terrain(index) => Some(index),
             _ => None,
         }
     }
 
     /// Whether world point `p` is inside the rock, and if so how deep below which face (parry3d's
-    /// point projection onto the shape's boundary).
-    pub fn touch(&self, p: DVec3) -> Option<RockTouch> {
+    /// point projection onto the shape's boundary; a terrain rock's, of `terrain`, by its face planes).
+    pub fn touch(&self, terrain: &Terrain, p: DVec3) -> Option<RockTouch> {
         let local = self.pose.rotation.inverse() * (p - self.pose.position);
         let (proj, offset) = match &self.shape {
             RockShape::Plane(h) => (h.project_local_point(local, false), DVec3::ZERO),
@@ -158,8 +152,8 @@ impl Rock {
                 let offset = DVec3::X * b.half_extents.x;
                 (b.project_local_point(local - offset, false), offset)
             }
-            RockShape::Terrain { rock, .. } => {
-                return rock
+            RockShape::Terrain(index) => {
+                return terrain.rocks[*index]
                     .sphere_depth(p, 0.0)
                     .map(|(depth_m, normal)| RockTouch { depth_m, normal });
             }
@@ -183,6 +177,10 @@ impl Rock {
 mod tests {
     use super::*;
 
+    fn flat() -> Terrain {
+        Terrain::inclined(0.0, 0.0)
+    }
+
     fn rock(shape: RockShapeSpec) -> Rock {
         let spec = RockSpec {
             shape,
@@ -192,11 +190,10 @@ mod tests {
             },
             ..RockSpec::default()
         };
-        let terrain = Terrain::inclined(0.0, 0.0);
         Rock::compile(
             &Checker { file: "t" },
             &spec,
-            &terrain,
+            &flat(),
             DVec3::ZERO,
             DVec3::X,
         )
@@ -211,10 +208,12 @@ mod tests {
                 half_extents_m: [0.2, 0.3, 0.3],
             }),
         ] {
-            let t = r.touch(DVec3::new(1.003, 0.05, -0.02)).expect("inside");
+            let t = r
+                .touch(&flat(), DVec3::new(1.003, 0.05, -0.02))
+                .expect("inside");
             assert!((t.depth_m - 0.003).abs() < 1e-12, "{t:?}");
             assert!((t.normal - (-DVec3::X)).length() < 1e-12, "{t:?}");
-            assert!(r.touch(DVec3::new(0.999, 0.0, 0.0)).is_none());
+            assert!(r.touch(&flat(), DVec3::new(0.999, 0.0, 0.0)).is_none());
         }
     }
 
@@ -224,16 +223,16 @@ mod tests {
             half_extents_m: [0.2, 0.3, 0.3],
         });
         assert!(
-            b.touch(DVec3::new(1.01, 0.5, 0.0)).is_none(),
+            b.touch(&flat(), DVec3::new(1.01, 0.5, 0.0)).is_none(),
             "beside the box"
         );
         assert!(
-            b.touch(DVec3::new(1.5, 0.0, 0.0)).is_none(),
+            b.touch(&flat(), DVec3::new(1.5, 0.0, 0.0)).is_none(),
             "behind the box"
         );
         assert!(
             rock(RockShapeSpec::Plane)
-                .touch(DVec3::new(1.01, 5.0, 0.0))
+                .touch(&flat(), DVec3::new(1.01, 5.0, 0.0))
                 .is_some()
         );
     }

@@ -235,7 +235,7 @@ fn terrain(model: &Model) -> Terrain {
 /// horizontal tool where the tip starts, or a slab under a vertical one.
 fn rock(model: &Model, start: &Snapshot) -> Option<Primitive> {
     match model.rock.as_ref().map(|r| (&r.shape, r.pose)) {
-        Some((RockShape::Terrain { .. }, _)) => return None,
+        Some((RockShape::Terrain(_), _)) => return None,
         Some((RockShape::Box(b), pose)) => {
             let h = b.half_extents;
             let center = pose.transform_point(DVec3::X * h.x);

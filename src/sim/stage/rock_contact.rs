@@ -27,7 +27,7 @@ pub fn rock_contact(model: &Model, state: &mut State) {
     let Some(rock) = &model.rock else { return };
     let body = model.tool_dyn_body;
     let tip = sc.kin.pose[body].transform_point(model.tool.tip);
-    let Some(touch) = rock.touch(tip) else {
+    let Some(touch) = rock.touch(&model.terrain, tip) else {
         state.rock_friction = Default::default();
         return;
     };
