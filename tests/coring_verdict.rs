@@ -3,8 +3,6 @@
 
 mod common;
 
-use std::process::Command;
-
 /// Runs `coresim run SCENARIO ARGS… --summary FILE` on a bundled scenario and returns (stdout, the
 /// summary JSON).
 fn run(scenario: &str, args: &[&str], name: &str) -> (String, serde_json::Value) {
@@ -12,28 +10,19 @@ fn run(scenario: &str, args: &[&str], name: &str) -> (String, serde_json::Value)
 }
 
 fn run_file(scenario: &std::path::Path, args: &[&str], name: &str) -> (String, serde_json::Value) {
-    let dir = common::scratch(name);
-    let summary = dir.join("summary.json");
-    let out = Command::new(env!("CARGO_BIN_EXE_coresim"))
-        .arg("run")
-        .arg(scenario)
-        .args(args)
-        .arg("--summary")
-        .arg(&summary)
-        .env("XDG_RUNTIME_DIR", "/tmp")
-        .output()
-        .expect("coresim runs");
+    let summary = common::scratch(name).join("summary.json");
+    let (scenario, summary_arg) = (scenario.to_str().unwrap(), summary.to_str().unwrap());
+    let mut all = vec!["run", scenario];
+    all.extend(args);
+    all.extend(["--summary", summary_arg]);
+    let out = common::coresim(&all);
     let stdout = String::from_utf8_lossy(&out.stdout).to_string();
     assert!(
         out.status.success(),
         "{stdout}{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let text = std::fs::read_to_string(&summary).expect("summary written");
-    (
-        stdout,
-        serde_json::from_str(&text).expect("summary is JSON"),
-    )
+    (stdout, common::json(&summary))
 }
 
 fn f(v: &serde_json::Value, path: &[&str]) -> f64 {
@@ -57,6 +46,7 @@ fn the_slip_event_is_held_with_accommodation_and_aborted_without_it() {
     );
     eprintln!("{text_on}\n{text_off}");
     assert_eq!(on["coring"]["verdict"], "held", "{}", on["coring"]);
+    assert_eq!(on["coring"]["started"], true);
     assert!(on["coring"]["reason"].is_null());
     assert!(on["slipped"].as_bool().expect("bool"), "the rover did slip");
     assert_eq!(off["coring"]["verdict"], "aborted", "{}", off["coring"]);
@@ -127,12 +117,8 @@ fn a_rotary_attempt_that_slips_off_the_rock_is_aborted_for_slip_with_the_loads_b
 
 #[test]
 fn accommodation_needs_the_operational_space_controller() {
-    let out = Command::new(env!("CARGO_BIN_EXE_coresim"))
-        .arg("run")
-        .arg(common::asset("rocky8_flat.ron"))
-        .args(["--accommodation", "on"])
-        .output()
-        .expect("coresim runs");
+    let flat = common::asset("rocky8_flat.ron");
+    let out = common::coresim(&["run", flat.to_str().unwrap(), "--accommodation", "on"]);
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
@@ -209,4 +195,5 @@ fn a_run_that_ends_before_the_press_on_says_coring_did_not_start() {
         s["coring"]
     );
     assert_eq!(f(&s, &["coring", "cored_s"]), 0.0);
+    assert_eq!(s["coring"]["started"], false);
 }

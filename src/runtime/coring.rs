@@ -59,6 +59,9 @@ pub struct CoringSummary {
     pub detail: String,
     /// When it was aborted, or when the run ended with the hole held, s.
     pub time_s: f64,
+    /// Whether the tool was pressed on (the hole taken) before the run ended or coring was aborted;
+    /// `false`: no loads while coring to report.
+    pub started: bool,
     /// How long the tool cored (from the hole, `tool_start_s + PRESS_ON_S`, to `time_s`), s.
     pub cored_s: f64,
     /// Mean force of the rock on the tool while coring (from the hole to `time_s`), N, world (0
@@ -229,6 +232,7 @@ impl CoringMonitor {
                 reason,
                 detail,
                 time_s,
+                started: self.hole.is_some(),
                 cored_s: (time_s - self.start_s - PRESS_ON_S).max(0.0),
                 rock_force_n: (self.rock / n).to_array(),
                 grf_sum_n: (self.grf / n).to_array(),

@@ -9,7 +9,7 @@ pub fn write(
     q: &CoreQuality,
 ) -> std::fmt::Result {
     match c.verdict {
-        Verdict::Held if c.cored_s <= 0.0 => {
+        Verdict::Held if !c.started => {
             return writeln!(
                 f,
                 "  coring: NOT STARTED: the run ended at t = {:.3} s, before the tool was pressed on",
@@ -37,7 +37,7 @@ pub fn write(
     }
     let [rx, ry, rz] = c.rock_force_n;
     let [gx, gy, gz] = c.grf_sum_n;
-    if c.cored_s > 0.0 {
+    if c.started {
         writeln!(
             f,
             "    while coring: rock on tool ({rx:.2}, {ry:.2}, {rz:.2}) N, GRF sum ({gx:.2}, {gy:.2}, {gz:.2}) N"
