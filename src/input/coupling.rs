@@ -9,11 +9,11 @@
 //! coupled point's world position and returns [`CouplingTerms`]: the anchor (proxy position `x_a`
 //! and velocity `v_a`, world), the stiffness `k` (N/m) and the damping `c` (N·s/m), isotropic. The
 //! force on the rover at the point is `F = k·(x_a − x) + c·(v_a − v)` ([`CouplingTerms::force`],
-//! the explicit form). The step treats it implicitly, exactly as it treats a contact spring
-//! (`sim::step`: `(M + h·Σ(c + h·k)·JᵀJ)·v⁺ = M·v + h·f₀`): with the point's translational
-//! Jacobian `J` it adds `h·(c + h·k)·JᵀJ` (the three axes, isotropic) to the left-hand side and
-//! `Jᵀ·f₀` to `f₀`, where `f₀ = k·(x_a − x) + c·v_a` ([`CouplingTerms::rhs_force`]: the `−c·v` part
-//! is on the left, carried by `v⁺`). A stiff coupling is then stable at 1 kHz for any `k` (a test
+//! the explicit form). The step treats it implicitly ([`CouplingTerms::spring`] → `sim::Spring`),
+//! exactly as it treats a contact spring (`sim::step`: `(M + h·Σ(c + h·k)·JᵀJ)·v⁺ = M·v + h·f₀`):
+//! with the point's translational Jacobian `J` it adds `h·(c + h·k)·JᵀJ` (the three axes, isotropic)
+//! to the left-hand side and `Jᵀ·f₀` to `f₀`, where `f₀ = k·(x_a − x) + (c + h·k)·v_a`
+//! (`Spring::force0`, the anchor advancing over the tick; the `−(c + h·k)·v⁺` part is on the left). A stiff coupling is then stable at 1 kHz for any `k` (a test
 //! integrates a 0.5 kg point at 5·10⁶ N/m both ways: explicit diverges, this form settles; explicit
 //! Euler would need `k < 4·m_eff/h²`, m_eff the effective mass Λ the point presents). The force the
 //! rover received over the tick is `F(x + h·v⁺, v⁺) = f₀ − (c + h·k)·J·v⁺`; give it to
@@ -160,19 +160,6 @@ impl CouplingTerms {
             stiffness_n_per_m: self.stiffness_n_per_m,
             damping_ns_per_m: self.damping_ns_per_m,
         }
-    }
-
-    /// The part of the force known at the start of the tick, N, world: `k·(x_a − x) + c·v_a` for
-    /// the point at `point_m` (m), the `f₀` the implicit step adds (its `−c·v` term rides on `v⁺`).
-    pub fn rhs_force(&self, point_m: DVec3) -> DVec3 {
-        (self.anchor_m - point_m) * self.stiffness_n_per_m
-            + self.anchor_velocity_mps * self.damping_ns_per_m
-    }
-
-    /// The step's left-hand-side coefficient along each axis, N·s/m: `h·(c + h·k)` for a tick of
-    /// `h_s` (s).
-    pub fn implicit_coefficient(&self, h_s: f64) -> f64 {
-        h_s * (self.damping_ns_per_m + h_s * self.stiffness_n_per_m)
     }
 
     /// The explicit force on the rover, N, world, for the point at `point_m` (m) moving at

@@ -28,6 +28,23 @@ pub struct Spring {
     pub damping_ns_per_m: f64,
 }
 
+impl Spring {
+    /// The gain on the point's velocity `v⁺` in a tick of `h_s` (s), N·s/m: `c + h·k`.
+    #[inline]
+    pub fn gain(&self, h_s: f64) -> f64 {
+        self.damping_ns_per_m + h_s * self.stiffness_n_per_m
+    }
+
+    /// The part of the tick's force known at its start, N, world, for the point at `point_m` (m):
+    /// `f₀ = k·(a − x) + (c + h·k)·ȧ`; the force over the tick is `f₀ − (c + h·k)·v⁺`, the second term
+    /// on the left of the step's solve.
+    #[inline]
+    pub fn force0(&self, point_m: DVec3, h_s: f64) -> DVec3 {
+        (self.anchor_m - point_m) * self.stiffness_n_per_m
+            + self.anchor_velocity_mps * self.gain(h_s)
+    }
+}
+
 /// A force and torque applied at a named point for one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ExternalLoad {

@@ -274,6 +274,7 @@ fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
         stiffness_n_per_m: 5.0e6,
         damping_ns_per_m: 5.0,
     };
+    let spring = terms.spring(crate::model::ForcePoint::ToolTip);
     let (m, h) = (0.5, 1e-3);
     let (mut xe, mut ve) = (DVec3::ZERO, DVec3::ZERO);
     let (mut xi, mut vi) = (DVec3::ZERO, DVec3::ZERO);
@@ -282,7 +283,7 @@ fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
         ve += terms.force(xe, ve) * (h / m);
         xe += ve * h;
         // As the step does it: (m + h·(c + h·k))·v⁺ = m·v + h·f₀.
-        vi = (vi * m + terms.rhs_force(xi) * h) / (m + terms.implicit_coefficient(h));
+        vi = (vi * m + spring.force0(xi, h) * h) / (m + h * spring.gain(h));
         xi += vi * h;
     }
     assert!(xe.length() > 1.0, "explicit diverges: {xe:?}");
@@ -291,9 +292,33 @@ fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
         "implicit settles on the anchor: {xi:?}"
     );
     // The force received over the last tick, F(x⁺, v⁺), equals f₀ − (c + h·k)·v⁺.
-    let received =
-        terms.rhs_force(xi - vi * h) - vi * (terms.damping_ns_per_m + h * terms.stiffness_n_per_m);
+    let received = spring.force0(xi - vi * h, h) - vi * spring.gain(h);
     assert!((received - terms.force(xi, vi)).length() < 1e-9);
+}
+
+/// With the anchor moving at `ȧ`, the step's force over a tick is the spring's at the tick's end, the
+/// anchor advanced too: `f₀ − (c + h·k)·v⁺ = k·((a + h·ȧ) − (x + h·v⁺)) + c·(ȧ − v⁺)`.
+#[test]
+fn the_implicit_split_advances_a_moving_anchor_over_the_tick() {
+    let terms = CouplingTerms {
+        anchor_m: DVec3::new(0.1, -0.2, 0.3),
+        anchor_velocity_mps: DVec3::new(0.5, 0.25, -1.0),
+        stiffness_n_per_m: 4.0e3,
+        damping_ns_per_m: 30.0,
+    };
+    let spring = terms.spring(crate::model::ForcePoint::ToolTip);
+    let (h, x, v) = (
+        1e-3,
+        DVec3::new(0.05, -0.1, 0.2),
+        DVec3::new(-0.3, 0.7, 0.1),
+    );
+    let step = spring.force0(x, h) - v * spring.gain(h);
+    let advanced = CouplingTerms {
+        anchor_m: terms.anchor_m + terms.anchor_velocity_mps * h,
+        ..terms
+    };
+    let at_end = advanced.force(x + v * h, v);
+    assert!((step - at_end).length() < 1e-9, "{step:?} vs {at_end:?}");
 }
 
 fn from_file(text: &str) -> Result<(LoadPoint, VirtualCoupling), crate::scenario::ScenarioError> {

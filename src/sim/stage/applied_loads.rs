@@ -76,9 +76,7 @@ pub fn applied_loads(model: &Model, state: &mut State) {
     for (slot, s) in sc.springs.iter_mut().zip(state.inputs.springs()) {
         let (body, point) = locate(model, &sc.kin, s.point);
         let jac = BodyJacobian::at(&model.tree, &sc.kin, body, point);
-        let (k, c) = (s.stiffness_n_per_m, s.damping_ns_per_m);
-        let gain = c + dt * k;
-        let force0 = (s.anchor_m - point) * k + s.anchor_velocity_mps * gain;
+        let (gain, force0) = (s.gain(dt), s.force0(point, dt));
         jac.add_wrench(force0, DVec3::ZERO, &mut sc.force);
         for axis in DVec3::AXES {
             jac.add_directional(axis, dt * gain, &mut sc.system);
