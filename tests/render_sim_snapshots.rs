@@ -3,25 +3,14 @@
 
 mod common;
 
-use std::path::Path;
-use std::sync::{Mutex, MutexGuard, OnceLock};
-
 use coresim::math::DVec3;
 use coresim::render::compare::{Tolerance, compare};
 use coresim::render::extract::Extractor;
-use coresim::render::snapshot::{self, Outcome, SNAPSHOT_DIR};
-use coresim::render::{Camera, CameraPreset, Frame, Image, Renderer};
+use coresim::render::{Camera, CameraPreset, Frame};
 use coresim::runtime::Prepared;
 use coresim::sim::snapshot::Snapshot;
 
-fn renderer() -> MutexGuard<'static, Renderer> {
-    static R: OnceLock<Mutex<Renderer>> = OnceLock::new();
-    R.get_or_init(|| {
-        Mutex::new(Renderer::new(640, 480).expect("a Vulkan or GL adapter (lavapipe is enough)"))
-    })
-    .lock()
-    .unwrap_or_else(|e| e.into_inner())
-}
+use common::render::{check_snapshot, renderer};
 
 /// The snapshot at `seconds`, with an optional backward push at the tool tip (N).
 fn simulated(p: &Prepared, push_n: Option<f64>, seconds: f64) -> Snapshot {
@@ -33,26 +22,12 @@ fn frame(p: &Prepared, snap: &Snapshot, preset: CameraPreset) -> Frame {
     Extractor::new(&p.model, &p.start.snapshot).frame(&p.model, snap, Camera::Preset(preset))
 }
 
-fn check(name: &str, frame: &Frame) -> Image {
-    let image = renderer().render(frame).expect("render");
-    // Tolerance::default() was set on lavapipe (see its doc comment).
-    match snapshot::check(Path::new(SNAPSHOT_DIR), name, &image, &Tolerance::default()) {
-        Ok(Outcome::Matched(c)) => eprintln!(
-            "{name}: matched, {} px over, mean ΔE {}",
-            c.pixels_over, c.mean_delta_e
-        ),
-        Ok(other) => eprintln!("{name}: {other:?}"),
-        Err(e) => panic!("{e}"),
-    }
-    image
-}
-
 #[test]
 fn sim_rover_at_rest() {
     let model = common::prepared("rocky8_flat.ron");
     let snap = simulated(&model, None, 1.0);
     assert!(snap.wheels.iter().all(|w| !w.slipping));
-    check(
+    check_snapshot(
         "sim_rover_at_rest",
         &frame(&model, &snap, CameraPreset::Iso),
     );
@@ -68,7 +43,7 @@ fn sim_arm_extended_with_grf_arrows_and_push() {
         13,
         "six ground reaction normal and six friction components, and the push"
     );
-    check("sim_arm_extended_push", &f);
+    check_snapshot("sim_arm_extended_push", &f);
 }
 
 #[test]
@@ -81,7 +56,7 @@ fn sim_mid_slip_wheels_turn_red_and_a_grey_wheel_fails_the_comparison() {
         snap.wheels.map(|w| w.slipping)
     );
     let f = frame(&model, &snap, CameraPreset::Side);
-    let reference = check("sim_mid_slip", &f);
+    let reference = check_snapshot("sim_mid_slip", &f);
     // The same frame with the slipping wheels painted as if they held must not pass.
     let mut wrong = f.clone();
     for p in &mut wrong.primitives {
@@ -122,7 +97,7 @@ fn sim_mid_slip_wheels_turn_red_and_a_grey_wheel_fails_the_comparison() {
 fn sim_on_the_25_degree_slope() {
     let model = common::prepared("rocky8_slope25_vk2.ron");
     let snap = simulated(&model, None, 1.0);
-    check(
+    check_snapshot(
         "sim_slope_25deg_vk2",
         &frame(&model, &snap, CameraPreset::Side),
     );

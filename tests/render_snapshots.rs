@@ -1,32 +1,16 @@
 //! Snapshot tests of hand-built rover scenes against `tests/snapshots/*.png`, and proof that the comparison
 //! fails when the picture is wrong (a missing arrow, a wheel of the wrong colour).
 
+mod common;
+
 use std::path::Path;
-use std::sync::{Mutex, MutexGuard, OnceLock};
 
 use coresim::render::compare::{Tolerance, compare};
 use coresim::render::demo::{ArmPose, RoverScene};
-use coresim::render::snapshot::{self, SNAPSHOT_DIR};
-use coresim::render::{Camera, CameraPreset, Frame, Image, Renderer};
+use coresim::render::snapshot::SNAPSHOT_DIR;
+use coresim::render::{Camera, CameraPreset, Frame, Image};
 
-/// One renderer for the whole file (opening an adapter takes longer than a frame).
-fn renderer() -> MutexGuard<'static, Renderer> {
-    static R: OnceLock<Mutex<Renderer>> = OnceLock::new();
-    R.get_or_init(|| {
-        let r = Renderer::new(640, 480).expect("a Vulkan or GL adapter (lavapipe is enough)");
-        let info = r.adapter_info();
-        eprintln!(
-            "adapter: {} ({:?}, {:?}), {}x MSAA",
-            info.name,
-            info.backend,
-            info.device_type,
-            r.samples()
-        );
-        Mutex::new(r)
-    })
-    .lock()
-    .unwrap_or_else(|e| e.into_inner())
-}
+use common::render::{check_snapshot, renderer};
 
 fn render(frame: &Frame) -> Image {
     renderer().render(frame).unwrap()
@@ -72,7 +56,7 @@ fn scene_slope() -> RoverScene {
 }
 
 fn check(name: &str, scene: RoverScene) {
-    snapshot::assert_snapshot(name, &render(&scene.frame()));
+    check_snapshot(name, &scene.frame());
 }
 
 #[test]

@@ -4,43 +4,18 @@
 
 mod common;
 
-use std::path::Path;
-use std::sync::{Mutex, MutexGuard, OnceLock};
-
 use coresim::math::DVec3;
 use coresim::render::camera::ViewCamera;
-use coresim::render::compare::Tolerance;
 use coresim::render::extract::Extractor;
 use coresim::render::palette::LIFTED;
-use coresim::render::snapshot::{self, Outcome, SNAPSHOT_DIR};
-use coresim::render::{ArrowKind, Camera, CameraPreset, Frame, Image, Renderer};
+use coresim::render::{ArrowKind, Camera, CameraPreset, Frame};
 use coresim::runtime::Prepared;
 use coresim::sim::snapshot::Snapshot;
 
-fn renderer() -> MutexGuard<'static, Renderer> {
-    static R: OnceLock<Mutex<Renderer>> = OnceLock::new();
-    R.get_or_init(|| {
-        Mutex::new(Renderer::new(640, 480).expect("a Vulkan or GL adapter (lavapipe is enough)"))
-    })
-    .lock()
-    .unwrap_or_else(|e| e.into_inner())
-}
+use common::render::{HEIGHT, WIDTH, check_snapshot, count_near, renderer};
 
 fn frame(p: &Prepared, snap: &Snapshot, camera: Camera) -> Frame {
     Extractor::new(&p.model, &p.start.snapshot).frame(&p.model, snap, camera)
-}
-
-fn check(name: &str, frame: &Frame) -> Image {
-    let image = renderer().render(frame).expect("render");
-    match snapshot::check(Path::new(SNAPSHOT_DIR), name, &image, &Tolerance::default()) {
-        Ok(Outcome::Matched(c)) => eprintln!(
-            "{name}: matched, {} px over, mean ΔE {}",
-            c.pixels_over, c.mean_delta_e
-        ),
-        Ok(other) => eprintln!("{name}: {other:?}"),
-        Err(e) => panic!("{e}"),
-    }
-    image
 }
 
 #[test]
@@ -72,7 +47,7 @@ fn rough_ground_with_rocks_is_drawn_as_a_mesh_with_split_ground_forces() {
             "wheel {w}: arrow inside the tread"
         );
     }
-    check("terrain_rough", &f);
+    check_snapshot("terrain_rough", &f);
 }
 
 #[test]
@@ -94,14 +69,8 @@ fn a_lifted_wheel_is_marked_and_named() {
         .find(|q| q.color == LIFTED)
         .expect("a marker");
     let image = renderer().render(&f).expect("render");
-    let at = ViewCamera::new(&f, 640, 480)
-        .project(marker.position)
-        .unwrap();
     let yellow = |px: [u8; 4]| px[0] > 200 && px[1] > 170 && px[2] < 90;
-    let n = (-4..=4)
-        .flat_map(|dy| (-4..=4).map(move |dx| (at.x as i32 + dx, at.y as i32 + dy)))
-        .filter(|&(x, y)| image.pixel(x as u32, y as u32).is_some_and(yellow))
-        .count();
+    let n = count_near(&image, &f, marker.position, 4, yellow);
     assert!(n >= 20, "only {n} yellow pixels at the marker");
 }
 
@@ -113,8 +82,8 @@ fn the_world_camera_stays_put_while_the_rover_slides_through_the_picture() {
     let world = frame(&p, &snap, Camera::Preset(CameraPreset::World));
     let start = frame(&p, &p.start.snapshot, Camera::Preset(CameraPreset::World));
     let (a, b) = (
-        ViewCamera::new(&world, 640, 480),
-        ViewCamera::new(&start, 640, 480),
+        ViewCamera::new(&world, WIDTH, HEIGHT),
+        ViewCamera::new(&start, WIDTH, HEIGHT),
     );
     assert_eq!(a.eye, b.eye, "the world camera moved");
     let moved = world.focus - start.focus;
@@ -132,7 +101,7 @@ fn the_world_camera_stays_put_while_the_rover_slides_through_the_picture() {
         "{:?} lacks {readout}",
         world.overlay_lines
     );
-    check("terrain_world_camera_slide", &world);
+    check_snapshot("terrain_world_camera_slide", &world);
 }
 
 #[test]
@@ -157,17 +126,13 @@ fn coring_a_terrain_rock_draws_the_rock_once_and_its_push_on_the_tool_in_magenta
         (rock.origin.as_dvec3() - snap.rock.point).length() < 1e-6 && rock.force_n.z > 49.0,
         "{rock:?}"
     );
-    let image = check("terrain_coring", &f);
+    let image = check_snapshot("terrain_coring", &f);
     // Magenta where the arrow's middle projects (it shows through the tool). The snapshot was accepted
     // by looking at it: the block under the tool, the arrow up the tool, the legend's "rock on tool".
     let mid = rock.origin + rock.force_n * (0.5 * f.force_scale_m_per_n);
-    let at = ViewCamera::new(&f, 640, 480).project(mid).unwrap();
     // Magenta seen through the yellow tool is about (191, 105, 124): red, and more blue than green,
     // which neither the tool, the regolith (r > g > b) nor the grey rock has.
     let magenta = |px: [u8; 4]| px[0] > 150 && i32::from(px[2]) > i32::from(px[1]) + 10;
-    let n = (-4..=4)
-        .flat_map(|dy| (-4..=4).map(move |dx| (at.x as i32 + dx, at.y as i32 + dy)))
-        .filter(|&(x, y)| image.pixel(x as u32, y as u32).is_some_and(magenta))
-        .count();
+    let n = count_near(&image, &f, mid, 4, magenta);
     assert!(n >= 5, "only {n} magenta pixels at the rock arrow's middle");
 }

@@ -1,47 +1,14 @@
 //! Visible truths checked directly on rendered pixels: force arrows are blue/orange where they project,
 //! slipping wheels are red, the legend is drawn, hidden arrows still show; and the errors a user meets.
 
-use std::sync::{Mutex, MutexGuard, OnceLock};
+mod common;
 
 use coresim::render::camera::ViewCamera;
 use coresim::render::demo::{ArmPose, RoverScene};
-use coresim::render::{Arrow, ArrowKind, Frame, Image, RenderError, RenderOptions, Renderer};
+use coresim::render::{Arrow, ArrowKind, Frame, RenderError, RenderOptions, Renderer};
 use glam::Vec3;
 
-const W: u32 = 640;
-const H: u32 = 480;
-
-fn renderer() -> MutexGuard<'static, Renderer> {
-    static R: OnceLock<Mutex<Renderer>> = OnceLock::new();
-    R.get_or_init(|| {
-        Mutex::new(Renderer::new(W, H).expect("a Vulkan or GL adapter (lavapipe is enough)"))
-    })
-    .lock()
-    .unwrap_or_else(|e| e.into_inner())
-}
-
-/// Pixels within `r` of the projection of `world` that satisfy `pred`.
-fn count_near(
-    image: &Image,
-    frame: &Frame,
-    world: Vec3,
-    r: i32,
-    pred: impl Fn([u8; 4]) -> bool,
-) -> usize {
-    let p = ViewCamera::new(frame, W, H)
-        .project(world)
-        .expect("point in front of the camera");
-    let (cx, cy) = (p.x.round() as i32, p.y.round() as i32);
-    let mut n = 0;
-    for y in cy - r..=cy + r {
-        for x in cx - r..=cx + r {
-            if let Some(px) = image.pixel(x as u32, y as u32).filter(|_| x >= 0 && y >= 0) {
-                n += pred(px) as usize;
-            }
-        }
-    }
-    n
-}
+use common::render::{HEIGHT as H, WIDTH as W, count_near, renderer};
 
 fn blue(p: [u8; 4]) -> bool {
     p[2] as i32 > p[0] as i32 + 60 && p[2] as i32 > p[1] as i32 + 40

@@ -2,6 +2,7 @@
 #![allow(dead_code)] // each test binary uses its own subset
 
 pub mod counting_alloc;
+pub mod render;
 
 use std::path::{Path, PathBuf};
 
