@@ -1,6 +1,6 @@
 //! The joint PD servo: each arm joint held at its set-point, torque-limited, with gravity compensation.
 
-use super::{Actuation, ControlInput, Controller};
+use super::{Actuation, ControlInput, Controller, arm_col};
 use crate::model::layout::{ARM_JOINTS, dof};
 
 /// PD about set-points plus gravity compensation, torque-limited.
@@ -25,7 +25,7 @@ impl Controller for JointPd {
     fn actuate(&self, input: &ControlInput<'_>, out: &mut Actuation) {
         let dt = input.dt_s;
         for j in 0..ARM_JOINTS {
-            let c = 6 + dof::ARM_0 + j;
+            let c = arm_col(j);
             let e = self.targets_rad[j] - input.q[dof::ARM_0 + j];
             let gc = if self.gravity_compensation {
                 -input.gravity_force[c]
@@ -35,10 +35,10 @@ impl Controller for JointPd {
             let now = self.kp[j] * e - self.kd[j] * input.v[c] + gc;
             let limit = self.torque_limit_nm[j];
             out.saturated[j] = now.abs() > limit;
-            let (torque0, gain) = if now.abs() <= limit {
-                (self.kp[j] * e + gc, self.kd[j] + dt * self.kp[j])
-            } else {
+            let (torque0, gain) = if out.saturated[j] {
                 (now.clamp(-limit, limit), 0.0)
+            } else {
+                (self.kp[j] * e + gc, self.kd[j] + dt * self.kp[j])
             };
             out.torque0_nm[j] = torque0;
             out.damping[j] = [0.0; ARM_JOINTS];

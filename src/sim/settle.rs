@@ -9,7 +9,7 @@
 //! and arm droop are at equilibrium, and the stick springs start unloaded.
 
 use super::{Configuration, Divergence, State, step};
-use crate::model::{Model, Surface};
+use crate::model::Model;
 
 /// Simulated settling time, s.
 pub const SETTLE_S: f64 = 0.6;
@@ -39,8 +39,7 @@ fn at_rest(model: &Model, state: &State) -> bool {
 /// even stand (bad masses or stiffnesses).
 pub fn settle(settling: &Model) -> Result<Configuration, Divergence> {
     let mut state = State::new(settling);
-    let plane =
-        matches!(settling.terrain.surface, Surface::Plane) && settling.terrain.rocks.is_empty();
+    let plane = settling.terrain.is_bare_plane();
     let rate = f64::from(settling.tick_rate_hz);
     let (ticks, most) = (
         (SETTLE_S * rate).round() as u64,

@@ -225,7 +225,7 @@ pub fn place_on(
     c: &Checker,
 ) -> Result<Pose, ScenarioError> {
     let yaw = DQuat::from_rotation_z(heading_rad);
-    if matches!(terrain.surface, Surface::Plane) && terrain.rocks.is_empty() {
+    if terrain.is_bare_plane() {
         let sinkage = sinkage_m * terrain.slope_rad.cos();
         let rotation = DQuat::from_rotation_arc(DVec3::Z, terrain.normal) * yaw;
         return Ok(Pose::new(

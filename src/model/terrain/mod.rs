@@ -112,6 +112,12 @@ impl Terrain {
         deepest
     }
 
+    /// Whether it is the bare plane: no heightfield, no rocks.
+    #[inline]
+    pub fn is_bare_plane(&self) -> bool {
+        matches!(self.surface, Surface::Plane) && self.rocks.is_empty()
+    }
+
     /// Whether a wheel centred over world `xy` has ground under its whole footprint (`margin_m` from a
     /// heightfield's edge, m). Always true on the plane.
     #[inline]
