@@ -1,7 +1,7 @@
 //! Force input (issue 13): force programs, haptic devices with a virtual coupling, and the UDP
 //! device link; pure and allocation-free per tick. Programs are wired (the run script's `pushes`
 //! and `--push`, `coresim inject`, through `runtime::ProgramSource`); the device, the coupling and
-//! the link are meant to be wired like this:
+//! the link are wired by `runtime::DeviceSource` (`--device`) like this:
 //!
 //! - [`program`]: compiled with [`program::compile_loads`] / [`program::Program::compile`] against
 //!   `layout::WHEEL_NAMES`, [`program::body_names`] and the model's tick; the old single push is
@@ -23,7 +23,7 @@
 //!   `coupling.set_gain(status.gain)`, and `status.device` is the hand; after the step
 //!   `link.reply(&FeedbackDatagram { .. })` with the coupling's flags, `status.sequence`, the tick,
 //!   the device force, the point and the GRF sum. [`udp::LinkCounters`] go into the summary as
-//!   `device_link`.
+//!   `device.link`.
 
 pub mod coupling;
 pub mod device;

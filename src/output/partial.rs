@@ -38,11 +38,6 @@ impl PartialFile {
         &self.target
     }
 
-    /// The name while it is written.
-    pub fn partial(&self) -> &Path {
-        &self.partial
-    }
-
     /// Flushes, syncs and renames `NAME.partial` to `NAME`.
     pub fn finish(self) -> std::io::Result<()> {
         let file = self.out.into_inner().map_err(|e| e.into_error())?;

@@ -261,7 +261,6 @@ impl RoverScene {
                 point: Vec3::ZERO,
                 normal: slope * Vec3::Z,
                 extent_m: 6.0,
-                grid_spacing_m: 0.25,
             },
             ground: None,
             focus: slope * Vec3::new(0.2, 0.0, 0.3),

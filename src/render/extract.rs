@@ -226,7 +226,6 @@ fn terrain(model: &Model) -> Terrain {
         point: v3(model.terrain.origin),
         normal: v3(model.terrain.normal),
         extent_m: 40.0,
-        grid_spacing_m: 0.25,
     }
 }
 

@@ -93,8 +93,8 @@ pub struct Arrow {
     pub kind: ArrowKind,
 }
 
-/// Terrain: a plane through `point` with unit `normal`, drawn as a square of side `extent_m` with grid lines
-/// every `grid_spacing_m` (so motion and slip are visible against it). The grid's first axis is world x
+/// Terrain: a plane through `point` with unit `normal`, drawn as a square of side `extent_m` in the
+/// procedural regolith (its texture makes motion and slip visible). The square's first axis is world x
 /// projected onto the plane (world y where the plane is perpendicular to x).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Terrain {
@@ -104,8 +104,6 @@ pub struct Terrain {
     pub normal: Vec3,
     /// Side of the drawn square, m.
     pub extent_m: f32,
-    /// Distance between grid lines, m.
-    pub grid_spacing_m: f32,
 }
 
 /// Camera positions framed around [`Frame::focus`] (`world`: [`Frame::anchor`]). Parsed from "iso",
@@ -170,7 +168,6 @@ impl Default for Terrain {
             point: Vec3::ZERO,
             normal: Vec3::Z,
             extent_m: 6.0,
-            grid_spacing_m: 0.25,
         }
     }
 }

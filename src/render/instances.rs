@@ -204,7 +204,7 @@ impl Globals {
             view_proj: camera.view_proj.to_cols_array_2d(),
             light_dir: [l.x, l.y, l.z, 0.0],
             terrain_origin: [t.point.x, t.point.y, t.point.z, 0.5 * t.extent_m],
-            terrain_u: [u.x, u.y, u.z, t.grid_spacing_m],
+            terrain_u: [u.x, u.y, u.z, 0.0],
             terrain_v: [v.x, v.y, v.z, 0.0],
             terrain_n: [n.x, n.y, n.z, 0.0],
             light_view_proj: light_view_proj(frame).to_cols_array_2d(),

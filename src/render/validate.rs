@@ -113,7 +113,6 @@ impl Frame {
             "must be finite and non-zero",
         )?;
         positive(name("terrain.extent_m"), t.extent_m)?;
-        positive(name("terrain.grid_spacing_m"), t.grid_spacing_m)?;
         finite(name("focus"), self.focus)?;
         positive(name("force_scale_m_per_n"), self.force_scale_m_per_n)?;
         ensure(
