@@ -182,35 +182,43 @@ impl Overlay {
                 (force * px_per_n).round().min(image.width as f32 / 2.0) as i32,
             )
         });
-        let fixed = [
+        // The rock's line only when the rock pushes on the tool in this frame.
+        let on_rock = frame
+            .arrows
+            .iter()
+            .any(|a| a.kind == ArrowKind::RockReaction);
+        let legend = [
             (
                 Lead::Swatches(
                     srgb_bytes(ArrowKind::GroundReaction.color()),
                     srgb_bytes(ArrowKind::GroundFriction.color()),
                 ),
                 "ground reaction: normal, friction",
+                true,
             ),
             (
                 Lead::Swatch(srgb_bytes(ArrowKind::Applied.color())),
                 "applied force",
+                true,
             ),
             (
                 Lead::Swatch(srgb_bytes(ArrowKind::RockReaction.color())),
                 "rock on tool",
+                on_rock,
             ),
         ];
-        // The rock's line only when the rock pushes on the tool in this frame.
-        let on_rock = frame
-            .arrows
-            .iter()
-            .any(|a| a.kind == ArrowKind::RockReaction);
-        let fixed = &fixed[..fixed.len() - usize::from(!on_rock)];
+        let fixed = || {
+            legend
+                .iter()
+                .filter(|l| l.2)
+                .map(|&(lead, text, _)| (lead, text))
+        };
         // Measure: the time line and the bar line are formatted into the re-used `line` buffer.
         let mut line = std::mem::take(&mut self.line);
         line.clear();
         let _ = write!(line, "t = {:.3} s", frame.time_s);
         let mut width = self.text_width(&line);
-        for &(lead, text) in fixed {
+        for (lead, text) in fixed() {
             width = width.max(self.line_width(lead, text));
         }
         let bar_start = line.len();
@@ -221,7 +229,7 @@ impl Overlay {
         for text in &frame.overlay_lines {
             width = width.max(self.text_width(text));
         }
-        let first_free = 1 + fixed.len() as i32;
+        let first_free = 1 + fixed().count() as i32;
         let rows = first_free + bar.is_some() as i32 + frame.overlay_lines.len() as i32;
         fill(
             image,
@@ -233,7 +241,7 @@ impl Overlay {
             PANEL_ALPHA,
         );
         self.draw_line(image, Lead::None, &line[..bar_start], 0);
-        for (row, &(lead, text)) in fixed.iter().enumerate() {
+        for (row, (lead, text)) in fixed().enumerate() {
             self.draw_line(image, lead, text, 1 + row as i32);
         }
         let mut row = first_free;
