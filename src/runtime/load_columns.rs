@@ -48,20 +48,21 @@ pub fn header() -> Vec<String> {
     cols
 }
 
-/// Where a load acts, as a field.
-pub fn point_text(model: &Model, p: ForcePoint) -> String {
-    match p {
-        ForcePoint::ToolTip => "tool".into(),
-        ForcePoint::Chassis => "chassis".into(),
-        ForcePoint::Wheel(w) => format!("wheel:{}", WHEEL_NAMES[w]),
-        ForcePoint::Body { body, offset } => format!(
+/// Appends where a load acts, as a field, to `out` (allocates nothing beyond `out`'s growth).
+pub fn write_point(model: &Model, p: ForcePoint, out: &mut String) {
+    let _ = match p {
+        ForcePoint::ToolTip => write!(out, "tool"),
+        ForcePoint::Chassis => write!(out, "chassis"),
+        ForcePoint::Wheel(w) => write!(out, "wheel:{}", WHEEL_NAMES[w]),
+        ForcePoint::Body { body, offset } => write!(
+            out,
             "body:{}:{}:{}:{}",
             model.bodies[body].name, offset.x, offset.y, offset.z
         ),
-    }
+    };
 }
 
-/// Parses a field written by [`point_text`].
+/// Parses a field written by [`write_point`].
 pub fn parse_point(model: &Model, text: &str) -> Option<ForcePoint> {
     let mut parts = text.split(':');
     Some(match parts.next()? {
@@ -84,25 +85,31 @@ pub fn parse_point(model: &Model, text: &str) -> Option<ForcePoint> {
     })
 }
 
+/// Enough commas for an empty load's or spring's fields.
+const COMMAS: &str = ",,,,,,,,,,,,,,,,";
+const _: () = assert!(COMMAS.len() >= PER_LOAD && COMMAS.len() >= PER_SPRING);
+
 /// Appends the input fields of `inputs` to `row` (each preceded by a comma).
 pub fn write_fields(model: &Model, inputs: &Inputs, row: &mut String) {
     let loads = inputs.as_slice();
     for i in 0..MAX_APPLIED {
         match loads.get(i) {
             Some(l) => {
-                let _ = write!(row, ",{}", point_text(model, l.point));
+                row.push(',');
+                write_point(model, l.point, row);
                 for x in l.force.to_array().iter().chain(&l.torque.to_array()) {
                     let _ = write!(row, ",{x}");
                 }
             }
-            None => row.push_str(&",".repeat(PER_LOAD)),
+            None => row.push_str(&COMMAS[..PER_LOAD]),
         }
     }
     let mut springs = inputs.springs();
     for _ in 0..MAX_SPRINGS {
         match springs.next() {
             Some(s) => {
-                let _ = write!(row, ",{}", point_text(model, s.point));
+                row.push(',');
+                write_point(model, s.point, row);
                 let values = s
                     .anchor_m
                     .to_array()
@@ -113,7 +120,7 @@ pub fn write_fields(model: &Model, inputs: &Inputs, row: &mut String) {
                     let _ = write!(row, ",{x}");
                 }
             }
-            None => row.push_str(&",".repeat(PER_SPRING)),
+            None => row.push_str(&COMMAS[..PER_SPRING]),
         }
     }
     for x in inputs.generalized() {
