@@ -3,20 +3,16 @@
 //! 640×480 render + readback of the rough scene (heightfield and rock meshes; target ≥ 30 frames/s on
 //! lavapipe).
 
+mod common;
+
 use std::hint::black_box;
-use std::path::Path;
 
 use coresim::render::extract::Extractor;
 use coresim::render::{Camera, CameraPreset, Image, Renderer};
-use coresim::runtime::{ForceSource, Prepared, prepare_file, tick_once};
+use coresim::runtime::{ForceSource, Prepared, tick_once};
 use criterion::{Criterion, criterion_group, criterion_main};
 
-fn bundled(name: &str) -> Prepared {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/scenarios")
-        .join(name);
-    prepare_file(&path).expect("bundled scenario compiles")
-}
+use common::bundled;
 
 fn bench(c: &mut Criterion) {
     let mut none: Vec<Box<dyn ForceSource>> = Vec::new();

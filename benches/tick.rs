@@ -2,20 +2,16 @@
 //! while a push slides the rover; with the tool in the loop; and under the operational-space
 //! controller on the rock face (target ≤ 10 µs).
 
+mod common;
+
 use std::hint::black_box;
-use std::path::Path;
 
 use coresim::math::DVec3;
 use coresim::model::ForcePoint;
-use coresim::runtime::{ForceSource, Prepared, Push, ScriptedPush, prepare_file, tick_once};
+use coresim::runtime::{ForceSource, Prepared, Push, ScriptedPush, tick_once};
 use criterion::{Criterion, criterion_group, criterion_main};
 
-fn bundled(name: &str) -> Prepared {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/scenarios")
-        .join(name);
-    prepare_file(&path).expect("bundled scenario compiles")
-}
+use common::bundled;
 
 fn bench(c: &mut Criterion) {
     let Prepared { model, start, .. } = bundled("rocky8_flat.ron");

@@ -11,15 +11,7 @@ use std::time::{Duration, Instant};
 use coresim::input::wire::{DeviceDatagram, FEEDBACK_LEN, FeedbackDatagram};
 use coresim::math::DVec3;
 
-use common::json;
-
-fn vec3(v: &serde_json::Value) -> DVec3 {
-    DVec3::new(
-        v[0].as_f64().unwrap(),
-        v[1].as_f64().unwrap(),
-        v[2].as_f64().unwrap(),
-    )
-}
+use common::{json, vec3};
 
 #[test]
 fn a_scripted_hand_feels_minus_a_tenth_of_its_push_within_the_devices_limit() {

@@ -16,6 +16,8 @@
 //!
 //! `CORESIM_FUZZ_SEED` (a number) picks another seed.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -604,8 +606,7 @@ fn mutated_scenarios_and_arguments_never_panic_hang_lie_or_lose_files() {
     let cases = env("CORESIM_FUZZ_CASES").map_or(DEFAULT_CASES, |c| c as u32);
     let seed = env("CORESIM_FUZZ_SEED").unwrap_or(DEFAULT_SEED);
 
-    let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios");
-    let mut bases: Vec<(String, String)> = std::fs::read_dir(&assets)
+    let mut bases: Vec<(String, String)> = std::fs::read_dir(common::scenario_dir())
         .unwrap()
         .flatten()
         .map(|e| e.path())
@@ -619,9 +620,7 @@ fn mutated_scenarios_and_arguments_never_panic_hang_lie_or_lose_files() {
     assert!(bases.len() >= 8, "the bundled scenarios are found");
     bases.push(("(defaults)".into(), "()".into()));
 
-    let root = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz");
-    let _ = std::fs::remove_dir_all(&root);
-    std::fs::create_dir_all(&root).unwrap();
+    let root = common::scratch("fuzz");
     let mut seed_bytes = [0u8; 32];
     seed_bytes[..8].copy_from_slice(&seed.to_le_bytes());
     let config = Config {

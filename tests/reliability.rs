@@ -253,8 +253,7 @@ fn sigint_and_sigterm_stop_at_a_tick_boundary_with_whole_rows_and_an_interrupted
             rows.iter().all(|r| r.split(',').count() == columns),
             "torn row"
         );
-        let json: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+        let json = common::json(&summary);
         assert_eq!(json["interrupted"], true);
         let ticks = json["ticks"].as_u64().unwrap();
         assert_eq!(rows.len() as u64, ticks, "one row per tick taken");

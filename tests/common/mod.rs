@@ -12,10 +12,14 @@ use coresim::runtime::{ForceSource, Prepared, Push, ScriptedPush, prepare, simul
 use coresim::scenario::{self, Scenario};
 use coresim::sim::State;
 
+/// The folder of the bundled scenarios, `assets/scenarios`.
+pub fn scenario_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios")
+}
+
+/// A bundled scenario's path.
 pub fn asset(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/scenarios")
-        .join(name)
+    scenario_dir().join(name)
 }
 
 /// A bundled scenario, parsed.
@@ -92,6 +96,15 @@ pub fn coresim(args: &[&str]) -> std::process::Output {
 /// A JSON file a run wrote.
 pub fn json(path: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).expect("JSON written")).expect("valid JSON")
+}
+
+/// A JSON array of three numbers (a vector in a summary), as a vector.
+pub fn vec3(v: &serde_json::Value) -> DVec3 {
+    DVec3::new(
+        v[0].as_f64().unwrap(),
+        v[1].as_f64().unwrap(),
+        v[2].as_f64().unwrap(),
+    )
 }
 
 /// Writable scratch folder under target/ for a test.
