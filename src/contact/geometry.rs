@@ -9,7 +9,6 @@
 use super::wheel_heightfield::wheel_heightfield;
 use super::wheel_rock::wheel_rock;
 use crate::math::DVec3;
-use crate::model::terrain::downhill_of;
 use crate::model::{Surface, Terrain};
 
 /// A wheel touching the terrain.
@@ -19,25 +18,9 @@ pub struct WheelTouch {
     pub point: DVec3,
     /// Penetration of the rim below the surface, m (> 0).
     pub depth_m: f64,
-    /// Surface normal at the contact, unit, out of the ground (or rock).
+    /// Surface normal at the contact, unit, out of the ground (or rock); the friction acts in the
+    /// plane across it.
     pub normal: DVec3,
-    /// Two unit tangents of the surface at the contact, orthogonal to each other and to `normal`.
-    pub tangents: [DVec3; 2],
-}
-
-impl WheelTouch {
-    /// A touch at `point`, `depth_m` deep, on a surface of unit normal `normal`; the first tangent is
-    /// the surface's steepest descent (`level` where it is level).
-    #[inline]
-    pub fn on(point: DVec3, depth_m: f64, normal: DVec3, level: DVec3) -> Self {
-        let downhill = downhill_of(normal, level);
-        Self {
-            point,
-            depth_m,
-            normal,
-            tangents: [downhill, normal.cross(downhill)],
-        }
-    }
 }
 
 /// The rim point of a wheel (centre `center`, unit axle `axle`, radius `radius_m`, m) deepest along
@@ -61,12 +44,12 @@ pub fn wheel_touch(
 ) -> Option<WheelTouch> {
     let ground = match &terrain.surface {
         Surface::Plane => wheel_plane(terrain, center, axle, radius_m),
-        Surface::Height(map) => wheel_heightfield(map, center, axle, radius_m, terrain.downhill),
+        Surface::Height(map) => wheel_heightfield(map, center, axle, radius_m),
     };
     terrain
         .rocks
         .iter()
-        .filter_map(|r| wheel_rock(r, center, axle, radius_m, terrain.downhill))
+        .filter_map(|r| wheel_rock(r, center, axle, radius_m))
         .fold(ground, |best, t| match best {
             Some(b) if b.depth_m >= t.depth_m => Some(b),
             _ => Some(t),
@@ -82,7 +65,6 @@ fn wheel_plane(terrain: &Terrain, center: DVec3, axle: DVec3, radius_m: f64) -> 
         point,
         depth_m,
         normal: n,
-        tangents: [terrain.downhill, terrain.across],
     })
 }
 
@@ -112,20 +94,5 @@ mod tests {
             c.point
         );
         assert_eq!(c.normal, t.normal);
-        for d in c.tangents {
-            assert!(d.dot(c.normal).abs() < 1e-15 && (d.length() - 1.0).abs() < 1e-15);
-        }
-    }
-
-    #[test]
-    fn tangents_of_a_touch_are_orthonormal_to_its_normal() {
-        let n = DVec3::new(0.3, -0.2, 0.9).normalize();
-        let t = WheelTouch::on(DVec3::ZERO, 1e-3, n, DVec3::X);
-        let [a, b] = t.tangents;
-        for (u, v) in [(a, n), (b, n), (a, b)] {
-            assert!(u.dot(v).abs() < 1e-15);
-        }
-        assert!((a.length() - 1.0).abs() < 1e-15 && (b.length() - 1.0).abs() < 1e-15);
-        assert!(a.z < 0.0, "the first tangent descends");
     }
 }

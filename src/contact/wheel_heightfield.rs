@@ -15,14 +15,12 @@ use crate::model::terrain::{HeightMap, SurfacePoint};
 const ROUNDS: usize = 4;
 
 /// Contact of a wheel (centre `center` m, unit axle `axle`, radius `radius_m` m) with `map`; `None`
-/// when the rim is above the surface or off the grid. `level` is the first tangent where the surface
-/// is level. Allocates nothing.
+/// when the rim is above the surface or off the grid. Allocates nothing.
 pub fn wheel_heightfield(
     map: &HeightMap,
     center: DVec3,
     axle: DVec3,
     radius_m: f64,
-    level: DVec3,
 ) -> Option<WheelTouch> {
     let mut normal = map.surface(center.truncate())?.normal;
     let mut found = None;
@@ -37,7 +35,11 @@ pub fn wheel_heightfield(
     }
     let (point, s): (DVec3, SurfacePoint) = found?;
     let depth_m = s.normal.z * (s.height_m - point.z);
-    (depth_m > 0.0).then(|| WheelTouch::on(point, depth_m, s.normal, level))
+    (depth_m > 0.0).then_some(WheelTouch {
+        point,
+        depth_m,
+        normal: s.normal,
+    })
 }
 
 #[cfg(test)]
@@ -66,7 +68,7 @@ mod tests {
         let n = DVec3::new(-g, 0.0, 1.0).normalize();
         let foot = DVec3::new(0.6, 0.0, g * 0.6);
         let center = foot + n * (0.1 - 1e-3);
-        let t = wheel_heightfield(&map, center, DVec3::Y, 0.1, DVec3::X).expect("touches");
+        let t = wheel_heightfield(&map, center, DVec3::Y, 0.1).expect("touches");
         assert!((t.normal - n).length() < 1e-12, "{:?}", t.normal);
         assert!((t.depth_m - 1e-3).abs() < 1e-12, "{}", t.depth_m);
         assert!(
@@ -74,14 +76,12 @@ mod tests {
             "{:?}",
             t.point
         );
-        assert!(wheel_heightfield(&map, center + n * 2e-3, DVec3::Y, 0.1, DVec3::X).is_none());
+        assert!(wheel_heightfield(&map, center + n * 2e-3, DVec3::Y, 0.1).is_none());
     }
 
     #[test]
     fn off_the_grid_there_is_no_contact() {
         let map = valley(0.0);
-        assert!(
-            wheel_heightfield(&map, DVec3::new(1.2, 0.0, 0.05), DVec3::Y, 0.1, DVec3::X).is_none()
-        );
+        assert!(wheel_heightfield(&map, DVec3::new(1.2, 0.0, 0.05), DVec3::Y, 0.1).is_none());
     }
 }

@@ -14,14 +14,8 @@ use crate::math::DVec3;
 use crate::model::terrain::Rock;
 
 /// Contact of a wheel (centre `center` m, unit axle `axle`, radius `radius_m` m) with `rock`; `None`
-/// when clear. `level` is the first tangent on a level face. Allocates nothing.
-pub fn wheel_rock(
-    rock: &Rock,
-    center: DVec3,
-    axle: DVec3,
-    radius_m: f64,
-    level: DVec3,
-) -> Option<WheelTouch> {
+/// when clear. Allocates nothing.
+pub fn wheel_rock(rock: &Rock, center: DVec3, axle: DVec3, radius_m: f64) -> Option<WheelTouch> {
     if (center - rock.center).length() > radius_m + rock.radius_m {
         return None;
     }
@@ -41,7 +35,11 @@ pub fn wheel_rock(
     }
     let (depth_m, n) = best?;
     let point = deepest_rim_point(center, axle, radius_m, n);
-    Some(WheelTouch::on(point, depth_m, n, level))
+    Some(WheelTouch {
+        point,
+        depth_m,
+        normal: n,
+    })
 }
 
 #[cfg(test)]
@@ -69,13 +67,13 @@ mod tests {
         // Ground point of the top face at x = 0: height 0.02 + 0.2 tan 15°.
         let foot = DVec3::new(0.0, 0.05, 0.02 + 0.2 * slope.tan());
         let center = foot + n * (0.1 - 2e-3);
-        let t = wheel_rock(&rock, center, DVec3::Y, 0.1, DVec3::X).expect("on the wedge");
+        let t = wheel_rock(&rock, center, DVec3::Y, 0.1).expect("on the wedge");
         assert!((t.normal - n).length() < 1e-12, "{:?}", t.normal);
         assert!((t.depth_m - 2e-3).abs() < 1e-12, "{}", t.depth_m);
         assert!((t.point - (foot - n * 2e-3)).length() < 1e-12);
         // Lifted clear, or beside the rock: no contact.
-        assert!(wheel_rock(&rock, center + n * 3e-3, DVec3::Y, 0.1, DVec3::X).is_none());
-        assert!(wheel_rock(&rock, center + DVec3::Y * 0.4, DVec3::Y, 0.1, DVec3::X).is_none());
+        assert!(wheel_rock(&rock, center + n * 3e-3, DVec3::Y, 0.1).is_none());
+        assert!(wheel_rock(&rock, center + DVec3::Y * 0.4, DVec3::Y, 0.1).is_none());
     }
 
     #[test]
@@ -89,7 +87,7 @@ mod tests {
             }
         }
         let slab = Rock::hull_of(&pts).unwrap();
-        let t = wheel_rock(&slab, DVec3::new(0.0, 0.0, 0.11), DVec3::Y, 0.1, DVec3::X).unwrap();
+        let t = wheel_rock(&slab, DVec3::new(0.0, 0.0, 0.11), DVec3::Y, 0.1).unwrap();
         assert!((t.normal - DVec3::Z).length() < 1e-12, "{:?}", t.normal);
         assert!((t.depth_m - 0.03).abs() < 1e-12, "{}", t.depth_m);
     }

@@ -93,7 +93,8 @@ pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
         } else {
             (law.grip_damping_ns_per_m, law.grip_n_per_m)
         };
-        for d in touch.tangents {
+        let (t1, t2) = n.any_orthonormal_pair();
+        for d in [t1, t2] {
             jac.add_directional(d, dt * (ct + dt * kt), &mut sc.system);
         }
         sc.wheels[w] = Some(WheelWork { jac, touch, limits });
