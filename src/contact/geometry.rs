@@ -11,10 +11,11 @@ use super::wheel_rock::wheel_rock;
 use crate::math::DVec3;
 use crate::model::{Surface, Terrain};
 
-/// A wheel touching the terrain.
+/// A point of a body touching a surface: a wheel's rim on the terrain or a rock, the tool tip in the
+/// rock it cores.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WheelTouch {
-    /// Contact point on the rim (mid-plane of the tread), m, world.
+pub struct Touch {
+    /// Contact point (a wheel's: on the rim, mid-plane of the tread), m, world.
     pub point: DVec3,
     /// Penetration of the rim below the surface, m (> 0).
     pub depth_m: f64,
@@ -36,12 +37,7 @@ pub fn deepest_rim_point(center: DVec3, axle: DVec3, radius_m: f64, n: DVec3) ->
 /// Contact of a wheel (centre `center` m, unit axle `axle`, radius `radius_m` m) with `terrain`: the
 /// deepest of the ground's and the rocks' touches; `None` when the rim is clear of all. Allocates
 /// nothing.
-pub fn wheel_touch(
-    terrain: &Terrain,
-    center: DVec3,
-    axle: DVec3,
-    radius_m: f64,
-) -> Option<WheelTouch> {
+pub fn wheel_touch(terrain: &Terrain, center: DVec3, axle: DVec3, radius_m: f64) -> Option<Touch> {
     let ground = match &terrain.surface {
         Surface::Plane => wheel_plane(terrain, center, axle, radius_m),
         Surface::Height(map) => wheel_heightfield(map, center, axle, radius_m),
@@ -57,11 +53,11 @@ pub fn wheel_touch(
 }
 
 /// Contact of a wheel with the reference plane.
-fn wheel_plane(terrain: &Terrain, center: DVec3, axle: DVec3, radius_m: f64) -> Option<WheelTouch> {
+fn wheel_plane(terrain: &Terrain, center: DVec3, axle: DVec3, radius_m: f64) -> Option<Touch> {
     let n = terrain.normal;
     let point = deepest_rim_point(center, axle, radius_m, n);
     let depth_m = -terrain.height(point);
-    (depth_m > 0.0).then_some(WheelTouch {
+    (depth_m > 0.0).then_some(Touch {
         point,
         depth_m,
         normal: n,

@@ -8,4 +8,4 @@ mod wheel_heightfield;
 mod wheel_rock;
 
 pub use friction::{FrictionLimits, FrictionState, TangentialLaw};
-pub use geometry::{WheelTouch, deepest_rim_point, wheel_touch};
+pub use geometry::{Touch, deepest_rim_point, wheel_touch};

@@ -7,7 +7,7 @@
 //! triangle under that point, until the triangle repeats (one round on a plane; at most `ROUNDS`).
 //! The depth is that point's distance below its triangle's plane, along the triangle's normal.
 
-use super::geometry::{WheelTouch, deepest_rim_point};
+use super::geometry::{Touch, deepest_rim_point};
 use crate::math::DVec3;
 use crate::model::terrain::{HeightMap, SurfacePoint};
 
@@ -21,7 +21,7 @@ pub fn wheel_heightfield(
     center: DVec3,
     axle: DVec3,
     radius_m: f64,
-) -> Option<WheelTouch> {
+) -> Option<Touch> {
     let mut normal = map.surface(center.truncate())?.normal;
     let mut found = None;
     for _ in 0..ROUNDS {
@@ -35,7 +35,7 @@ pub fn wheel_heightfield(
     }
     let (point, s): (DVec3, SurfacePoint) = found?;
     let depth_m = s.normal.z * (s.height_m - point.z);
-    (depth_m > 0.0).then_some(WheelTouch {
+    (depth_m > 0.0).then_some(Touch {
         point,
         depth_m,
         normal: s.normal,

@@ -9,13 +9,13 @@
 //! way out through the far side is another face's own term.) Only face normals are tested (not rim–edge axes), so near a rock's edge a wheel may
 //! touch up to r·(1 − cos 45°) early; wheels resting on a face, the case this serves, are exact.
 
-use super::geometry::{WheelTouch, deepest_rim_point};
+use super::geometry::{Touch, deepest_rim_point};
 use crate::math::DVec3;
 use crate::model::terrain::Rock;
 
 /// Contact of a wheel (centre `center` m, unit axle `axle`, radius `radius_m` m) with `rock`; `None`
 /// when clear. Allocates nothing.
-pub fn wheel_rock(rock: &Rock, center: DVec3, axle: DVec3, radius_m: f64) -> Option<WheelTouch> {
+pub fn wheel_rock(rock: &Rock, center: DVec3, axle: DVec3, radius_m: f64) -> Option<Touch> {
     if (center - rock.center).length() > radius_m + rock.radius_m {
         return None;
     }
@@ -35,7 +35,7 @@ pub fn wheel_rock(rock: &Rock, center: DVec3, axle: DVec3, radius_m: f64) -> Opt
     }
     let (depth_m, n) = best?;
     let point = deepest_rim_point(center, axle, radius_m, n);
-    Some(WheelTouch {
+    Some(Touch {
         point,
         depth_m,
         normal: n,

@@ -3,7 +3,8 @@
 use super::events::Events;
 use super::input::{Inputs, MAX_SPRINGS};
 use super::snapshot::Snapshot;
-use crate::contact::{FrictionLimits, FrictionState, WheelTouch};
+use super::stage::ContactWork;
+use crate::contact::FrictionState;
 use crate::control::Actuation;
 use crate::dynamics::{BodyJacobian, DOF_COUNT, Kinematics, Mat, NV, Vector};
 use crate::math::{DVec3, Pose, Wrench};
@@ -17,27 +18,6 @@ pub struct Configuration {
     pub base: Pose,
     /// Joint coordinates, rad: differential, bogie left, bogie right, arm 1..5.
     pub q: [f64; DOF_COUNT],
-}
-
-/// A wheel's contact as the step works on it.
-#[derive(Clone, Copy, Debug)]
-pub(super) struct WheelWork {
-    pub jac: BodyJacobian,
-    pub touch: WheelTouch,
-    pub limits: FrictionLimits,
-}
-
-/// The tool–rock contact as the step works on it.
-#[derive(Clone, Copy, Debug)]
-pub(super) struct RockWork {
-    pub jac: BodyJacobian,
-    /// The tool tip, m, world.
-    pub point: DVec3,
-    /// Penetration, m.
-    pub depth_m: f64,
-    /// Outward face normal, world.
-    pub normal: DVec3,
-    pub limits: FrictionLimits,
 }
 
 /// A coupling spring as the step works on it: its point's Jacobian, the point, the force at `v⁺ = 0` and
@@ -65,8 +45,9 @@ pub(super) struct Scratch {
     /// The right-hand side, then (after the solve) `v⁺`.
     pub rhs: Vector,
     pub actuation: Actuation,
-    pub wheels: [Option<WheelWork>; WHEEL_COUNT],
-    pub rock: Option<RockWork>,
+    pub wheels: [Option<ContactWork>; WHEEL_COUNT],
+    /// The tool tip in the rock.
+    pub rock: Option<ContactWork>,
     pub springs: [Option<SpringWork>; MAX_SPRINGS],
     /// Tool mount (force–torque sensor) point, m, world.
     pub mount: DVec3,

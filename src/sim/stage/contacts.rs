@@ -1,12 +1,12 @@
 //! Contacts: each wheel's terrain query, its normal spring–damper and its friction, the stiff parts
 //! implicit.
 
-use crate::contact::{FrictionLimits, TangentialLaw, wheel_touch};
+use super::compliant::{Compliant, ContactWork};
+use crate::contact::{FrictionLimits, wheel_touch};
 use crate::dynamics::BodyJacobian;
 use crate::math::DVec3;
 use crate::model::Model;
 use crate::model::layout::WHEEL_COUNT;
-use crate::sim::state::WheelWork;
 use crate::sim::{Divergence, State};
 
 /// What stops a run whose wheel reaches the terrain's edge, per wheel.
@@ -19,25 +19,25 @@ const OFF_EDGE: [&str; WHEEL_COUNT] = [
     "wheel rr reached the terrain's edge; its distance from the world origin (m)",
 ];
 
-/// The friction law's parameters from the model.
-pub fn tangential_law(model: &Model) -> TangentialLaw {
-    TangentialLaw {
-        grip_n_per_m: model.friction.grip_n_per_m,
-        grip_damping_ns_per_m: model.friction.grip_damping_ns_per_m,
-        viscous_ns_per_m: model.friction.viscous_ns_per_m,
+/// The wheels' contact law from the model.
+pub(super) fn wheel_law(model: &Model) -> Compliant {
+    Compliant {
+        stiffness_n_per_m: model.contact.stiffness_n_per_m,
+        damping_ns_per_m: model.contact.damping_ns_per_m,
+        law: crate::contact::TangentialLaw {
+            grip_n_per_m: model.friction.grip_n_per_m,
+            grip_damping_ns_per_m: model.friction.grip_damping_ns_per_m,
+            viscous_ns_per_m: model.friction.viscous_ns_per_m,
+        },
     }
 }
 
-/// Queries the terrain under every wheel and adds each touching wheel's contact to the system: the
-/// normal spring `k·depth` and the friction's explicit force on the right, `h·(c + h·k)` along the normal
-/// and the tangents on the left. A wheel off the ground loses its stick state. A wheel whose footprint
+/// Queries the terrain under every wheel and adds each touching wheel's contact to the system
+/// (`Compliant::assemble`), its traction limits from the soil or friction at its contact point. A
+/// wheel off the ground loses its stick state. A wheel whose footprint
 /// leaves a heightfield stops the run (rather than let the rover fall off the world).
 pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
-    let law = tangential_law(model);
-    let (kn, cn) = (
-        model.contact.stiffness_n_per_m,
-        model.contact.damping_ns_per_m,
-    );
+    let law = wheel_law(model);
     let dt = model.dt_s;
     let sc = &mut state.scratch;
     for (w, wheel) in model.wheels.iter().enumerate() {
@@ -65,39 +65,26 @@ pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
             (fr.deflection, fr.sliding) = (DVec3::ZERO, false);
             continue;
         };
-        let n = touch.normal;
         let jac = BodyJacobian::at(&model.tree, &sc.kin, wheel.dyn_body, touch.point);
-        let normal_now = (kn * touch.depth_m - cn * n.dot(jac.velocity(&state.v))).max(0.0);
         let (static_n, sliding_n) = model
             .traction_at(touch.point)
-            .limits(&model.friction, normal_now);
-        let limits = FrictionLimits {
-            static_n,
-            sliding_n,
+            .limits(&model.friction, law.normal_now(&jac, &touch, &state.v));
+        let work = ContactWork {
+            jac,
+            touch,
+            limits: FrictionLimits {
+                static_n,
+                sliding_n,
+            },
         };
-        // The stick spring lives in the tangent plane: where the normal turned (a heightfield's next
-        // triangle, a rock), carry its deflection into the new plane.
-        let fr = &mut state.friction[w];
-        let off_plane = n.dot(fr.deflection);
-        if off_plane != 0.0 {
-            fr.deflection -= n * off_plane;
-        }
-        jac.add_wrench(
-            n * (kn * touch.depth_m) + fr.explicit_force(&law, &limits),
-            DVec3::ZERO,
+        law.assemble(
+            &work,
+            &mut state.friction[w],
+            dt,
             &mut sc.force,
+            &mut sc.system,
         );
-        jac.add_directional(n, dt * (cn + dt * kn), &mut sc.system);
-        let (ct, kt) = if fr.sliding {
-            (law.viscous_ns_per_m, 0.0)
-        } else {
-            (law.grip_damping_ns_per_m, law.grip_n_per_m)
-        };
-        let (t1, t2) = n.any_orthonormal_pair();
-        for d in [t1, t2] {
-            jac.add_directional(d, dt * (ct + dt * kt), &mut sc.system);
-        }
-        sc.wheels[w] = Some(WheelWork { jac, touch, limits });
+        sc.wheels[w] = Some(work);
     }
     Ok(())
 }

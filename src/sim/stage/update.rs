@@ -1,7 +1,7 @@
 //! Update: the contact forces at `v⁺`, each contact's friction state, the run's events; then the
 //! positions advance with `v⁺` (semi-implicit Euler).
 
-use super::contacts::tangential_law;
+use super::contacts::wheel_law;
 use crate::math::{DQuat, DVec3};
 use crate::model::Model;
 use crate::model::layout::WHEEL_COUNT;
@@ -13,12 +13,7 @@ use crate::sim::snapshot::WheelContact;
 /// and records the first break-away, slip and tip.
 pub fn update(model: &Model, state: &mut State) {
     super::resolve_springs(state);
-    let law = tangential_law(model);
-    let (kn, cn, dt) = (
-        model.contact.stiffness_n_per_m,
-        model.contact.damping_ns_per_m,
-        model.dt_s,
-    );
+    let (law, dt) = (wheel_law(model), model.dt_s);
     let sc = &state.scratch;
     let v_new = &sc.rhs;
     let applied = state.snapshot.applied_force_sum();
@@ -34,20 +29,16 @@ pub fn update(model: &Model, state: &mut State) {
             events.tip = events.tip.or(Some(event(w)));
             continue;
         };
-        let n = work.touch.normal;
-        let vp = work.jac.velocity(v_new);
-        let normal_n = (kn * work.touch.depth_m - (cn + dt * kn) * n.dot(vp)).max(0.0);
-        let v_t = vp - n * n.dot(vp);
         let fr = &mut state.friction[w];
-        let f_t = fr.advance(&law, &work.limits, v_t, dt);
+        let r = law.resolve(work, fr, v_new, dt);
         state.snapshot.wheels[w] = WheelContact {
             in_contact: true,
             point: work.touch.point,
-            normal: n,
-            force: n * normal_n + f_t,
-            normal_n,
-            velocity: vp,
-            slip_velocity: v_t,
+            normal: work.touch.normal,
+            force: r.force,
+            normal_n: r.normal_n,
+            velocity: r.velocity,
+            slip_velocity: r.slip_velocity,
             slipping: fr.sliding,
             traction_limit_n: work.limits.static_n,
         };
