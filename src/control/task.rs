@@ -7,7 +7,7 @@
 //! axis, which moves neither the tip nor the axis) are held by their own servos and count as part of
 //! that base.
 
-use crate::dynamics::{BodyJacobian, Kinematics, Mat, Tree};
+use crate::dynamics::{BodyJacobian, Kinematics, Mat, Tree, cholesky_factor, cholesky_substitute};
 use crate::math::{DMat3, DVec3};
 use crate::model::layout::{ARM_JOINTS, dof};
 
@@ -124,30 +124,19 @@ pub fn outer(a: DVec3, b: DVec3) -> DMat3 {
 }
 
 /// Inverse of a symmetric positive-definite arm matrix by Cholesky (the arm's mass sub-block always
-/// is one; a non-positive pivot, which compilation rules out, is replaced by its identity row).
+/// is one; were it not, which compilation rules out, the inverse is zero: no task inertia to act
+/// through).
 fn inverse_spd(a: &ArmMat) -> ArmMat {
-    const N: usize = ARM_JOINTS;
-    let mut l = [[0.0; N]; N];
-    for j in 0..N {
-        let d = a[j][j] - (0..j).map(|k| l[j][k] * l[j][k]).sum::<f64>();
-        l[j][j] = if d > 0.0 { d.sqrt() } else { 1.0 };
-        for i in j + 1..N {
-            let s = a[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
-            l[i][j] = s / l[j][j];
-        }
+    let mut l = *a;
+    let mut inv = [[0.0; ARM_JOINTS]; ARM_JOINTS];
+    if !cholesky_factor(&mut l) {
+        return inv;
     }
-    let mut inv = [[0.0; N]; N];
-    for c in 0..N {
-        let mut y = [0.0; N];
-        for i in 0..N {
-            let b = if i == c { 1.0 } else { 0.0 };
-            y[i] = (b - (0..i).map(|k| l[i][k] * y[k]).sum::<f64>()) / l[i][i];
-        }
-        for i in (0..N).rev() {
-            let s = y[i] - (i + 1..N).map(|k| l[k][i] * inv[k][c]).sum::<f64>();
-            inv[i][c] = s / l[i][i];
-        }
+    for (c, col) in inv.iter_mut().enumerate() {
+        col[c] = 1.0;
+        cholesky_substitute(&l, col);
     }
+    // Symmetric: the columns are the rows.
     inv
 }
 

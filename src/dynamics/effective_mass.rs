@@ -3,7 +3,7 @@
 //! acts against — the mass matrix `M` with every joint free, or the tick's system matrix
 //! `M + h·D + h²·K` with the servos and contacts holding (what one tick of the step responds with).
 
-use super::linalg::{Mat, cholesky_solve};
+use super::linalg::{Mat, cholesky_factor, cholesky_substitute};
 use super::mass::BodyJacobian;
 use super::tree::NV;
 use crate::math::{DMat3, DVec3};
@@ -16,13 +16,13 @@ pub fn effective_mass(a: &Mat, jac: &BodyJacobian) -> Option<DMat3> {
         let axis = DVec3::AXES[k];
         std::array::from_fn(|c| jac.linear[c].dot(axis))
     });
-    let mut inv_a_jt = [[0.0; NV]; 3];
-    for k in 0..3 {
-        let mut factor = *a;
-        inv_a_jt[k] = rows[k];
-        if !cholesky_solve(&mut factor, &mut inv_a_jt[k]) {
-            return None;
-        }
+    let mut factor = *a;
+    if !cholesky_factor(&mut factor) {
+        return None;
+    }
+    let mut inv_a_jt = rows;
+    for col in &mut inv_a_jt {
+        cholesky_substitute(&factor, col);
     }
     let entry = |r: usize, c: usize| (0..NV).map(|i| rows[r][i] * inv_a_jt[c][i]).sum::<f64>();
     let mobility = DMat3::from_cols_array_2d(&std::array::from_fn(|c| {

@@ -1,4 +1,5 @@
-//! Fixed-size dense linear algebra for the `NV × NV` system.
+//! Fixed-size dense linear algebra: Cholesky for the `NV × NV` system and the smaller symmetric
+//! positive-definite systems of the controller and the IK (any size `N`, no allocation).
 
 use super::tree::NV;
 
@@ -9,8 +10,18 @@ pub type Mat = [[f64; NV]; NV];
 
 /// Solves `a·x = b` for symmetric positive-definite `a` by Cholesky factorisation, in place: `a` is
 /// overwritten by its factor and `b` by the solution. Returns false if `a` is not positive definite.
-pub fn cholesky_solve(a: &mut Mat, b: &mut Vector) -> bool {
-    for j in 0..NV {
+pub fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N]) -> bool {
+    if !cholesky_factor(a) {
+        return false;
+    }
+    cholesky_substitute(a, b);
+    true
+}
+
+/// Overwrites the lower triangle of symmetric `a` with its Cholesky factor `L` (`a = L·Lᵀ`). Returns
+/// false if `a` is not positive definite.
+pub fn cholesky_factor<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
+    for j in 0..N {
         let mut d = a[j][j];
         for k in 0..j {
             d -= a[j][k] * a[j][k];
@@ -20,7 +31,7 @@ pub fn cholesky_solve(a: &mut Mat, b: &mut Vector) -> bool {
         }
         let d = d.sqrt();
         a[j][j] = d;
-        for i in j + 1..NV {
+        for i in j + 1..N {
             let mut s = a[i][j];
             for k in 0..j {
                 s -= a[i][k] * a[j][k];
@@ -28,21 +39,25 @@ pub fn cholesky_solve(a: &mut Mat, b: &mut Vector) -> bool {
             a[i][j] = s / d;
         }
     }
-    for i in 0..NV {
+    true
+}
+
+/// Solves `L·Lᵀ·x = b` in place, `L` the factor [`cholesky_factor`] left in `l`'s lower triangle.
+pub fn cholesky_substitute<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N]) {
+    for i in 0..N {
         let mut s = b[i];
         for k in 0..i {
-            s -= a[i][k] * b[k];
+            s -= l[i][k] * b[k];
         }
-        b[i] = s / a[i][i];
+        b[i] = s / l[i][i];
     }
-    for i in (0..NV).rev() {
+    for i in (0..N).rev() {
         let mut s = b[i];
-        for k in i + 1..NV {
-            s -= a[k][i] * b[k];
+        for k in i + 1..N {
+            s -= l[k][i] * b[k];
         }
-        b[i] = s / a[i][i];
+        b[i] = s / l[i][i];
     }
-    true
 }
 
 #[cfg(test)]

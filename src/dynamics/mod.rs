@@ -17,6 +17,6 @@ mod tree;
 
 pub use effective_mass::effective_mass;
 pub use kinematics::{Kinematics, forward};
-pub use linalg::{Mat, Vector, cholesky_solve};
+pub use linalg::{Mat, Vector, cholesky_factor, cholesky_solve, cholesky_substitute};
 pub use mass::{BodyJacobian, assemble};
 pub use tree::{DOF_COUNT, DYN_BODY_COUNT, DynBody, NV, Tree};

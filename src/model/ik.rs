@@ -9,7 +9,7 @@
 
 use super::layout::{ARM_JOINTS, DOF_COUNT, dof};
 use super::validate::Checker;
-use crate::dynamics::{Kinematics, NV, Tree, forward};
+use crate::dynamics::{Kinematics, NV, Tree, cholesky_solve, forward};
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{ScenarioError, ToolTargetSpec};
 
@@ -81,7 +81,10 @@ impl IkArm<'_> {
                 a4[i][i] += lambda;
                 g[i] = -(0..6).map(|m| jac[m][i] * r[m]).sum::<f64>();
             }
-            let Some(dq) = solve4(a4, g) else { break };
+            let mut dq = g;
+            if !cholesky_solve(&mut a4, &mut dq) {
+                break;
+            }
             let mut trial = q;
             for k in 0..4 {
                 trial[k] += dq[k];
@@ -99,30 +102,6 @@ impl IkArm<'_> {
         }
         (q, norm2(&r))
     }
-}
-
-/// Gaussian elimination with partial pivoting on a 4×4 system.
-fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
-    for c in 0..4 {
-        let p = (c..4).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
-        if a[p][c].abs() < 1e-14 {
-            return None;
-        }
-        a.swap(c, p);
-        b.swap(c, p);
-        for r in c + 1..4 {
-            let f = a[r][c] / a[c][c];
-            for k in c..4 {
-                a[r][k] -= f * a[c][k];
-            }
-            b[r] -= f * b[c];
-        }
-    }
-    let mut x = [0.0; 4];
-    for r in (0..4).rev() {
-        x[r] = (b[r] - (r + 1..4).map(|k| a[r][k] * x[k]).sum::<f64>()) / a[r][r];
-    }
-    Some(x)
 }
 
 /// The arm angles (rad) that place the tool at `target`; `start_rad` gives the roll and the first
