@@ -515,7 +515,7 @@ fn run_case(
     let args = args_of(&case.cmd, &dir, &scenario);
     let what = format!("{base_name} + {:?}: coresim {}", case.edits, args.join(" "));
 
-    let mut child = Command::new(env!("CARGO_BIN_EXE_coresim"))
+    let child = Command::new(env!("CARGO_BIN_EXE_coresim"))
         .args(&args)
         .env("XDG_RUNTIME_DIR", "/tmp")
         .stdin(Stdio::null())
@@ -523,19 +523,12 @@ fn run_case(
         .stderr(Stdio::piped())
         .spawn()
         .expect("coresim starts");
-    let start = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if start.elapsed() > CASE_LIMIT {
-            let _ = child.kill();
-            let _ = child.wait();
-            count(&tally.hangs);
-            return Err(TestCaseError::fail(format!(
-                "hang (> {CASE_LIMIT:?}): {what}"
-            )));
-        }
-        std::thread::sleep(Duration::from_millis(5));
-    }
-    let out = child.wait_with_output().unwrap();
+    let Some(out) = common::try_wait_limited(child, CASE_LIMIT) else {
+        count(&tally.hangs);
+        return Err(TestCaseError::fail(format!(
+            "hang (> {CASE_LIMIT:?}): {what}"
+        )));
+    };
     let err = String::from_utf8_lossy(&out.stderr);
     if err.contains("panicked") || out.status.code() == Some(101) {
         count(&tally.panics);

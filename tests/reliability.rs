@@ -16,27 +16,13 @@ fn command(args: &[&str]) -> Command {
     c
 }
 
-/// Waits for `child` at most `limit`, killing it and failing the test past that.
-fn wait(mut child: Child, what: &str, limit: Duration) -> Output {
-    let start = Instant::now();
-    while child.try_wait().expect("wait").is_none() {
-        if start.elapsed() > limit {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("`{what}` hung: still running after {limit:?}");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    child.wait_with_output().expect("output")
-}
-
 fn run_limited(mut c: Command, what: &str) -> Output {
     let child = c
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .expect("coresim starts");
-    wait(child, what, LIMIT)
+    common::wait_limited(child, LIMIT, what)
 }
 
 fn coresim(args: &[&str]) -> Output {
@@ -154,15 +140,16 @@ fn frames_into_a_used_folder_are_refused_and_overwrite_replaces_the_stale_frames
     assert_eq!(names, ["frame_00000.png", "frame_00001.png", "notes.txt"]);
 }
 
-/// Waits until `path` holds more than its first line (the CSV header): the run is under way.
-fn wait_for_rows(path: &Path, child: &mut Child) {
+/// Waits until `path` holds more than ten lines (the CSV header and rows): the run is under way. With
+/// the run's `child` process, fails if it ends first.
+fn wait_for_rows(path: &Path, mut child: Option<&mut Child>) {
     let start = Instant::now();
     loop {
         let text = std::fs::read(path).unwrap_or_default();
         if text.iter().filter(|&&b| b == b'\n').count() > 10 {
             return;
         }
-        if let Some(status) = child.try_wait().unwrap() {
+        if let Some(status) = child.as_mut().and_then(|c| c.try_wait().unwrap()) {
             panic!("the run ended ({status}) before it was signalled");
         }
         assert!(start.elapsed() < LIMIT, "no rows in {}", path.display());
@@ -210,7 +197,7 @@ fn a_killed_run_leaves_no_finished_looking_record_and_no_older_summary() {
 
     let mut child = spawn_long_run(&record, &summary);
     let partial = dir.join("run.csv.partial");
-    wait_for_rows(&partial, &mut child);
+    wait_for_rows(&partial, Some(&mut child));
     child.kill().unwrap();
     child.wait().unwrap();
     assert!(
@@ -231,11 +218,11 @@ fn sigint_and_sigterm_stop_at_a_tick_boundary_with_whole_rows_and_an_interrupted
         let dir = common::scratch(&format!("rel_sig{signal}"));
         let (record, summary) = (dir.join("run.csv"), dir.join("summary.json"));
         let mut child = spawn_long_run(&record, &summary);
-        wait_for_rows(&dir.join("run.csv.partial"), &mut child);
+        wait_for_rows(&dir.join("run.csv.partial"), Some(&mut child));
         let pid = libc::pid_t::try_from(child.id()).expect("pid");
         // SAFETY: `kill` with a live child's pid and a valid signal number has no memory effects.
         assert_eq!(unsafe { libc::kill(pid, number) }, 0, "signal sent");
-        let out = wait(child, "interrupted run", LIMIT);
+        let out = common::wait_limited(child, LIMIT, "interrupted run");
         let err = stderr(&out);
         assert_eq!(out.status.code(), Some(status), "SIG{signal}: {err}");
         assert!(
@@ -264,6 +251,44 @@ fn sigint_and_sigterm_stop_at_a_tick_boundary_with_whole_rows_and_an_interrupted
             "the last row is the last tick (rows count ticks from 0)"
         );
     }
+}
+
+#[test]
+fn a_stop_request_ends_the_run_at_a_tick_boundary_with_the_record_whole() {
+    // What SIGINT/SIGTERM do, without a signal: the run stops between ticks, every queued row is
+    // written, the record gets its final name and the summary says it was interrupted.
+    use std::sync::Arc;
+    let dir = common::scratch("rel_stop_flag");
+    let record = dir.join("run.csv");
+    let p = common::prepared("rocky8_flat.ron");
+    let model = Arc::new(p.model);
+    let stop = coresim::runtime::StopFlag::new();
+    let total = 10_000_000;
+    let running = coresim::runtime::run(
+        model,
+        p.start,
+        Vec::new(),
+        coresim::runtime::RunOptions {
+            record: Some(record.clone()),
+            stop: Some(stop.clone()),
+            ..coresim::runtime::RunOptions::new(total)
+        },
+    )
+    .expect("start");
+    wait_for_rows(&coresim::output::partial_path(&record), None);
+    stop.request();
+    let outcome = running.join().expect("run ends cleanly");
+    assert!(outcome.summary.interrupted);
+    assert!(outcome.divergence.is_none());
+    let ticks = outcome.summary.ticks;
+    assert!(ticks > 0 && ticks < total, "{ticks} ticks");
+    let text = std::fs::read_to_string(&record).expect("record under its final name");
+    assert_eq!(
+        text.lines().count() as u64,
+        ticks + 1,
+        "header + one row per tick"
+    );
+    assert!(text.ends_with('\n'));
 }
 
 #[test]
@@ -544,7 +569,7 @@ fn sweep_into_a_closed_pipe_ends_quietly_and_keeps_its_files() {
     .spawn()
     .expect("coresim starts");
     drop(child.stdout.take()); // `head` has read what it wanted and gone
-    let out = wait(child, "sweep | head", LIMIT);
+    let out = common::wait_limited(child, LIMIT, "sweep | head");
     let err = stderr(&out);
     assert!(!err.contains("panicked"), "{err}");
     assert_ne!(out.status.code(), Some(101), "{err}");
@@ -604,57 +629,4 @@ fn a_divergence_names_the_applied_force_against_the_weight() {
             "push.force_n",
         ],
     );
-}
-
-#[test]
-fn a_stop_request_ends_the_run_at_a_tick_boundary_with_the_record_whole() {
-    // What SIGINT/SIGTERM do, without a signal: the run stops between ticks, every queued row is
-    // written, the record gets its final name and the summary says it was interrupted.
-    use std::sync::Arc;
-    let dir = common::scratch("rel_stop_flag");
-    let record = dir.join("run.csv");
-    let p = common::prepared("rocky8_flat.ron");
-    let model = Arc::new(p.model);
-    let stop = coresim::runtime::StopFlag::new();
-    let total = 10_000_000;
-    let running = coresim::runtime::run(
-        model,
-        p.start,
-        Vec::new(),
-        coresim::runtime::RunOptions {
-            record: Some(record.clone()),
-            stop: Some(stop.clone()),
-            ..coresim::runtime::RunOptions::new(total)
-        },
-    )
-    .expect("start");
-    wait_for_rows_of(&coresim::output::partial_path(&record));
-    stop.request();
-    let outcome = running.join().expect("run ends cleanly");
-    assert!(outcome.summary.interrupted);
-    assert!(outcome.divergence.is_none());
-    let ticks = outcome.summary.ticks;
-    assert!(ticks > 0 && ticks < total, "{ticks} ticks");
-    let text = std::fs::read_to_string(&record).expect("record under its final name");
-    assert_eq!(
-        text.lines().count() as u64,
-        ticks + 1,
-        "header + one row per tick"
-    );
-    assert!(text.ends_with('\n'));
-}
-
-/// Waits until `path` holds a few rows.
-fn wait_for_rows_of(path: &Path) {
-    let start = Instant::now();
-    while std::fs::read(path)
-        .unwrap_or_default()
-        .iter()
-        .filter(|&&b| b == b'\n')
-        .count()
-        < 10
-    {
-        assert!(start.elapsed() < LIMIT, "no rows in {}", path.display());
-        std::thread::sleep(Duration::from_millis(10));
-    }
 }

@@ -5,6 +5,8 @@ pub mod counting_alloc;
 pub mod render;
 
 use std::path::{Path, PathBuf};
+use std::process::{Child, Output};
+use std::time::{Duration, Instant};
 
 use coresim::math::DVec3;
 use coresim::model::ForcePoint;
@@ -91,6 +93,26 @@ pub fn coresim(args: &[&str]) -> std::process::Output {
         .env("XDG_RUNTIME_DIR", "/tmp")
         .output()
         .expect("coresim runs")
+}
+
+/// Waits for `child` (polling every 5 ms) at most `limit`; past that kills it and returns `None`.
+pub fn try_wait_limited(mut child: Child, limit: Duration) -> Option<Output> {
+    let start = Instant::now();
+    while child.try_wait().expect("wait").is_none() {
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    Some(child.wait_with_output().expect("output"))
+}
+
+/// Waits for `child` at most `limit`, killing it and failing the test (naming `what`) past that.
+pub fn wait_limited(child: Child, limit: Duration, what: &str) -> Output {
+    try_wait_limited(child, limit)
+        .unwrap_or_else(|| panic!("`{what}` hung: still running after {limit:?}"))
 }
 
 /// A JSON file a run wrote.
