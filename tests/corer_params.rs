@@ -52,6 +52,27 @@ fn unknown_fields_are_refused() {
 }
 
 #[test]
+fn a_preload_no_rover_could_react_is_refused_by_name() {
+    // 1e283 N used to run and fail only at the plot ("no finite data points"), naming nothing.
+    for spec in [
+        ToolSpec::RotaryFriction(RotaryFrictionParams {
+            preload_n: 1e283,
+            ..Default::default()
+        }),
+        ToolSpec::Ultrasonic(UltrasonicParams {
+            preload_n: 2.0e4,
+            ..Default::default()
+        }),
+    ] {
+        let e = spec.validate().unwrap_err().to_string();
+        assert!(
+            e.contains(".preload_n` = ") && e.ends_with("must lie between 0 and 10000"),
+            "{e}"
+        );
+    }
+}
+
+#[test]
 fn negative_preload_is_refused_by_name() {
     let spec = ToolSpec::RotaryFriction(RotaryFrictionParams {
         preload_n: -5.0,

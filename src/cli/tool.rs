@@ -207,12 +207,12 @@ fn spec_from(args: &Args) -> anyhow::Result<ToolSpec> {
     }
     if let Some(p) = args.preload {
         *spec.preload_mut() = p;
-        flags.push(format!("--preload {p}"));
+        flags.push(format!("--preload {}", crate::number::shown(p)));
     }
     if let Some((rpm, drill)) = spec.rotary_mut() {
         if let Some(r) = args.rpm {
             *rpm = r;
-            flags.push(format!("--rpm {r}"));
+            flags.push(format!("--rpm {}", crate::number::shown(r)));
         }
         if args.constant_speed {
             drill.drive = Drive::ConstantSpeed;

@@ -12,6 +12,11 @@ use super::params::{
 /// cost grows without bound.
 pub const MAX_RPM: f64 = 3000.0;
 
+/// Largest preload a tool may be given, N: 10 kN, sixty times the Honeybee's 155 N and more than any
+/// rover could react; beyond it the tool's forces overflow the traces (non-finite plots) rather than
+/// say anything.
+pub const MAX_PRELOAD_N: f64 = 1.0e4;
+
 /// Shortest sub-step a tool may ask for, s. A tenth of the ultrasonic default (1 µs); at ≈ 10 ns per
 /// sub-step this costs ≈ 0.1 s of computing per simulated second. Smaller values hang a run.
 pub const MIN_SUBSTEP_S: f64 = 1.0e-7;
@@ -231,6 +236,7 @@ impl RotaryFrictionParams {
     pub fn validate(&self) -> Result<(), ToolParamError> {
         const T: &str = "rotary_friction";
         check(T, "preload_n", self.preload_n, Rule::Positive)?;
+        check(T, "preload_n", self.preload_n, Rule::Within(0.0, MAX_PRELOAD_N))?;
         check(T, "rpm", self.rpm, Rule::Positive)?;
         check(T, "rpm", self.rpm, Rule::Within(0.0, MAX_RPM))?;
         self.drill.validate(T)?;
@@ -246,6 +252,7 @@ impl RotaryPercussiveParams {
     pub fn validate(&self) -> Result<(), ToolParamError> {
         const T: &str = "rotary_percussive";
         check(T, "preload_n", self.preload_n, Rule::Positive)?;
+        check(T, "preload_n", self.preload_n, Rule::Within(0.0, MAX_PRELOAD_N))?;
         check(T, "rpm", self.rpm, Rule::Positive)?;
         check(T, "rpm", self.rpm, Rule::Within(0.0, MAX_RPM))?;
         self.drill.validate(T)?;
@@ -313,7 +320,7 @@ impl UltrasonicParams {
     pub fn validate(&self) -> Result<(), ToolParamError> {
         use Rule::*;
         const T: &str = "ultrasonic";
-        check(T, "preload_n", self.preload_n, NonNegative)?;
+        check(T, "preload_n", self.preload_n, Within(0.0, MAX_PRELOAD_N))?;
         check(T, "horn_frequency_hz", self.horn_frequency_hz, Positive)?;
         check(
             T,
