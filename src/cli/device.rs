@@ -38,8 +38,7 @@ pub fn device_source(
     let (spec, file) = match coupling {
         Some(path) => {
             let file = path.display().to_string();
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| anyhow::anyhow!("{file}: cannot read: {e}"))?;
+            let text = crate::scenario::read_text(path)?;
             let spec: CouplingSpec = crate::scenario::from_ron(&text, &file)?;
             (spec, file)
         }

@@ -19,6 +19,25 @@ pub const MAX_OFFSET_M: f64 = 10.0;
 /// Segments closer than this (s) count as touching: a seam, not a gap or an overlap.
 const SEAM_S: f64 = 1e-9;
 
+/// Refuses an oscillation (`amplitude` about `offset`) whose peak exceeds `bound` (`unit`).
+fn peak_within(
+    ctx: &Ctx,
+    field: &str,
+    amplitude: DVec3,
+    offset: DVec3,
+    bound: f64,
+    unit: &str,
+) -> Result<(), ScenarioError> {
+    if amplitude.length() + offset.length() > bound {
+        return Err(ctx.invalid(
+            &format!("{field}.amplitude"),
+            format!("{amplitude:?}"),
+            &format!("with the offset the peak exceeds the bound {bound:.0e} {unit}"),
+        ));
+    }
+    Ok(())
+}
+
 struct Ctx<'a> {
     file: &'a str,
     tick_s: f64,
@@ -292,13 +311,7 @@ fn segment(
         } => {
             let (start, duration) = span(ctx, field, start_s, end_s, true)?;
             let (amplitude, offset) = (vector("amplitude", amplitude)?, vector("offset", offset)?);
-            if (amplitude.length() + offset.length()) > bound {
-                return Err(ctx.invalid(
-                    &format!("{field}.amplitude"),
-                    format!("{amplitude:?}"),
-                    &format!("with the offset the peak exceeds the bound {bound:.0e} {unit}"),
-                ));
-            }
+            peak_within(ctx, field, amplitude, offset, bound, unit)?;
             let omega = std::f64::consts::TAU
                 * frequency(ctx, &format!("{field}.frequency_hz"), frequency_hz)?;
             (
@@ -323,13 +336,7 @@ fn segment(
         } => {
             let (start, duration) = span(ctx, field, start_s, end_s, false)?;
             let (amplitude, offset) = (vector("amplitude", amplitude)?, vector("offset", offset)?);
-            if (amplitude.length() + offset.length()) > bound {
-                return Err(ctx.invalid(
-                    &format!("{field}.amplitude"),
-                    format!("{amplitude:?}"),
-                    &format!("with the offset the peak exceeds the bound {bound:.0e} {unit}"),
-                ));
-            }
+            peak_within(ctx, field, amplitude, offset, bound, unit)?;
             let f0 = frequency(ctx, &format!("{field}.f0_hz"), f0_hz)?;
             let f1 = frequency(ctx, &format!("{field}.f1_hz"), f1_hz)?;
             let shape = Shape::Chirp {
