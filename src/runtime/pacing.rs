@@ -184,9 +184,10 @@ impl Pacer {
 
     /// Sets the tick length (slow motion or speed-up); call [`Pacer::restart`] with it.
     pub fn set_period(&mut self, period: Duration) {
-        self.config.period = period;
-        self.config.spin_margin = DEFAULT_SPIN_MARGIN.min(period);
-        self.config.late_threshold = period / 10;
+        self.config = PacerConfig {
+            max_behind_ticks: self.config.max_behind_ticks,
+            ..PacerConfig::for_period(period)
+        };
     }
 
     /// When `tick` is due on the current schedule.
