@@ -236,7 +236,12 @@ impl RotaryFrictionParams {
     pub fn validate(&self) -> Result<(), ToolParamError> {
         const T: &str = "rotary_friction";
         check(T, "preload_n", self.preload_n, Rule::Positive)?;
-        check(T, "preload_n", self.preload_n, Rule::Within(0.0, MAX_PRELOAD_N))?;
+        check(
+            T,
+            "preload_n",
+            self.preload_n,
+            Rule::Within(0.0, MAX_PRELOAD_N),
+        )?;
         check(T, "rpm", self.rpm, Rule::Positive)?;
         check(T, "rpm", self.rpm, Rule::Within(0.0, MAX_RPM))?;
         self.drill.validate(T)?;
@@ -252,7 +257,12 @@ impl RotaryPercussiveParams {
     pub fn validate(&self) -> Result<(), ToolParamError> {
         const T: &str = "rotary_percussive";
         check(T, "preload_n", self.preload_n, Rule::Positive)?;
-        check(T, "preload_n", self.preload_n, Rule::Within(0.0, MAX_PRELOAD_N))?;
+        check(
+            T,
+            "preload_n",
+            self.preload_n,
+            Rule::Within(0.0, MAX_PRELOAD_N),
+        )?;
         check(T, "rpm", self.rpm, Rule::Positive)?;
         check(T, "rpm", self.rpm, Rule::Within(0.0, MAX_RPM))?;
         self.drill.validate(T)?;
