@@ -4,34 +4,52 @@
 use glam::Vec3;
 
 use crate::render::{Arrow, ArrowKind, Frame, Primitive, Shape};
-use crate::sim::snapshot::Snapshot;
 
 /// Colour of the drag's spring line and proxy, sRGB.
 const DRAG_COLOR: [f32; 3] = [1.0, 0.85, 0.1];
 
-/// Ground reaction arrows shown.
+/// Ground reaction arrows shown (G cycles them: total → normal and friction apart → off).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GrfMode {
+    /// One arrow per wheel in contact: the whole ground reaction force (blue).
     Total,
+    /// The extractor's pair per wheel in contact: the normal part (blue) and the friction part (green).
+    /// The window starts here, as the offscreen frames and the legend draw it.
     Split,
+    /// No ground reaction arrows.
     Off,
 }
 
-/// Replaces the frame's ground reaction arrows as `mode` says: `Split` draws each contact's normal part
-/// (`normal · normal_n`) and its friction part (the rest) as two arrows.
-pub fn ground_arrows(frame: &mut Frame, snap: &Snapshot, mode: GrfMode) {
-    if mode == GrfMode::Total {
-        return;
-    }
-    frame.arrows.retain(|a| a.kind != ArrowKind::GroundReaction);
-    if mode == GrfMode::Split {
-        for w in snap.wheels.iter().filter(|w| w.in_contact) {
-            let normal = w.normal * w.normal_n;
-            for f in [normal, w.force - normal] {
-                frame
-                    .arrows
-                    .push(Arrow::from_f64(w.point, f, ArrowKind::GroundReaction));
+/// Sets the frame's ground reaction arrows as `mode` says. The extractor draws each contact as its
+/// normal part ([`ArrowKind::GroundReaction`]) and friction part ([`ArrowKind::GroundFriction`]) from
+/// one origin beside the tread: `Split` keeps them, `Total` merges each pair into one
+/// `GroundReaction` arrow of their sum, `Off` removes both.
+pub fn ground_arrows(frame: &mut Frame, mode: GrfMode) {
+    let ground = |a: &Arrow| {
+        matches!(
+            a.kind,
+            ArrowKind::GroundReaction | ArrowKind::GroundFriction
+        )
+    };
+    match mode {
+        GrfMode::Split => {}
+        GrfMode::Off => frame.arrows.retain(|a| !ground(a)),
+        GrfMode::Total => {
+            let mut merged: Vec<Arrow> = Vec::with_capacity(frame.arrows.len());
+            for a in frame.arrows.drain(..) {
+                let pair = merged
+                    .iter_mut()
+                    .rev()
+                    .find(|m| ground(m) && ground(&a) && m.kind != a.kind && m.origin == a.origin);
+                match pair {
+                    Some(m) => {
+                        m.force_n += a.force_n;
+                        m.kind = ArrowKind::GroundReaction;
+                    }
+                    None => merged.push(a),
+                }
             }
+            frame.arrows = merged;
         }
     }
 }
@@ -62,21 +80,92 @@ pub fn spring_line(at: Vec3, proxy: Vec3) -> [Primitive; 2] {
 mod tests {
     use super::*;
     use crate::math::DVec3;
+    use crate::render::extract::Extractor;
+    use crate::render::{Camera, CameraPreset};
+
+    fn ground(frame: &Frame, kind: ArrowKind) -> Vec<Arrow> {
+        frame
+            .arrows
+            .iter()
+            .filter(|a| a.kind == kind)
+            .copied()
+            .collect()
+    }
 
     #[test]
-    fn split_arrows_add_up_to_the_ground_reaction() {
-        let mut snap = Snapshot::EMPTY;
-        snap.wheels[0].in_contact = true;
-        snap.wheels[0].normal = DVec3::Z;
-        snap.wheels[0].normal_n = 40.0;
-        snap.wheels[0].force = DVec3::new(-12.0, 3.0, 40.0);
-        let mut frame = Frame::default();
-        ground_arrows(&mut frame, &snap, GrfMode::Split);
-        assert_eq!(frame.arrows.len(), 2);
-        let sum = frame.arrows[0].force_n + frame.arrows[1].force_n;
-        assert_eq!(sum, Vec3::new(-12.0, 3.0, 40.0));
-        assert_eq!(frame.arrows[0].force_n, Vec3::new(0.0, 0.0, 40.0));
-        ground_arrows(&mut frame, &snap, GrfMode::Off);
-        assert!(frame.arrows.is_empty());
+    fn each_mode_draws_what_it_says_on_an_extracted_frame() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("assets/scenarios/rocky8_flat.ron");
+        let p = crate::runtime::prepare_file(&path).unwrap();
+        // 0.3 s under a sideways push on the chassis, so every contact has a friction part.
+        let push = crate::runtime::Push {
+            point: crate::model::ForcePoint::Chassis,
+            force_n: DVec3::new(-40.0, 15.0, 0.0),
+            start_s: 0.0,
+            ramp_s: 0.1,
+        };
+        let mut state = p.start.clone();
+        let mut sources: Vec<Box<dyn crate::runtime::ForceSource>> =
+            vec![Box::new(crate::runtime::ScriptedPush(push))];
+        crate::runtime::simulate(&p.model, &mut state, &mut sources, 300, |_| {}).unwrap();
+        let snap = &state.snapshot;
+        let contacts: Vec<_> = snap.wheels.iter().filter(|w| w.in_contact).collect();
+        assert_eq!(contacts.len(), 6, "the rover stands on its six wheels");
+        let extracted =
+            Extractor::new(&p.model, snap).frame(&p.model, snap, Camera::Preset(CameraPreset::Iso));
+        let others = |f: &Frame| {
+            f.arrows
+                .iter()
+                .filter(|a| {
+                    !matches!(
+                        a.kind,
+                        ArrowKind::GroundReaction | ArrowKind::GroundFriction
+                    )
+                })
+                .count()
+        };
+        assert_eq!(
+            others(&extracted),
+            1,
+            "the push's arrow, which no mode touches"
+        );
+
+        // Split: the extractor's frame as it is, one normal and one friction arrow per contact.
+        let mut split = extracted.clone();
+        ground_arrows(&mut split, GrfMode::Split);
+        assert_eq!(split, extracted);
+        let (normal, friction) = (
+            ground(&split, ArrowKind::GroundReaction),
+            ground(&split, ArrowKind::GroundFriction),
+        );
+        assert_eq!((normal.len(), friction.len()), (6, 6));
+        assert!(
+            friction.iter().all(|f| f.force_n.length() > 0.1),
+            "{friction:?}"
+        );
+
+        // Total: one arrow per contact, from the same origin, of the whole ground reaction force.
+        let mut total = extracted.clone();
+        ground_arrows(&mut total, GrfMode::Total);
+        let t = ground(&total, ArrowKind::GroundReaction);
+        assert_eq!(t.len(), 6);
+        assert!(ground(&total, ArrowKind::GroundFriction).is_empty());
+        for ((a, n), w) in t.iter().zip(&normal).zip(&contacts) {
+            assert_eq!(a.origin, n.origin);
+            let want = w.force.as_vec3();
+            assert!(
+                (a.force_n - want).length() <= 1e-5 * want.length(),
+                "{:?} vs {want:?}",
+                a.force_n
+            );
+        }
+        assert_eq!(others(&total), 1);
+
+        // Off: no ground arrows of either kind; the rest stays.
+        let mut off = extracted.clone();
+        ground_arrows(&mut off, GrfMode::Off);
+        assert!(ground(&off, ArrowKind::GroundReaction).is_empty());
+        assert!(ground(&off, ArrowKind::GroundFriction).is_empty());
+        assert_eq!((others(&off), off.arrows.len()), (1, 1));
     }
 }

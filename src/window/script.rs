@@ -43,9 +43,12 @@ pub enum EventSpec {
     Release(Button),
     /// Scroll by this many lines.
     Wheel(f64),
-    /// A key by name (`space`, `right`, `shift+right`, `r`, `f12`, …); `shift` / `ctrl` alone set the
-    /// modifiers held from then on (`Hold("shift")`, `Hold("none")`).
+    /// A key by name (`space`, `right`, `shift+right`, `r`, `f12`, …), pressed with just the modifiers
+    /// its name gives (`Key("right")` steps one tick even under `Hold("shift")`); those held are
+    /// restored after it.
     Key(String),
+    /// Modifiers held from then on, until the next `Hold`: `Hold("shift")`, `Hold("ctrl")`,
+    /// `Hold("none")` (a drag's constraint reads them).
     Hold(String),
     /// The window's close button.
     Close,
@@ -143,6 +146,8 @@ impl WindowScript {
         }
         let mut events = Vec::new();
         let mut pointer = (0.0, 0.0);
+        // The modifiers `Hold` set, in frame order: a `Key` restores them after itself.
+        let mut held = Modifiers::default();
         let mut order: Vec<(usize, &TimedSpec)> = spec.events.iter().enumerate().collect();
         order.sort_by_key(|(_, e)| e.frame);
         for (i, t) in order {
@@ -198,10 +203,11 @@ impl WindowScript {
                             field("Key")
                         ))
                     })?;
-                    let held = Modifiers { shift, ctrl: false };
-                    events.push((t.frame, InputEvent::Modifiers(held)));
+                    // The key with the modifiers its name gives, then back to those held.
+                    let with = Modifiers { shift, ctrl: false };
+                    events.push((t.frame, InputEvent::Modifiers(with)));
                     events.push((t.frame, InputEvent::Key(key)));
-                    events.push((t.frame, InputEvent::Modifiers(Modifiers::default())));
+                    events.push((t.frame, InputEvent::Modifiers(held)));
                 }
                 EventSpec::Hold(name) => {
                     let mods = match name.to_ascii_lowercase().as_str() {
@@ -221,6 +227,7 @@ impl WindowScript {
                             )));
                         }
                     };
+                    held = mods;
                     events.push((t.frame, InputEvent::Modifiers(mods)));
                 }
                 EventSpec::Close => events.push((t.frame, InputEvent::Close)),
@@ -277,6 +284,47 @@ mod tests {
         assert_eq!(moves[0], InputEvent::PointerMoved { x: 110.0, y: 50.0 });
         assert!(s.events_at(7).any(|e| e == InputEvent::Key(Key::Space)));
         assert_eq!((s.last_frame, s.ticks_per_frame, s.lockstep), (7, 40, true));
+    }
+
+    #[test]
+    fn a_key_restores_the_held_modifiers_after_itself() {
+        let s = WindowScript::parse(
+            "(events: [(frame: 1, event: Hold(\"ctrl\")), (frame: 2, event: Key(\"shift+right\")), \
+             (frame: 3, event: Hold(\"shift\")), (frame: 4, event: Key(\"right\")), \
+             (frame: 5, event: Hold(\"none\")), (frame: 6, event: Key(\"r\"))])",
+            "t.ron",
+        )
+        .unwrap();
+        let (ctrl, shift, none) = (
+            Modifiers {
+                shift: false,
+                ctrl: true,
+            },
+            Modifiers {
+                shift: true,
+                ctrl: false,
+            },
+            Modifiers::default(),
+        );
+        let at = |f: u64| s.events_at(f).collect::<Vec<_>>();
+        // The key with its own modifiers, then those held again.
+        assert_eq!(
+            at(2),
+            [
+                InputEvent::Modifiers(shift),
+                InputEvent::Key(Key::Right),
+                InputEvent::Modifiers(ctrl)
+            ]
+        );
+        assert_eq!(
+            at(4),
+            [
+                InputEvent::Modifiers(none),
+                InputEvent::Key(Key::Right),
+                InputEvent::Modifiers(shift)
+            ]
+        );
+        assert_eq!(at(6).last(), Some(&InputEvent::Modifiers(none)));
     }
 
     #[test]

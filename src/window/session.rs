@@ -86,7 +86,7 @@ impl Session {
     pub fn new(p: SessionParts) -> Self {
         let extractor = Extractor::new(&p.model, &p.start);
         let frame = extractor.frame(&p.model, &p.start, p.camera);
-        let orbit = Orbit::from_camera(p.camera, frame.focus);
+        let orbit = Orbit::from_camera(p.camera, &frame);
         let view = ViewCamera::new(&frame, p.size.0, p.size.1);
         let snap = p.start;
         Self {
@@ -99,7 +99,7 @@ impl Session {
             buttons: [false; 3],
             mods: Modifiers::default(),
             grab: None,
-            grf: GrfMode::Total,
+            grf: GrfMode::Split,
             labels: true,
             hud_on: true,
             help: false,
@@ -189,11 +189,10 @@ impl Session {
             Action::Rate(f) => c.set_rate(c.rate() * f),
             Action::RealTime => c.set_rate(1.0),
             Action::Camera(p) => {
-                let focus = self
+                let frame = self
                     .extractor
-                    .frame(&self.p.model, &self.snap, self.p.camera)
-                    .focus;
-                self.orbit = Orbit::preset(p, focus);
+                    .frame(&self.p.model, &self.snap, self.p.camera);
+                self.orbit = Orbit::preset(p, &frame);
             }
             Action::CycleGrf => {
                 self.grf = match self.grf {
@@ -311,8 +310,8 @@ impl Session {
         let mut frame = self
             .extractor
             .frame(&self.p.model, &self.snap, self.p.camera);
-        frame.camera = self.orbit.camera(frame.focus);
-        ground_arrows(&mut frame, &self.snap, self.grf);
+        frame.camera = self.orbit.camera(&frame);
+        ground_arrows(&mut frame, self.grf);
         if let Some(g) = &self.grab {
             let at = self.snap.body_poses[g.pick.body].transform_point(g.pick.offset);
             frame
@@ -329,7 +328,8 @@ impl Session {
             .then_some(self.snap.spring_forces[0])
     }
 
-    /// Draws the HUD, labels and key list on the rendered `image`; keeps it as the last frame.
+    /// Draws the HUD, labels and key list on the rendered `image`; keeps it as the last frame when it is
+    /// to be saved.
     pub fn drawn(&mut self, image: &mut Image) {
         let now = Instant::now();
         let since = *self.first_frame.get_or_insert(now);
@@ -392,9 +392,12 @@ impl Session {
                 eprintln!("screenshot: {e}");
             }
         }
-        match &mut self.last_image {
-            Some(last) => last.clone_from(image),
-            None => self.last_image = Some(image.clone()),
+        // Kept only to be saved at the end (`--window-screenshot`).
+        if self.p.screenshot.is_some() {
+            match &mut self.last_image {
+                Some(last) => last.clone_from(image),
+                None => self.last_image = Some(image.clone()),
+            }
         }
     }
 
