@@ -295,3 +295,99 @@ fn with_no_display_the_error_says_what_to_install() {
     );
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn record_with_the_window_is_refused_with_the_reason() {
+    let dir = common::scratch("window_record");
+    let record = dir.join("run.csv");
+    // Refused before any window opens, so no display is needed.
+    let out = Command::new(env!("CARGO_BIN_EXE_coresim"))
+        .args([
+            "run",
+            common::asset("rocky8_flat.ron").to_str().unwrap(),
+            "--window",
+            "--record",
+            record.to_str().unwrap(),
+        ])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env("XDG_RUNTIME_DIR", "/tmp")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        err.contains("--record with --window") && err.contains("reset"),
+        "{err}"
+    );
+    assert!(!record.exists(), "nothing recorded");
+}
+
+#[test]
+fn a_signal_ends_the_window_run_with_the_interrupted_status_and_one_pacing_line() {
+    let dir = common::scratch("window_signal");
+    let (summary, shot) = (dir.join("summary.json"), dir.join("shot.png"));
+    let rc = dir.join("rc");
+    // Paced in real time (not lockstep) until the signal: the F12 at frame 2 says it is drawing.
+    let path = script(
+        &dir,
+        "live.ron",
+        r#"(size: (160, 120), lockstep: false, events: [
+            (frame: 2, event: Key("f12")),
+            (frame: 1000000, event: Close),
+        ])"#,
+    );
+    // Under xvfb-run, a shell starts the run, sends it SIGTERM once the screenshot is there and keeps
+    // its exit status.
+    let wrapper = r#""$@" & p=$!
+        while [ ! -f "$SHOT" ] && kill -0 "$p" 2>/dev/null; do sleep 0.1; done
+        kill -TERM "$p"; wait "$p"; echo $? > "$RC""#;
+    let mut cmd = Command::new("xvfb-run");
+    std::os::unix::process::CommandExt::process_group(&mut cmd, 0);
+    cmd.args([
+        "-a",
+        "-s",
+        "-screen 0 1280x1024x24",
+        "sh",
+        "-c",
+        wrapper,
+        "sh",
+    ])
+    .arg(env!("CARGO_BIN_EXE_coresim"))
+    .args([
+        "run",
+        common::asset("rocky8_flat.ron").to_str().unwrap(),
+        "--window",
+        "--duration",
+        "100",
+        "--window-script",
+        path.to_str().unwrap(),
+        "--window-screenshot",
+        shot.to_str().unwrap(),
+        "--summary",
+        summary.to_str().unwrap(),
+    ])
+    .env("SHOT", dir.join("shot-1.png"))
+    .env("RC", &rc)
+    .env("XDG_RUNTIME_DIR", "/tmp")
+    .stdout(Stdio::piped())
+    .stderr(Stdio::piped());
+    let out = wait_or_fail(cmd.spawn().expect("xvfb-run runs"));
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    let status = std::fs::read_to_string(&rc).unwrap();
+    // 128 + SIGTERM, as `coresim run` ends an interrupted run.
+    assert_eq!(status.trim(), "143", "{stdout}\n{stderr}");
+    assert!(stdout.contains("INTERRUPTED"), "{stdout}");
+    assert_eq!(
+        stdout.matches("pacing: start lateness").count(),
+        1,
+        "the pacing line once: {stdout}"
+    );
+    let s = json(&summary);
+    assert_eq!(s["interrupted"], true, "{s}");
+    assert!(s["window"]["frames"].as_u64().unwrap() >= 2, "{s}");
+    assert!(shot.exists(), "the last frame saved");
+}

@@ -9,7 +9,7 @@ use std::time::Duration;
 use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
 use crate::render::Camera;
-use crate::runtime::{self, Pacing, Prepared, RunOptions, Summary};
+use crate::runtime::{self, Pacing, Prepared, RunOptions, RunOutcome, Summary};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -101,13 +101,14 @@ pub fn execute(
         Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
         None => None,
     };
+    let ramped = replay.is_none() && !script.program.loads.is_empty();
     if args.window {
         let prepared = Prepared {
             model,
             script,
             start,
         };
-        return super::window::run(args, prepared, replay);
+        return super::window::run(args, prepared, replay, ramped, report);
     }
     let duration = match &replay {
         Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
@@ -135,7 +136,6 @@ pub fn execute(
     };
     let model = Arc::new(model);
     let progress = Arc::new(AtomicU64::new(0));
-    let ramped = replay.is_none() && !script.program.loads.is_empty();
     let mut sources = match replay {
         Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
         None => script.sources()?,
@@ -197,32 +197,8 @@ pub fn execute(
     if let Some(report) = device {
         outcome.summary.device = Some(*report.lock().unwrap_or_else(|e| e.into_inner()));
     }
-    // Files first, then stdout: `coresim run ... | head` must not lose the summary.
     let json = report(&outcome.summary);
-    if let Some(path) = &args.summary {
-        super::common::write_json(path, &json)?;
-    }
-    println!("{}", outcome.summary);
-    if let Some(warning) = runtime::fell_behind(&outcome.summary, model.dt_s) {
-        eprintln!("warning: {warning}");
-    }
-    if ramped && outcome.summary.slipped {
-        println!(
-            "  note: under a rising push the force at slip includes what was added while the wheels slid {:.1} mm;\n        \
-             the force the rover holds (ramp, then hold) is what `coresim sweep` bisects for",
-            1e3 * outcome.summary.slip_threshold_m
-        );
-    }
-    if let Some(path) = &args.record {
-        println!(
-            "  record: {} ({} rows)",
-            path.display(),
-            outcome.summary.ticks
-        );
-    }
-    if let Some(path) = &args.summary {
-        println!("  summary: {}", path.display());
-    }
+    print_outcome(args, &outcome.summary, &json, model.dt_s, ramped, &[])?;
     if let Some(writer) = &frames {
         println!(
             "  frames: {} PNGs in {} ({} fps)",
@@ -237,6 +213,50 @@ pub fn execute(
             println!("  video: {}", video.display());
         }
     }
+    run_result(outcome, &stop)
+}
+
+/// Writes the summary JSON `json` (`--summary`), then prints the summary, the `extra` lines, a warning
+/// when the paced physics fell behind the wall clock, the note on slip under a rising push (`ramped`),
+/// and where the record and the summary went. Files first, then stdout: `coresim run ... | head` must
+/// not lose the summary. Shared by `execute` and the window (`cli::window`).
+pub(super) fn print_outcome(
+    args: &Args,
+    summary: &Summary,
+    json: &serde_json::Value,
+    dt_s: f64,
+    ramped: bool,
+    extra: &[String],
+) -> anyhow::Result<()> {
+    if let Some(path) = &args.summary {
+        super::common::write_json(path, json)?;
+    }
+    println!("{summary}");
+    for line in extra {
+        println!("{line}");
+    }
+    if let Some(warning) = runtime::fell_behind(summary, dt_s) {
+        eprintln!("warning: {warning}");
+    }
+    if ramped && summary.slipped {
+        println!(
+            "  note: under a rising push the force at slip includes what was added while the wheels slid {:.1} mm;\n        \
+             the force the rover holds (ramp, then hold) is what `coresim sweep` bisects for",
+            1e3 * summary.slip_threshold_m
+        );
+    }
+    if let Some(path) = &args.record {
+        println!("  record: {} ({} rows)", path.display(), summary.ticks);
+    }
+    if let Some(path) = &args.summary {
+        println!("  summary: {}", path.display());
+    }
+    Ok(())
+}
+
+/// How the run ends for the shell: an interrupt is [`runtime::Interrupted`] (exit status 130 or 143), a
+/// divergence an error naming its likely cause; otherwise `Ok`. Shared by `execute` and the window.
+pub(super) fn run_result(outcome: RunOutcome, stop: &runtime::StopFlag) -> anyhow::Result<()> {
     if outcome.summary.interrupted {
         return Err(runtime::Interrupted::new(
             stop.signal(),

@@ -4,19 +4,19 @@
 //! beside the run's own fields (its `pacing` has the physics thread's lateness).
 
 use super::run::Args;
-use crate::runtime::{Prepared, Replay};
+use crate::runtime::{Prepared, Replay, Summary};
 
-/// The summary of a window run: the run's fields and the window's.
+/// Runs `prepared` in the window as `args` say, then ends it as `coresim run` does
+/// ([`super::run::print_outcome`], [`super::run::run_result`]): the summary JSON is what `report` makes of
+/// the summary, with the window's section added as `window`.
 #[cfg(feature = "window")]
-#[derive(serde::Serialize)]
-struct WindowRunSummary<'a> {
-    #[serde(flatten)]
-    run: &'a crate::runtime::Summary,
-    window: &'a crate::window::WindowReport,
-}
-
-#[cfg(feature = "window")]
-pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::Result<()> {
+pub fn run(
+    args: &Args,
+    prepared: Prepared,
+    replay: Option<Replay>,
+    ramped: bool,
+    report: impl FnOnce(&Summary) -> serde_json::Value,
+) -> anyhow::Result<()> {
     use std::sync::Arc;
 
     use super::common::parse_size;
@@ -27,6 +27,11 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
     anyhow::ensure!(
         args.device.is_none(),
         "--device with --window: not supported yet (the window drives its own coupling by the mouse)"
+    );
+    anyhow::ensure!(
+        args.record.is_none(),
+        "--record with --window: not supported (a reset, R, starts the run over inside the same \
+         record, so its ticks would repeat); record without --window, or take --summary"
     );
     let Prepared {
         model,
@@ -49,12 +54,13 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
     let lockstep = window_script.as_ref().is_some_and(|s| s.lockstep);
     // Until closed, unless --duration.
     let ticks = match args.duration {
-        Some(d) => {
-            anyhow::ensure!(d.is_finite() && d > 0.0, "--duration {d}: must be > 0");
-            (d * f64::from(model.tick_rate_hz)).round() as u64
-        }
+        Some(d) => crate::model::plausibility::run_ticks(d, model.tick_rate_hz)
+            .map_err(|reason| anyhow::anyhow!("--duration {d}: {reason}"))?,
         None => u64::MAX / 2,
     };
+    super::outputs::run_plan(args)
+        .file("--window-screenshot", args.window_screenshot.as_deref())
+        .prepare()?;
     let (drag, drag_source) = DragHandle::new();
     let mut sources: Vec<Box<dyn runtime::ForceSource>> = vec![Box::new(drag_source)];
     match replay {
@@ -77,7 +83,7 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
             } else {
                 Pacing::Realtime
             },
-            record: args.record.clone(),
+            record: None, // refused above
             tap_every: None,
             latest: Some(latest.clone()),
             progress: None,
@@ -98,40 +104,34 @@ pub fn run(args: &Args, prepared: Prepared, replay: Option<Replay>) -> anyhow::R
         size,
         script: window_script,
         screenshot: args.window_screenshot.clone(),
-        interrupt: Some(stop),
+        interrupt: Some(stop.clone()),
     });
     let shown = crate::render::window::show(size.0, size.1, &model.name, &mut session);
     // However the window ended (closed, script done, error), stop the physics and report.
     control.stop();
     let outcome = running.join()?;
     shown?;
-    let report = session.finish()?;
-    println!("{}", outcome.summary);
-    println!(
+    let window = session.finish()?;
+    let mut json = report(&outcome.summary);
+    let section = serde_json::to_value(&window)?;
+    match &mut json {
+        serde_json::Value::Object(fields) => {
+            fields.insert("window".into(), section);
+        }
+        other => *other = serde_json::json!({ "run": other.take(), "window": section }),
+    }
+    let line = format!(
         "  window: {} frames at {:.1} frames/s ({}x{}); coupling peak {:.2} N, mean {:.2} N over {} ticks",
-        report.frames,
-        report.frames_per_s,
-        report.size.0,
-        report.size.1,
-        report.coupling.peak_magnitude_n,
-        report.coupling.mean_magnitude_n,
-        report.coupling.active_ticks
+        window.frames,
+        window.frames_per_s,
+        window.size.0,
+        window.size.1,
+        window.coupling.peak_magnitude_n,
+        window.coupling.mean_magnitude_n,
+        window.coupling.active_ticks
     );
-    if let Some(p) = &outcome.summary.pacing {
-        println!("  {}", p.line());
-    }
-    if let Some(path) = &args.summary {
-        let summary = WindowRunSummary {
-            run: &outcome.summary,
-            window: &report,
-        };
-        super::common::write_json(path, &summary)?;
-        println!("  summary: {}", path.display());
-    }
-    match outcome.divergence {
-        Some(d) => Err(anyhow::anyhow!(d).context("the run stopped early")),
-        None => Ok(()),
-    }
+    super::run::print_outcome(args, &outcome.summary, &json, model.dt_s, ramped, &[line])?;
+    super::run::run_result(outcome, &stop)
 }
 
 #[cfg(feature = "window")]
@@ -151,7 +151,13 @@ impl crate::render::window::WindowApp for crate::window::Session {
 }
 
 #[cfg(not(feature = "window"))]
-pub fn run(_: &Args, _: Prepared, _: Option<Replay>) -> anyhow::Result<()> {
+pub fn run(
+    _: &Args,
+    _: Prepared,
+    _: Option<Replay>,
+    _: bool,
+    _: impl FnOnce(&Summary) -> serde_json::Value,
+) -> anyhow::Result<()> {
     anyhow::bail!(
         "--window needs coresim built with the `window` feature: cargo run --release --features window -- run ..."
     )

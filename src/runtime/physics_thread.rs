@@ -176,6 +176,8 @@ pub fn run(
             let mut frames_dropped = 0u64;
             // Under control, the start state is kept for resets (a copy, not an allocation per tick).
             let restart = opts.control.as_ref().map(|_| state.clone());
+            // And the coring monitor's fresh copy, so a reset's verdict is the new run's alone.
+            let coring_restart = opts.control.as_ref().and_then(|_| opts.coring.clone());
             let _finished = opts.control.as_ref().map(RunControl::finish_guard);
             let mut c_events = state.events;
             while state.tick < end_tick {
@@ -191,6 +193,9 @@ pub fn run(
                         Gate::Reset => {
                             state.clone_from(restart);
                             sources.iter_mut().for_each(|s| s.reset());
+                            if let (Some(c), Some(fresh)) = (&mut opts.coring, &coring_restart) {
+                                c.clone_from(fresh);
+                            }
                             if let Some(p) = pacer.as_mut() {
                                 p.restart(Instant::now(), state.tick);
                             }
@@ -291,4 +296,59 @@ pub fn run(
         })
         .map_err(|_| RunError::Panicked)?;
     Ok(Running { taps, handle })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The coring verdict and figures of a run, as text (bit for bit).
+    fn coring(s: &Summary) -> String {
+        format!("{:?} {:?}", s.coring, s.core_quality)
+    }
+
+    #[test]
+    fn after_a_reset_the_coring_verdict_is_the_new_runs_alone() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("assets/scenarios/rocky8_core_vertical.ron");
+        let p = crate::runtime::prepare_file(&path).unwrap();
+        let model = Arc::new(p.model.clone());
+        // The tool presses on at 0.5 s: both runs core before they end.
+        let n = 700;
+        let fresh = run(
+            model.clone(),
+            p.start.clone(),
+            p.script.sources().unwrap(),
+            RunOptions {
+                coring: p.script.coring_monitor(&model),
+                ..RunOptions::new(n)
+            },
+        )
+        .unwrap()
+        .join()
+        .unwrap()
+        .summary;
+        assert!(fresh.coring.is_some(), "it cores");
+        // Controlled: 1500 ticks, reset, n ticks.
+        let control = RunControl::new(true);
+        let running = run(
+            model.clone(),
+            p.start.clone(),
+            p.script.sources().unwrap(),
+            RunOptions {
+                coring: p.script.coring_monitor(&model),
+                control: Some(control.clone()),
+                ..RunOptions::new(u64::MAX / 2)
+            },
+        )
+        .unwrap();
+        assert_eq!(control.advance_and_wait(1500), 1500);
+        control.reset();
+        assert_eq!(control.advance_and_wait(0), 0, "back at tick 0");
+        assert_eq!(control.advance_and_wait(n), n);
+        control.stop();
+        let after = running.join().unwrap().summary;
+        assert_eq!(control.resets(), 1);
+        assert_eq!(coring(&after), coring(&fresh));
+    }
 }
