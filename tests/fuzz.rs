@@ -5,8 +5,10 @@
 //!
 //! Every case must show: no panic, no hang, no non-finite number in any file it wrote, no output lost
 //! (a requested record or summary missing after a run that ran, or a `.partial` or temporary file left
-//! behind), and a refusal that names what it refuses: a backticked field, a `--flag`, or the file's
-//! `line:column`.
+//! behind), and a refusal that names what it refuses: a `--flag` among the arguments given, a
+//! backticked field, clap's name of a positional argument (`'[TOOL]'`), or the file's `line:column`;
+//! what clap adds to every usage error (the `Usage:` paragraph and "For more information, try
+//! '--help'.") does not count.
 //!
 //! CI runs [`DEFAULT_CASES`] cases (well under 60 s on 2 cores). A longer run, printing the table:
 //!
@@ -483,15 +485,130 @@ fn non_finite_json(v: &serde_json::Value, path: &str) -> Option<String> {
     }
 }
 
-/// A refusal names what it refuses: a backticked field, a `--flag` (ours or clap's), or `file:line:col`.
-fn names_something(err: &str, scenario: &str) -> bool {
+/// The line clap closes every usage error with: it names `--help` whatever was refused.
+const CLAP_TRY_HELP: &str = "For more information, try '--help'.";
+
+/// `err` without what clap adds to every usage error whatever it refuses: the `Usage:` paragraph (the
+/// command's grammar) and [`CLAP_TRY_HELP`].
+fn without_clap_boilerplate(err: &str) -> String {
+    let mut kept = String::new();
+    let mut in_usage = false;
+    for line in err.lines() {
+        if line.starts_with("Usage:") {
+            in_usage = true;
+        } else if line.trim().is_empty() {
+            in_usage = false;
+        }
+        if !in_usage && line.trim() != CLAP_TRY_HELP {
+            kept.push_str(line);
+            kept.push('\n');
+        }
+    }
+    kept
+}
+
+/// The `--flag`s in `text` (a `--` after a space or punctuation, followed by letters, digits and `-`).
+fn flags_in(text: &str) -> Vec<&str> {
+    let b = text.as_bytes();
+    let name = |c: u8| c.is_ascii_alphanumeric() || c == b'-';
+    text.match_indices("--")
+        .filter(|&(i, _)| i == 0 || !name(b[i - 1]))
+        .filter_map(|(i, _)| {
+            let len = text[i + 2..].bytes().take_while(|&c| name(c)).count();
+            (len > 0 && b[i + 2].is_ascii_alphabetic()).then(|| &text[i..i + 2 + len])
+        })
+        .collect()
+}
+
+/// A backticked field: `` `name` `` or `` `a.b[1].c` `` (letters, digits, `_`, `.` and `[ ]`, starting
+/// with a letter).
+fn backticked_field(text: &str) -> Option<&str> {
+    text.split('`').skip(1).step_by(2).find(|t| {
+        t.starts_with(|c: char| c.is_ascii_alphabetic())
+            && t.chars()
+                .all(|c| c.is_ascii_alphanumeric() || "_.[]".contains(c))
+    })
+}
+
+/// Clap's name for a positional argument, quoted: `'[TOOL]'` or `'<SCENARIO>'` (capitals and `_`).
+fn clap_positional(text: &str) -> Option<&str> {
+    text.split('\'').skip(1).step_by(2).find(|t| {
+        let inner = t
+            .strip_prefix('[')
+            .and_then(|t| t.strip_suffix(']'))
+            .or_else(|| t.strip_prefix('<').and_then(|t| t.strip_suffix('>')));
+        inner
+            .is_some_and(|n| !n.is_empty() && n.chars().all(|c| c.is_ascii_uppercase() || c == '_'))
+    })
+}
+
+/// A refusal names what it refuses (after [`without_clap_boilerplate`]): a `--flag` that is among the
+/// arguments given (ours or clap's), a backticked field, clap's name of a positional argument, or the
+/// scenario's `file:line:col`.
+fn names_something(err: &str, args: &[String], scenario: &str) -> bool {
+    let err = without_clap_boilerplate(err);
+    let given: Vec<&str> = args
+        .iter()
+        .filter(|a| a.starts_with("--"))
+        .map(|a| a.split_once('=').map_or(a.as_str(), |(flag, _)| flag))
+        .collect();
+    let number =
+        |n: Option<&str>| n.is_some_and(|n| !n.is_empty() && n.bytes().all(|c| c.is_ascii_digit()));
     let location = err.match_indices(&format!("{scenario}:")).any(|(i, m)| {
-        err[i + m.len()..]
-            .chars()
-            .next()
-            .is_some_and(|c| c.is_ascii_digit())
+        let mut parts = err[i + m.len()..].splitn(3, ':');
+        number(parts.next()) && number(parts.next())
     });
-    err.contains('`') || err.contains("--") || location
+    flags_in(&err).iter().any(|f| given.contains(f))
+        || backticked_field(&err).is_some()
+        || clap_positional(&err).is_some()
+        || location
+}
+
+#[test]
+fn a_refusal_names_a_given_flag_a_field_a_positional_or_a_location_not_clap_boilerplate() {
+    let args: Vec<String> = [
+        "run",
+        "s.ron",
+        "--duration",
+        "-1",
+        "--push=1,2,3",
+        "--push-at",
+        "nose",
+    ]
+    .map(String::from)
+    .to_vec();
+    let clap = |message: &str| {
+        format!("error: {message}\n\nUsage: coresim run [OPTIONS] <SCENARIO>\n\n{CLAP_TRY_HELP}\n")
+    };
+    let names = |err: &str| names_something(err, &args, "s.ron");
+    // What clap adds to every usage error names nothing: `--help`, the usage's `<SCENARIO>`.
+    assert!(!names(&clap(
+        "unexpected argument '-1' found\n\n  tip: to pass '-1' as a value, use '-- -1'"
+    )));
+    // A flag counts when it was given, `--push` not for `--push-at`, `--record` not when absent.
+    assert!(names(&clap(
+        "invalid value 'abc' for '--duration <DURATION>': invalid float literal"
+    )));
+    assert!(names("error: --push \"inf,0,0\": inf is not finite\n"));
+    assert!(names(
+        "error: --push-at \"nose\": expected tool, chassis or a wheel\n"
+    ));
+    assert!(!names("error: --record is also the scenario\n"));
+    assert!(!names("error: --pushy 1\n"));
+    // A backticked field, not a backticked sentence.
+    assert!(names(
+        "error: s.ron: field `arm.joint_targets_deg[1]` = 1e300: must be in [-180, 180]\n"
+    ));
+    assert!(!names(
+        "error: plot `axial force (1e300 N preload)` has no finite data points\n"
+    ));
+    // Clap's name for a positional.
+    assert!(names(&clap(
+        "invalid value 'drill' for '[TOOL]'\n  [possible values: ultrasonic]"
+    )));
+    // The scenario's line and column, not only its name.
+    assert!(names("error: s.ron:4:10: Expected string\n"));
+    assert!(!names("error: s.ron: cannot read\n"));
 }
 
 fn run_case(
@@ -581,7 +698,7 @@ fn run_case(
     }
     if out.status.success() {
         count(&tally.accepted);
-    } else if names_something(&err, &scenario.display().to_string()) {
+    } else if names_something(&err, &args, &scenario.display().to_string()) {
         count(&tally.clear);
     } else {
         count(&tally.unclear);
