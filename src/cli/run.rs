@@ -16,7 +16,7 @@ pub struct Args {
     /// Scenario file (RON), e.g. assets/scenarios/rocky8_flat.ron.
     pub scenario: PathBuf,
     /// Simulated time, s (default: the scenario's duration_s).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// Pace the physics to the wall clock instead of running as fast as possible.
     #[arg(long)]
