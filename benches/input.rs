@@ -18,10 +18,7 @@ fn force_input(c: &mut Criterion) {
     let model =
         coresim::model::compile(&coresim::scenario::Scenario::default(), "default").unwrap();
     let bodies = program::body_names(&model);
-    let names = PointNames {
-        wheels: &coresim::model::layout::WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(&model, &bodies);
     let program = Program::compile(&program::load(&path).unwrap(), "mixed", &names, 1e-3).unwrap();
     c.bench_function("input_program_mixed_5_loads", |b| {
         let mut t = 0.0;

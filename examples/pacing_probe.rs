@@ -23,7 +23,6 @@ use coresim::input::program::{self, PointNames, Program, body_names};
 use coresim::input::udp::{LinkTiming, UdpLink, parse_device};
 use coresim::input::wire::{FEEDBACK_ACTIVE, FEEDBACK_SATURATED, FeedbackDatagram};
 use coresim::math::{DQuat, DVec3};
-use coresim::model::layout::WHEEL_NAMES;
 use coresim::runtime::pacing::{
     Pacer, PacerConfig, PacingReport, pin_to_cpu, set_realtime_priority, set_timer_slack,
 };
@@ -87,10 +86,7 @@ fn coresim_loop(args: &Args, scenario: &std::path::Path) -> anyhow::Result<Pacin
     let mut sources: Vec<Box<dyn ForceSource>> = prepared.script.sources()?;
     if let Some(path) = &args.program {
         let bodies = body_names(model);
-        let names = PointNames {
-            wheels: &WHEEL_NAMES,
-            bodies: &bodies,
-        };
+        let names = PointNames::of(model, &bodies);
         let file = path.display().to_string();
         let program = Program::compile(&program::load(path)?, &file, &names, model.dt_s)?;
         sources.push(Box::new(ProgramSource(program)));

@@ -7,6 +7,7 @@
 // Numeric kernels index several fixed-size arrays in lockstep; index loops read better there.
 #![allow(clippy::needless_range_loop)]
 
+pub mod bounded;
 pub mod cli;
 pub mod contact;
 pub mod control;

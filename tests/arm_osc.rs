@@ -98,13 +98,13 @@ fn step_response(step: DVec3, at_s: f64) -> (f64, f64, f64, f64) {
     }
     let p = common::prepared_from(&s, "step");
     let tip0 = p.start.snapshot.tool_tip;
-    let axis0 = p.start.snapshot.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+    let axis0 = p.start.snapshot.tool_axis;
     let (mut last_out, mut overshoot, mut tilt, mut err) = (at_s, 0.0_f64, 0.0_f64, 0.0);
     let dir = step.normalize();
     common::run(&p, None, s.duration_s, |st| {
         let t = st.time_s(&p.model);
         let moved = st.snapshot.tool_tip - tip0;
-        let axis = st.snapshot.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+        let axis = st.snapshot.tool_axis;
         tilt = tilt.max(axis.angle_between(axis0));
         if t > at_s {
             err = (moved - step).length();
@@ -144,7 +144,7 @@ fn force_control_on_an_arm_straight_along_its_axis_is_refused_naming_the_pose() 
     // The fully extended arm (the paper's Fig. 10 pose): no joint moves the tip along the tool axis, so
     // τ = Jᵀ·F is zero for the preload and the arm would never press; refused, not a silent abort.
     let mut s = common::scenario("rocky8_core_horizontal.ron");
-    s.arm.joint_targets_deg = [0.0; 5];
+    s.arm.joint_targets_deg = vec![0.0; 5];
     let e = coresim::runtime::prepare(&s, "straight.ron")
         .expect_err("refused")
         .to_string();

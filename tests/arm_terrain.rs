@@ -183,7 +183,7 @@ fn coring_a_slab_on_rough_ground_holds_and_the_forces_balance() {
         if st.time_s(&p.model) > 1.5 {
             let s = &st.snapshot;
             assert!(s.rock.in_contact && (s.rock.normal - DVec3::Z).length() < 1e-9);
-            let axis = s.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+            let axis = s.tool_axis;
             rock += s.rock.force;
             grf += s.grf_sum();
             along -= s.rock.force.dot(axis);

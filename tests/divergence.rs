@@ -33,7 +33,7 @@ fn an_absurd_force_stops_the_run_with_a_diagnosis_and_keeps_the_record() {
     assert!(d.tick >= 100 && d.tick < 2000, "{d}");
     let text = d.to_string();
     assert!(
-        text.contains("diverged at tick") && text.contains(d.what),
+        text.contains("diverged at tick") && text.contains(d.what.as_ref()),
         "{text}"
     );
     // Every tick before the divergence is in the record.

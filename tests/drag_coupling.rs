@@ -6,7 +6,7 @@ mod common;
 
 use common::counting_alloc::{Counting, allocations_during};
 use coresim::math::DVec3;
-use coresim::model::{ForcePoint, body};
+use coresim::model::ForcePoint;
 use coresim::runtime::{ForceSource, tick_once};
 use coresim::window::DragHandle;
 use coresim::window::drag::{DRAG_STIFFNESS_N_PER_M, DragCommand};
@@ -21,7 +21,7 @@ fn a_held_drag_on_an_arm_link_pulls_by_its_stretch_and_release_ends_it() {
     let (handle, source) = DragHandle::new();
     let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(source)];
     // A point 5 cm along the elbow link, held 1 cm above where it starts.
-    let link = body::ARM_0 + 2;
+    let link = model_elbow(&model);
     let offset = DVec3::new(0.05, 0.0, 0.0);
     let at = state.snapshot.body_poses[link].transform_point(offset);
     let proxy = at + DVec3::new(0.0, 0.0, 0.01);
@@ -53,4 +53,13 @@ fn a_held_drag_on_an_arm_link_pulls_by_its_stretch_and_release_ends_it() {
     tick_once(&model, &mut state, &mut sources).expect("tick");
     assert_eq!(state.snapshot.inputs.springs().count(), 0, "released");
     assert_eq!(state.snapshot.applied_count, 0);
+}
+
+/// The elbow link's index in `Model::bodies`.
+fn model_elbow(model: &coresim::model::Model) -> usize {
+    model
+        .bodies
+        .iter()
+        .position(|b| b.name == "arm_elbow")
+        .expect("Rocky 8 has an elbow link")
 }

@@ -28,10 +28,10 @@
 
 use coresim::control::ArmController;
 use coresim::dynamics::{
-    DOF_COUNT, Kinematics, Mat, NV, Vector, assemble, cholesky_solve, forward,
+    Coords, Kinematics, MAX_NV, Mat, Vector, assemble, cholesky_solve, forward,
 };
 use coresim::math::{DQuat, DVec3, Pose};
-use coresim::model::{Model, compile, dof};
+use coresim::model::{Model, compile};
 use coresim::scenario::Scenario;
 use coresim::sim::{State, step};
 
@@ -61,15 +61,15 @@ fn free_model(rate_hz: u32, (kp, kd): Gains) -> Model {
         gravity_mps2: 0.0,
         ..Scenario::default()
     };
-    s.arm.kp_nm_per_rad = kp;
-    s.arm.kd_nms_per_rad = kd;
+    s.arm.kp_nm_per_rad = kp.to_vec();
+    s.arm.kd_nms_per_rad = kd.to_vec();
     // Free flight with no contact of any kind: the joints turn through their stops and past their rate
     // limits over 10 s, so both are moved out of reach (a stop is a contact).
     s.limits = coresim::scenario::LimitsSpec {
         rocker_deg: 1.0e6,
         bogie_deg: 1.0e6,
-        arm_deg: [(-1.0e6, 1.0e6); 5],
-        arm_rate_radps: [1.0e9; 5],
+        arm_deg: vec![(-1.0e6, 1.0e6); 5],
+        arm_rate_radps: vec![1.0e9; 5],
         ..Default::default()
     };
     compile(&s, "free flight (test)").expect("free-flight scenario compiles")
@@ -80,9 +80,10 @@ fn free_model(rate_hz: u32, (kp, kd): Gains) -> Model {
 fn launched(model: &Model) -> State {
     let mut state = State::new(model);
     state.base.position += model.terrain.normal * 3.0;
-    state.v = [
+    let launch = [
         0.3, -0.2, 0.4, 0.4, -0.3, 0.9, 0.5, 0.8, -0.6, 0.7, -0.5, 0.9, -1.1, 2.0,
     ];
+    state.v[..launch.len()].copy_from_slice(&launch);
     state
 }
 
@@ -90,7 +91,7 @@ fn launched(model: &Model) -> State {
 #[derive(Clone, Copy)]
 struct Config {
     base: Pose,
-    q: [f64; DOF_COUNT],
+    q: Coords,
     v: Vector,
 }
 
@@ -135,8 +136,8 @@ fn totals(model: &Model, c: &Config) -> Totals {
     let ArmController::JointPd(arm) = &model.controller else {
         panic!("these scenarios use the joint PD servo")
     };
-    for j in 0..5 {
-        e += 0.5 * arm.kp[j] * (arm.targets_rad[j] - c.q[dof::ARM_0 + j]).powi(2);
+    for j in arm.arm.joints() {
+        e += 0.5 * arm.kp[j] * (arm.targets_rad[j] - c.q[arm.arm.dof(j)]).powi(2);
     }
     Totals { centre, p, l, e }
 }
@@ -168,7 +169,8 @@ impl Drift {
 fn mass_and_bias(model: &Model, c: &Config) -> (Mat, Vector) {
     let mut kin = Kinematics::default();
     forward(&model.tree, &c.base, &c.q, &c.v, &mut kin);
-    let (mut m, mut bias, mut gravity_force) = ([[0.0; NV]; NV], [0.0; NV], [0.0; NV]);
+    let (mut m, mut bias, mut gravity_force) =
+        ([[0.0; MAX_NV]; MAX_NV], [0.0; MAX_NV], [0.0; MAX_NV]);
     assemble(
         &model.tree,
         &kin,
@@ -187,11 +189,14 @@ fn derivative(model: &Model, c: &Config) -> Config {
     let ArmController::JointPd(arm) = &model.controller else {
         panic!("these scenarios use the joint PD servo")
     };
-    for j in 0..5 {
-        let (k, col) = (dof::ARM_0 + j, 6 + dof::ARM_0 + j);
+    for j in arm.arm.joints() {
+        let (k, col) = (arm.arm.dof(j), arm.arm.col(j));
         accel[col] += arm.kp[j] * (arm.targets_rad[j] - c.q[k]) - arm.kd[j] * c.v[col];
     }
-    assert!(cholesky_solve(&mut m, &mut accel), "mass matrix is SPD");
+    assert!(
+        cholesky_solve(&mut m, &mut accel, model.tree.nv()),
+        "mass matrix is SPD"
+    );
     let w = DVec3::new(c.v[3], c.v[4], c.v[5]);
     // World angular velocity: q̇uat = ½·(ω, 0)·quat. Pose::rotation holds the derivative unnormalised.
     let spin = DQuat::from_xyzw(w.x, w.y, w.z, 0.0) * c.base.rotation * 0.5;
@@ -332,8 +337,10 @@ fn the_step_changes_floating_base_momentum_only_by_the_velocity_product_impulse(
         step(&model, &mut state).expect("free flight steps");
         let (mut residual, mut momentum) = (0.0, 0.0);
         for r in 0..6 {
-            let change: f64 = (0..NV).map(|c| m[r][c] * (state.v[c] - before.v[c])).sum();
-            let p: f64 = (0..NV).map(|c| m[r][c] * before.v[c]).sum();
+            let change: f64 = (0..model.tree.nv())
+                .map(|c| m[r][c] * (state.v[c] - before.v[c]))
+                .sum();
+            let p: f64 = (0..model.tree.nv()).map(|c| m[r][c] * before.v[c]).sum();
             residual += (change + model.dt_s * bias[r]).powi(2);
             momentum += p * p;
         }

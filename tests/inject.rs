@@ -110,7 +110,8 @@ fn a_ramp_program_at_the_tool_tip_slips_at_the_force_the_sweep_finds() {
 fn the_effective_mass_at_the_tool_tip_is_what_one_tick_of_the_dynamics_responds_with() {
     let p = common::prepared("rocky8_flat.ron");
     let jac = point_jacobian(&p.model, &p.start, ForcePoint::ToolTip);
-    let lambda = effective_mass(&tick_matrix(&p.model, &p.start), &jac).expect("Λ");
+    let lambda =
+        effective_mass(&tick_matrix(&p.model, &p.start), p.model.tree.nv(), &jac).expect("Λ");
     let tip_velocity = |force: DVec3| {
         let mut state = p.start.clone();
         let push = Push {
@@ -146,7 +147,9 @@ fn the_chassis_presents_at_most_the_whole_rover_and_at_least_the_chassis_in_free
     state.base.position.z += 3.0;
     let jac = point_jacobian(&p.model, &state, ForcePoint::Chassis);
     let m = coresim::sim::probe::mass_matrix(&p.model, &state);
-    let inv = effective_mass(&m, &jac).expect("Λ").inverse();
+    let inv = effective_mass(&m, p.model.tree.nv(), &jac)
+        .expect("Λ")
+        .inverse();
     let total = p.model.mass_kg();
     let chassis = p.model.tree.bodies[0].mass_kg;
     for a in 0..3 {

@@ -11,7 +11,7 @@ use coresim::input::coupling::CouplingSpec;
 use coresim::input::device::{HapticDevice, ScriptedDevice, load_trajectory};
 use coresim::input::program::{LoadPoint, PointNames, body_names};
 use coresim::math::DVec3;
-use coresim::model::{ForcePoint, layout};
+use coresim::model::ForcePoint;
 
 #[test]
 fn a_scripted_hand_pulls_the_tool_through_the_coupling_and_feels_the_reaction() {
@@ -23,10 +23,7 @@ fn a_scripted_hand_pulls_the_tool_through_the_coupling_and_feels_the_reaction() 
     // 2 cm of hand × 5 = 10 cm of proxy at 2000 N/m: up to 200 N on the tool, past the 105.6 N slip
     // limit; the device feels a tenth, clipped to its 12 N.
     let bodies = body_names(model);
-    let names = PointNames {
-        wheels: &layout::WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(model, &bodies);
     let (point, mut coupling) = CouplingSpec::default()
         .compile("default", "coupling", &names, device.limits())
         .unwrap();

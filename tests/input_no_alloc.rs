@@ -22,10 +22,7 @@ fn a_tick_of_force_input_does_not_allocate() {
     let model =
         coresim::model::compile(&coresim::scenario::Scenario::default(), "default").unwrap();
     let bodies = program::body_names(&model);
-    let names = PointNames {
-        wheels: &coresim::model::layout::WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(&model, &bodies);
     let program =
         Program::compile(&program::load(&path).unwrap(), "mixed.ron", &names, 1e-3).unwrap();
     let trajectory = parse_trajectory(
@@ -113,10 +110,7 @@ fn ticks_driven_by_the_mixed_program_do_not_allocate() {
     let prepared = common::prepared("rocky8_flat.ron");
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/programs/mixed.ron");
     let bodies = program::body_names(&prepared.model);
-    let names = PointNames {
-        wheels: &coresim::model::layout::WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(&prepared.model, &bodies);
     let spec = program::load(&path).unwrap();
     let program = Program::compile(&spec, "mixed.ron", &names, prepared.model.dt_s).unwrap();
     let mut state = prepared.start.clone();

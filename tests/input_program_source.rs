@@ -8,16 +8,13 @@ use std::path::Path;
 
 use coresim::input::program::{self, PointNames, Program, body_names};
 use coresim::math::DVec3;
-use coresim::model::{ForcePoint, layout};
+use coresim::model::ForcePoint;
 use coresim::runtime::{ForceSource, ProgramSource, Push, ScriptedPush, simulate};
 use coresim::sim::State;
 
 fn compile(text: &str, model: &coresim::model::Model) -> Program {
     let bodies = body_names(model);
-    let names = PointNames {
-        wheels: &layout::WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(model, &bodies);
     Program::compile(
         &program::parse(text, "p.ron").unwrap(),
         "p.ron",
@@ -87,12 +84,12 @@ fn a_wheel_load_acts_at_the_contact_patch_and_a_body_frame_load_turns_with_its_b
         wheel.point,
         applied[0].point
     );
-    let centre = before.body_poses[layout::body::WHEEL_0].position;
+    let centre = before.body_poses[p.model.layout.wheel_bodies[0]].position;
     assert!(
         (centre - applied[0].point).length() > 0.09,
         "a wheel radius from the centre"
     );
-    let tool = before.body_poses[layout::body::TOOL].rotation;
+    let tool = before.body_poses[p.model.layout.tool_body].rotation;
     let expected = tool * DVec3::new(0.0, 0.0, 5.0);
     assert!((applied[1].wrench.force - expected).length() < 1e-12);
     assert!(

@@ -8,15 +8,11 @@ use std::path::Path;
 
 use coresim::input::program::{self, LoadPoint, PointNames, Program, body_names};
 use coresim::math::DVec3;
-use coresim::model::layout::WHEEL_NAMES;
 
 fn compiled(path: &Path) -> Program {
     let model = common::prepared("rocky8_flat.ron").model;
     let bodies = body_names(&model);
-    let names = PointNames {
-        wheels: &WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(&model, &bodies);
     let file = path.display().to_string();
     let spec = program::load(path).unwrap_or_else(|e| panic!("{e}"));
     Program::compile(&spec, &file, &names, model.dt_s).unwrap_or_else(|e| panic!("{e}"))

@@ -17,17 +17,14 @@ use coresim::input::wire::{
     FeedbackDatagram,
 };
 use coresim::math::DVec3;
-use coresim::model::{ForcePoint, layout};
+use coresim::model::ForcePoint;
 
 #[test]
 fn a_udp_device_pulls_the_tool_and_reads_the_reaction_back() {
     let p = common::prepared("rocky8_flat.ron");
     let model = &p.model;
     let bodies = body_names(model);
-    let names = PointNames {
-        wheels: &layout::WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(model, &bodies);
     let limits = DeviceLimits::default();
     let (_, mut coupling) = CouplingSpec::default()
         .compile("default", "coupling", &names, limits)

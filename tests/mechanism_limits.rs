@@ -16,7 +16,7 @@ fn peak_suspension(s: &Scenario, push: Push, seconds: f64) -> (f64, f64, bool) {
         let a = st.snapshot.suspension_angles;
         rocker = rocker.max(a[0].abs());
         bogie = bogie.max(a[1].abs()).max(a[2].abs());
-        stop |= st.snapshot.at_stop[..coresim::model::dof::ARM_0]
+        stop |= st.snapshot.at_stop[..p.model.layout.arm.first_dof]
             .iter()
             .any(|x| *x);
     });
@@ -86,7 +86,7 @@ fn an_engaged_stop_does_not_chatter() {
 #[test]
 fn an_arm_placed_in_the_ground_is_refused_with_the_field_and_the_depth() {
     let mut s = common::scenario("rocky8_flat.ron");
-    s.arm.joint_targets_deg = [0.0, 80.0, 0.0, 0.0, 0.0];
+    s.arm.joint_targets_deg = vec![0.0, 80.0, 0.0, 0.0, 0.0];
     let e = coresim::runtime::prepare(&s, "down.ron").expect_err("the arm is in the ground");
     let msg = e.to_string();
     assert!(
@@ -134,10 +134,7 @@ fn an_actuator_at_its_torque_limit_is_reported_not_silent() {
     let e = state.events.limit.expect("a limit event");
     assert_eq!(
         (e.kind, e.joint),
-        (
-            coresim::sim::LimitKind::Torque,
-            coresim::model::dof::ARM_0 + 1
-        ),
+        (coresim::sim::LimitKind::Torque, p.model.layout.arm.dof(1)),
         "{e:?}"
     );
     assert!(state.snapshot.joint_saturated[1]);

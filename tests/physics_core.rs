@@ -86,7 +86,7 @@ fn rover_frame_com(p: &Prepared) -> DVec3 {
         &model.tree,
         &p.start.base,
         &p.start.q,
-        &[0.0; coresim::dynamics::NV],
+        &[0.0; coresim::dynamics::MAX_NV],
         &mut kin,
     );
     let com: DVec3 = model
@@ -104,7 +104,12 @@ fn rover_frame_com(p: &Prepared) -> DVec3 {
 fn extending_the_arm_front_left_loads_the_front_left_wheel_as_a_moment_balance_predicts() {
     let p = common::prepared("rocky8_flat.ron");
     let (model, state) = (&p.model, settled(&p, 2.0));
-    let loads = state.snapshot.wheels.map(|w| w.normal_n);
+    let loads = state
+        .snapshot
+        .wheels
+        .iter()
+        .map(|w| w.normal_n)
+        .collect::<Vec<_>>();
     // Centre of mass relative to the rocker pivots (x = 0 at the pivots; y = 0 on the centre line).
     let com = rover_frame_com(&p);
     let hand = hand_moment_balance(model.weight_n(), com.x, com.y, 0.38, 0.33);
@@ -126,7 +131,12 @@ fn extending_the_arm_front_left_loads_the_front_left_wheel_as_a_moment_balance_p
     let mut stowed = common::scenario("rocky8_flat.ron");
     stowed.arm.joint_targets_deg[0] = 180.0; // yaw the arm back over the chassis
     let stowed = common::prepared_from(&stowed, "stowed");
-    let stowed_loads = settled(&stowed, 2.0).snapshot.wheels.map(|w| w.normal_n);
+    let stowed_loads = settled(&stowed, 2.0)
+        .snapshot
+        .wheels
+        .iter()
+        .map(|w| w.normal_n)
+        .collect::<Vec<_>>();
     assert!(
         loads[0] - stowed_loads[0] > 5.0,
         "lf: extended {:.2} N vs stowed {:.2} N",

@@ -53,7 +53,7 @@ fn sim_mid_slip_wheels_turn_red_and_a_grey_wheel_fails_the_comparison() {
     assert!(
         snap.wheels.iter().filter(|w| w.slipping).count() >= 2,
         "mid-slip: {:?}",
-        snap.wheels.map(|w| w.slipping)
+        snap.wheels.iter().map(|w| w.slipping).collect::<Vec<_>>()
     );
     let f = frame(&model, &snap, CameraPreset::Side);
     let reference = check_snapshot("sim_mid_slip", &f);

@@ -21,7 +21,7 @@ fn slip_event(accommodation: bool, three_dof: bool, shove: DVec3) -> (f64, f64, 
     }
     let p = common::prepared_from(&s, "slip");
     let hole = p.start.snapshot.tool_tip;
-    let axis = p.start.snapshot.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+    let axis = p.start.snapshot.tool_axis;
     let pulse = |force_n: DVec3, start_s: f64| -> Box<dyn ForceSource> {
         Box::new(ScriptedPush(Push {
             point: ForcePoint::Chassis,
@@ -39,7 +39,7 @@ fn slip_event(accommodation: bool, three_dof: bool, shove: DVec3) -> (f64, f64, 
     simulate(&p.model, &mut state, &mut sources, 4000, |st| {
         let d = st.snapshot.tool_tip - hole;
         drift = drift.max((d - axis * d.dot(axis)).length());
-        let a = st.snapshot.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+        let a = st.snapshot.tool_axis;
         tilt = tilt.max(a.angle_between(axis));
         yaw = yaw.max((st.snapshot.joint_angles[0] - yaw0).abs());
     })

@@ -67,7 +67,7 @@ fn braked_on_a_25_degree_slope_the_rover_holds_on_vk2_and_slips_on_vk1() {
     assert!(
         state.events.slip.is_none(),
         "VK2 must hold: slid {:?} m",
-        state.friction.map(|f| f.slid_m)
+        state.friction.iter().map(|f| f.slid_m).collect::<Vec<_>>()
     );
     let vk1 = common::prepared("rocky8_slope25_vk1.ron");
     let state = common::run(&vk1, None, 5.0, |_| {});

@@ -5,7 +5,6 @@
 mod common;
 
 use coresim::math::DVec3;
-use coresim::model::layout::WHEEL_NAMES;
 use coresim::runtime::Prepared;
 use coresim::scenario::{
     DemSource, GeneratedSpec, HeightFieldSpec, Scenario, SurfaceSpec, TerrainRockShape,
@@ -50,7 +49,7 @@ fn a_flat_heightfield_gives_the_planes_wheel_loads_and_slip_force_to_1e_6() {
     let field = common::prepared("rocky8_heightfield_flat.ron");
     // At rest (before the push starts at 0.5 s).
     let (a, b) = (pushed(&plane, 0.0, 0.4), pushed(&field, 0.0, 0.4));
-    for (w, name) in WHEEL_NAMES.iter().enumerate() {
+    for (w, name) in plane.model.layout.wheel_names.iter().enumerate() {
         let (na, nb) = (a.snapshot.wheels[w].normal_n, b.snapshot.wheels[w].normal_n);
         assert!(rel(nb, na) < 1e-6, "{name}: {nb} N vs the plane's {na} N");
     }
@@ -75,7 +74,7 @@ fn a_tilted_heightfield_reproduces_the_25_degree_slope_within_half_a_percent() {
     assert!((field.model.terrain.normal - n).length() < 1e-9);
     let (a, b) = (pushed(&plane, 0.0, 1.0), pushed(&field, 0.0, 1.0));
     let weight = plane.model.weight_n();
-    for (w, name) in WHEEL_NAMES.iter().enumerate() {
+    for (w, name) in plane.model.layout.wheel_names.iter().enumerate() {
         let (wa, wb) = (&a.snapshot.wheels[w], &b.snapshot.wheels[w]);
         assert!(
             (wb.normal - n).length() < 1e-9,
@@ -111,7 +110,7 @@ fn check_wheels(p: &Prepared, state: &State) -> DVec3 {
     let mu = p.model.friction.static_mu;
     let mut sum = DVec3::ZERO;
     for (w, c) in state.snapshot.wheels.iter().enumerate() {
-        let name = WHEEL_NAMES[w];
+        let name = &p.model.layout.wheel_names[w];
         assert!(c.in_contact, "{name} is off the ground");
         let normal = c.force.dot(c.normal);
         assert!(
@@ -143,7 +142,7 @@ fn rests_on_local_normals(name: &str) -> f64 {
     assert!(
         state.events.slip.is_none(),
         "{name}: slid {:?}",
-        state.friction.map(|f| f.slid_m)
+        state.friction.iter().map(|f| f.slid_m).collect::<Vec<_>>()
     );
     let normals: Vec<DVec3> = state.snapshot.wheels.iter().map(|c| c.normal).collect();
     let spread = normals

@@ -4,7 +4,6 @@
 mod common;
 
 use coresim::model::TractionLaw;
-use coresim::model::layout::WHEEL_NAMES;
 use coresim::runtime::Prepared;
 use coresim::sim::State;
 
@@ -31,11 +30,16 @@ fn viking_1_lies_under_the_rear_wheels_and_viking_2_under_the_others() {
     let state = pulled(&p, 0.0);
     for (w, c) in state.snapshot.wheels.iter().enumerate() {
         let TractionLaw::Soil { soil, .. } = p.model.traction_at(c.point) else {
-            panic!("{}: no soil", WHEEL_NAMES[w])
+            panic!("{}: no soil", p.model.layout.wheel_names[w])
         };
-        let rear = WHEEL_NAMES[w].ends_with('r');
+        let rear = p.model.layout.wheel_names[w].ends_with('r');
         let expected = if rear { 1700.0 } else { 1100.0 };
-        assert_eq!(soil.cohesion_pa(), expected, "{}", WHEEL_NAMES[w]);
+        assert_eq!(
+            soil.cohesion_pa(),
+            expected,
+            "{}",
+            p.model.layout.wheel_names[w]
+        );
     }
 }
 

@@ -125,7 +125,7 @@ fn sensor_torque(p: &Prepared) -> (f64, f64) {
     let (mut lo, mut hi, mut sum, mut n) = (f64::MAX, f64::MIN, 0.0, 0.0);
     common::run(p, None, p.script.duration_s, |s| {
         if s.time_s(&p.model) > 2.0 {
-            let axis = s.snapshot.body_poses[coresim::model::body::TOOL].rotation * DVec3::X;
+            let axis = s.snapshot.tool_axis;
             let t = s.snapshot.tool_mount_wrench.torque.dot(axis);
             (lo, hi, sum, n) = (lo.min(t), hi.max(t), sum + t, n + 1.0);
         }

@@ -6,7 +6,6 @@ use anyhow::Context;
 
 use crate::input::program::{Frame, LoadPointSpec, LoadSpec, SegmentSpec};
 use crate::math::DVec3;
-use crate::model::layout::{WHEEL_NAMES, wheel_index};
 use crate::runtime::{Prepared, prepare};
 use crate::scenario::{self, PointSpec, PushSpec, Scenario};
 
@@ -84,17 +83,16 @@ pub struct ScenarioOverrides {
 }
 
 /// A `--push-at` or "@POINT" name as a scenario point.
-fn push_point(flag: &str, name: &str) -> anyhow::Result<PointSpec> {
+fn push_point(flag: &str, name: &str, wheels: &[String]) -> anyhow::Result<PointSpec> {
     Ok(match name {
         "tool" => PointSpec::ToolTip,
         "chassis" => PointSpec::Chassis,
         w => {
-            wheel_index(w).with_context(|| {
-                format!(
-                    "{flag} {w:?}: expected tool, chassis or one of {}",
-                    WHEEL_NAMES.join(", ")
-                )
-            })?;
+            anyhow::ensure!(
+                wheels.iter().any(|n| n == w),
+                "{flag} {w:?}: expected tool, chassis or one of the rover's wheels, {}",
+                wheels.join(", ")
+            );
             PointSpec::Wheel(w.to_string())
         }
     })
@@ -173,10 +171,14 @@ impl ScenarioOverrides {
             self.ramp
         );
         let mut pushes = Vec::with_capacity(self.push.len());
+        let wheels = crate::model::wheel_names(&s.rover);
         for text in &self.push {
             let (vector, point) = match text.split_once('@') {
-                Some((v, at)) => (v, push_point("--push", at)?),
-                None => (text.as_str(), push_point("--push-at", &self.push_at)?),
+                Some((v, at)) => (v, push_point("--push", at, &wheels)?),
+                None => (
+                    text.as_str(),
+                    push_point("--push-at", &self.push_at, &wheels)?,
+                ),
             };
             pushes.push(PushSpec {
                 point,

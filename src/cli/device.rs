@@ -8,7 +8,6 @@ use crate::input::device::{DeviceLimits, HapticDevice, ScriptedDevice, load_traj
 use crate::input::program::{PointNames, body_names};
 use crate::input::udp::{LinkTiming, UdpLink, parse_device};
 use crate::model::Model;
-use crate::model::layout::WHEEL_NAMES;
 use crate::runtime::{Device, DeviceSource};
 
 /// Builds the device source `--device` names (`udp:HOST:PORT` or `script:FILE.ron`), coupled as
@@ -45,10 +44,7 @@ pub fn device_source(
         None => (CouplingSpec::default(), "(default coupling)".to_string()),
     };
     let bodies = body_names(model);
-    let names = PointNames {
-        wheels: &WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(model, &bodies);
     let (point, coupling) = spec.compile(&file, "coupling", &names, limits)?;
     Ok(DeviceSource::new(device, coupling, point))
 }

@@ -12,7 +12,6 @@ use crate::experiments::injection::{PointReport, point_report};
 use crate::input::program::{self, PointNames, Program, body_names};
 use crate::math::DMat3;
 use crate::model::ForcePoint;
-use crate::model::layout::WHEEL_NAMES;
 use crate::runtime::{Summary, prepare, resolve_load_point};
 use crate::scenario;
 
@@ -45,10 +44,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // Compile the program against the plant first, so its errors name the script, not the scenario.
     let plant = crate::model::compile(&s, &file)?;
     let bodies = body_names(&plant);
-    let names = PointNames {
-        wheels: &WHEEL_NAMES,
-        bodies: &bodies,
-    };
+    let names = PointNames::of(&plant, &bodies);
     let script_file = args.script.display().to_string();
     let compiled = Program::compile(&spec, &script_file, &names, plant.dt_s)?;
     let prepared = prepare(&s, &file)?;
@@ -124,7 +120,7 @@ fn print_points(reports: &[PointReport]) {
         };
         println!(
             "      wheel load change per N ({}): of +z {}; of +x {}",
-            WHEEL_NAMES.join(" "),
+            r.wheels.join(" "),
             normal(2),
             normal(0)
         );

@@ -1,7 +1,6 @@
 //! The joint PD servo: each arm joint held at its set-point, torque-limited, with gravity compensation.
 
-use super::{Actuation, ControlInput, Controller, arm_col};
-use crate::model::layout::{ARM_JOINTS, dof};
+use super::{Actuation, ArmArray, ArmJoints, ControlInput, Controller, MAX_ARM_JOINTS};
 
 /// PD about set-points plus gravity compensation, torque-limited.
 ///
@@ -10,23 +9,25 @@ use crate::model::layout::{ARM_JOINTS, dof};
 /// limit and contributes no implicit gain.
 #[derive(Clone, Copy, Debug)]
 pub struct JointPd {
+    /// The joints it serves.
+    pub arm: ArmJoints,
     /// Set-points, rad.
-    pub targets_rad: [f64; ARM_JOINTS],
+    pub targets_rad: ArmArray<f64>,
     /// N·m/rad.
-    pub kp: [f64; ARM_JOINTS],
+    pub kp: ArmArray<f64>,
     /// N·m·s/rad.
-    pub kd: [f64; ARM_JOINTS],
+    pub kd: ArmArray<f64>,
     /// N·m.
-    pub torque_limit_nm: [f64; ARM_JOINTS],
+    pub torque_limit_nm: ArmArray<f64>,
     pub gravity_compensation: bool,
 }
 
 impl Controller for JointPd {
     fn actuate(&self, input: &ControlInput<'_>, out: &mut Actuation) {
         let dt = input.dt_s;
-        for j in 0..ARM_JOINTS {
-            let c = arm_col(j);
-            let e = self.targets_rad[j] - input.q[dof::ARM_0 + j];
+        for j in self.arm.joints() {
+            let c = self.arm.col(j);
+            let e = self.targets_rad[j] - input.q[self.arm.dof(j)];
             let gc = if self.gravity_compensation {
                 -input.gravity_force[c]
             } else {
@@ -41,7 +42,7 @@ impl Controller for JointPd {
                 (self.kp[j] * e + gc, self.kd[j] + dt * self.kp[j])
             };
             out.torque0_nm[j] = torque0;
-            out.damping[j] = [0.0; ARM_JOINTS];
+            out.damping[j] = [0.0; MAX_ARM_JOINTS];
             out.damping[j][j] = gain;
         }
     }

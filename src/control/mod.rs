@@ -11,11 +11,10 @@ mod task;
 
 pub use joint_pd::JointPd;
 pub use osc::{Anchor, ForceTask, Osc, saturate};
-pub use task::{TaskSpace, arm_col, pseudo_inverse_sym};
+pub use task::{ArmArray, ArmJoints, ArmMat, MAX_ARM_JOINTS, TaskSpace, pseudo_inverse_sym};
 
-use crate::dynamics::{Kinematics, Mat, Tree, Vector};
+use crate::dynamics::{Coords, Kinematics, Mat, Tree, Vector};
 use crate::math::Pose;
-use crate::model::layout::{ARM_JOINTS, DOF_COUNT, dof};
 
 /// What a controller may read: the configuration, velocity and the dynamics assembled at it.
 pub struct ControlInput<'a> {
@@ -24,7 +23,7 @@ pub struct ControlInput<'a> {
     /// Simulated time at the tick's start, s.
     pub time_s: f64,
     /// Joint coordinates, rad (`State::q` order).
-    pub q: &'a [f64; DOF_COUNT],
+    pub q: &'a Coords,
     /// Generalised velocity at the start of the tick (chassis m/s and rad/s, then joint rates rad/s).
     pub v: &'a Vector,
     /// Generalised gravity force at `q` (N, N·m per coordinate).
@@ -40,18 +39,18 @@ pub struct ControlInput<'a> {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Actuation {
     /// Explicit torque per arm joint, N·m.
-    pub torque0_nm: [f64; ARM_JOINTS],
+    pub torque0_nm: ArmArray<f64>,
     /// Implicit damping over the arm joint rates, N·m·s/rad (row: joint torqued, column: joint rate).
-    pub damping: [[f64; ARM_JOINTS]; ARM_JOINTS],
+    pub damping: ArmMat,
     /// Joints whose command hit their torque limit this tick (they apply the limit).
-    pub saturated: [bool; ARM_JOINTS],
+    pub saturated: ArmArray<bool>,
 }
 
 impl Actuation {
-    /// The torques at arm joint rates `rates` (rad/s), N·m.
-    pub fn torques_at(&self, rates: &[f64]) -> [f64; ARM_JOINTS] {
+    /// The torques at arm joint rates `rates` (rad/s, one per arm joint), N·m.
+    pub fn torques_at(&self, rates: &[f64]) -> ArmArray<f64> {
         let mut out = self.torque0_nm;
-        for (j, t) in out.iter_mut().enumerate() {
+        for (j, t) in out.iter_mut().enumerate().take(rates.len()) {
             let mut d = 0.0;
             for (k, r) in rates.iter().enumerate() {
                 d += self.damping[j][k] * r;
@@ -80,9 +79,18 @@ pub enum ArmController {
 impl ArmController {
     /// Holds the task where the arm is now (the settled start): the operational-space target becomes
     /// the current tip and axis. The joint PD keeps its set-points.
-    pub fn anchor_here(&mut self, base: &Pose, tool_pose: &Pose, q: &[f64; DOF_COUNT]) {
+    pub fn anchor_here(&mut self, base: &Pose, tool_pose: &Pose, q: &Coords) {
         if let ArmController::Osc(osc) = self {
-            osc.anchor_here(base, tool_pose, &q[dof::ARM_0..]);
+            let arm = osc.arm;
+            osc.anchor_here(base, tool_pose, &q[arm.dof(0)..arm.dof(arm.count)]);
+        }
+    }
+
+    /// The arm's joints this controller commands.
+    pub fn arm(&self) -> ArmJoints {
+        match self {
+            ArmController::JointPd(c) => c.arm,
+            ArmController::Osc(c) => c.arm,
         }
     }
 }

@@ -19,10 +19,9 @@
 //! - torque limits: a joint whose command exceeds its limit applies the limit and drops its implicit
 //!   row and column; `Actuation::saturated` says so (the snapshot reports it).
 
-use super::task::{TaskSpace, arm_col, outer};
+use super::task::{ArmArray, ArmJoints, TaskSpace, outer};
 use super::{Actuation, ControlInput, Controller};
 use crate::math::{DMat3, DVec3, Pose};
-use crate::model::layout::{ARM_JOINTS, dof};
 
 /// Where the task's target is held.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -76,18 +75,20 @@ pub struct Osc {
     pub axis_zeta: f64,
     /// Force control along the axis (with a rock); `None`: position control along it too.
     pub force: Option<ForceTask>,
+    /// The arm's joints.
+    pub arm: ArmJoints,
     /// Joints in the task; the others are held by the joint servo.
-    pub active: [bool; ARM_JOINTS],
+    pub active: ArmArray<bool>,
     /// Set-points of the held joints, rad.
-    pub hold_rad: [f64; ARM_JOINTS],
+    pub hold_rad: ArmArray<f64>,
     /// Held-joint servo stiffness, N·m/rad.
-    pub hold_kp: [f64; ARM_JOINTS],
+    pub hold_kp: ArmArray<f64>,
     /// Held-joint servo damping, N·m·s/rad.
-    pub hold_kd: [f64; ARM_JOINTS],
+    pub hold_kd: ArmArray<f64>,
     /// Joint damping of the task joints (damps the self-motion), N·m·s/rad.
     pub joint_damping_nms_per_rad: f64,
     /// Actuator torque limits, N·m.
-    pub torque_limit_nm: [f64; ARM_JOINTS],
+    pub torque_limit_nm: ArmArray<f64>,
 }
 
 impl Osc {
@@ -105,7 +106,7 @@ impl Osc {
                 }
             }
         };
-        self.hold_rad.copy_from_slice(q_arm);
+        self.hold_rad[..q_arm.len()].copy_from_slice(q_arm);
     }
 
     /// The target tip (m) and axis, world, at `t_s` with the chassis at `base`.
@@ -131,6 +132,7 @@ impl Osc {
             input.mass,
             self.tool_body,
             pose.transform_point(self.tip),
+            self.arm,
             &self.active,
         )
     }
@@ -171,10 +173,11 @@ impl Controller for Osc {
         }
         let across = DMat3::IDENTITY - outer(a, a);
         let n = ts.null_space();
-        let rows: [DVec3; ARM_JOINTS] = std::array::from_fn(|j| across * ts.jw[j]);
+        let count = self.arm.count;
+        let rows: ArmArray<DVec3> = std::array::from_fn(|j| across * ts.jw[j]);
         // Columns of J₂·N, per joint.
-        let w: [DVec3; ARM_JOINTS] =
-            std::array::from_fn(|k| (0..ARM_JOINTS).map(|i| rows[i] * n[i][k]).sum());
+        let w: ArmArray<DVec3> =
+            std::array::from_fn(|k| (0..count).map(|i| rows[i] * n[i][k]).sum());
         let lambda2 = ts.secondary_lambda(&rows, &n);
         let (k2, d2) = (
             self.axis_omega_radps * self.axis_omega_radps,
@@ -182,34 +185,40 @@ impl Controller for Osc {
         );
         let m = lambda2 * (a.cross(target_axis) * k2 - across * wb * d2);
         let d_axis = lambda2 * (d2 + h * k2);
-        for j in 0..ARM_JOINTS {
-            let c = arm_col(j);
+        for j in 0..count {
+            let c = self.arm.col(j);
             let mut t = ts.jp[j].dot(f) + w[j].dot(m) - input.gravity_force[c];
-            for k in 0..ARM_JOINTS {
+            for k in 0..count {
                 out.damping[j][k] = ts.jp[j].dot(d_task * ts.jp[k]) + w[j].dot(d_axis * w[k]);
             }
             if self.active[j] {
                 out.damping[j][j] += self.joint_damping_nms_per_rad;
             } else {
-                t += self.hold_kp[j] * (self.hold_rad[j] - input.q[dof::ARM_0 + j]);
+                t += self.hold_kp[j] * (self.hold_rad[j] - input.q[self.arm.dof(j)]);
                 out.damping[j][j] += self.hold_kd[j] + h * self.hold_kp[j];
             }
             out.torque0_nm[j] = t;
         }
-        saturate(&self.torque_limit_nm, v, out);
+        saturate(self.arm, &self.torque_limit_nm, v, out);
     }
 }
 
 /// Applies the torque limits: a joint whose torque at the tick's start rates exceeds its limit applies
 /// the limit, explicitly, and leaves the implicit system (its row and column).
-pub fn saturate(limit: &[f64; ARM_JOINTS], v: &crate::dynamics::Vector, out: &mut Actuation) {
-    let rates: [f64; ARM_JOINTS] = std::array::from_fn(|j| v[arm_col(j)]);
-    let now = out.torques_at(&rates);
-    for j in 0..ARM_JOINTS {
+pub fn saturate(
+    arm: ArmJoints,
+    limit: &ArmArray<f64>,
+    v: &crate::dynamics::Vector,
+    out: &mut Actuation,
+) {
+    let n = arm.count;
+    let rates: ArmArray<f64> = std::array::from_fn(|j| if j < n { v[arm.col(j)] } else { 0.0 });
+    let now = out.torques_at(&rates[..n]);
+    for j in 0..n {
         out.saturated[j] = now[j].abs() > limit[j];
         if out.saturated[j] {
             out.torque0_nm[j] = now[j].clamp(-limit[j], limit[j]);
-            for k in 0..ARM_JOINTS {
+            for k in 0..n {
                 if k != j && !out.saturated[k] {
                     // What the dropped column carried becomes explicit for the other rows.
                     out.torque0_nm[k] -= out.damping[k][j] * rates[j];

@@ -9,14 +9,43 @@
 
 use crate::dynamics::{BodyJacobian, Kinematics, Mat, Tree, cholesky_factor, cholesky_substitute};
 use crate::math::{DMat3, DVec3};
-use crate::model::layout::{ARM_JOINTS, dof};
 
-/// A square matrix over the arm joints.
-pub type ArmMat = [[f64; ARM_JOINTS]; ARM_JOINTS];
+/// Most joints an arm chain may have.
+pub const MAX_ARM_JOINTS: usize = 7;
 
-/// Index of arm joint `j` in the generalised velocity.
-pub const fn arm_col(j: usize) -> usize {
-    6 + dof::ARM_0 + j
+/// A square matrix over the arm joints (the leading `count × count` block valid).
+pub type ArmMat = [[f64; MAX_ARM_JOINTS]; MAX_ARM_JOINTS];
+/// A value per arm joint (the first `count` valid).
+pub type ArmArray<T> = [T; MAX_ARM_JOINTS];
+
+/// The arm's joints among the tree's coordinates: `count` consecutive coordinates from `first_dof`, in
+/// chain order from the arm's base to the tool.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArmJoints {
+    /// Coordinate index (into `State::q`) of the first arm joint.
+    pub first_dof: usize,
+    /// Number of arm joints.
+    pub count: usize,
+}
+
+impl ArmJoints {
+    /// Coordinate index of arm joint `j`.
+    #[inline]
+    pub const fn dof(&self, j: usize) -> usize {
+        self.first_dof + j
+    }
+
+    /// Index of arm joint `j` in the generalised velocity.
+    #[inline]
+    pub const fn col(&self, j: usize) -> usize {
+        6 + self.first_dof + j
+    }
+
+    /// The arm joints' indices, `0..count`.
+    #[inline]
+    pub fn joints(&self) -> std::ops::Range<usize> {
+        0..self.count
+    }
 }
 
 /// The tool tip's task-space description at one configuration.
@@ -24,10 +53,12 @@ pub const fn arm_col(j: usize) -> usize {
 pub struct TaskSpace {
     /// The point Jacobian of the whole tree at the tip (chassis columns included).
     pub jac: BodyJacobian,
+    /// The arm's joints.
+    pub arm: ArmJoints,
     /// Tip velocity per arm joint rate, m/s per rad/s (zero for joints outside the task).
-    pub jp: [DVec3; ARM_JOINTS],
+    pub jp: ArmArray<DVec3>,
     /// Tool angular velocity per arm joint rate, rad/s per rad/s (zero outside the task).
-    pub jw: [DVec3; ARM_JOINTS],
+    pub jw: ArmArray<DVec3>,
     /// Inverse of the arm's mass sub-block over the task joints (identity elsewhere), 1/(kg·m²).
     pub minv: ArmMat,
     /// Λ, kg: the inertia the tip presents to a force, task directions the joints cannot move dropped.
@@ -45,20 +76,22 @@ impl TaskSpace {
         mass: &Mat,
         body: usize,
         tip: DVec3,
-        active: &[bool; ARM_JOINTS],
+        arm: ArmJoints,
+        active: &ArmArray<bool>,
     ) -> Self {
+        let n = arm.count;
         let jac = BodyJacobian::at(tree, kin, body, tip);
-        let mut jp = [DVec3::ZERO; ARM_JOINTS];
-        let mut jw = [DVec3::ZERO; ARM_JOINTS];
-        let mut sub = [[0.0; ARM_JOINTS]; ARM_JOINTS];
-        for j in 0..ARM_JOINTS {
+        let mut jp = [DVec3::ZERO; MAX_ARM_JOINTS];
+        let mut jw = [DVec3::ZERO; MAX_ARM_JOINTS];
+        let mut sub = [[0.0; MAX_ARM_JOINTS]; MAX_ARM_JOINTS];
+        for j in 0..n {
             if active[j] {
-                jp[j] = jac.linear[arm_col(j)];
-                jw[j] = jac.angular[arm_col(j)];
+                jp[j] = jac.linear[arm.col(j)];
+                jw[j] = jac.angular[arm.col(j)];
             }
-            for k in 0..ARM_JOINTS {
+            for k in 0..n {
                 sub[j][k] = if active[j] && active[k] {
-                    mass[arm_col(j)][arm_col(k)]
+                    mass[arm.col(j)][arm.col(k)]
                 } else if j == k {
                     1.0
                 } else {
@@ -66,15 +99,16 @@ impl TaskSpace {
                 };
             }
         }
-        let minv = inverse_spd(&sub);
+        let minv = inverse_spd(&sub, n);
         let mut lambda_inv = DMat3::ZERO;
-        for j in 0..ARM_JOINTS {
-            for k in 0..ARM_JOINTS {
+        for j in 0..n {
+            for k in 0..n {
                 lambda_inv += outer(jp[j], jp[k]) * minv[j][k];
             }
         }
         Self {
             jac,
+            arm,
             jp,
             jw,
             minv,
@@ -91,12 +125,13 @@ impl TaskSpace {
     /// The dynamically consistent null-space projector of the tip task, `N = I − J̄·J` with
     /// `J̄ = M⁻¹·Jᵀ·Λ` (Khatib 1987, eq. 19): `Nᵀ·τ` accelerates no tip motion.
     pub fn null_space(&self) -> ArmMat {
-        let mut n = [[0.0; ARM_JOINTS]; ARM_JOINTS];
-        for i in 0..ARM_JOINTS {
+        let count = self.arm.count;
+        let mut n = [[0.0; MAX_ARM_JOINTS]; MAX_ARM_JOINTS];
+        for i in 0..count {
             // Row i of J̄ = (M⁻¹·Jᵀ)_i · Λ.
-            let mj: DVec3 = (0..ARM_JOINTS).map(|k| self.jp[k] * self.minv[i][k]).sum();
+            let mj: DVec3 = (0..count).map(|k| self.jp[k] * self.minv[i][k]).sum();
             let jbar = self.lambda * mj;
-            for j in 0..ARM_JOINTS {
+            for j in 0..count {
                 n[i][j] = if i == j { 1.0 } else { 0.0 } - jbar.dot(self.jp[j]);
             }
         }
@@ -106,11 +141,12 @@ impl TaskSpace {
     /// The inertia a secondary task with joint rows `rows` (its Jacobian's columns per joint) presents
     /// in the null space of the tip task: `Λ₂ = (J₂·N·M⁻¹·J₂ᵀ)⁺` (Khatib 1987, §6; `N·M⁻¹` is
     /// symmetric), directions it cannot move dropped.
-    pub fn secondary_lambda(&self, rows: &[DVec3; ARM_JOINTS], n: &ArmMat) -> DMat3 {
+    pub fn secondary_lambda(&self, rows: &ArmArray<DVec3>, n: &ArmMat) -> DMat3 {
+        let count = self.arm.count;
         let mut inv = DMat3::ZERO;
-        for j in 0..ARM_JOINTS {
-            for k in 0..ARM_JOINTS {
-                let nm: f64 = (0..ARM_JOINTS).map(|i| n[j][i] * self.minv[i][k]).sum();
+        for j in 0..count {
+            for k in 0..count {
+                let nm: f64 = (0..count).map(|i| n[j][i] * self.minv[i][k]).sum();
                 inv += outer(rows[j], rows[k]) * nm;
             }
         }
@@ -123,18 +159,18 @@ pub fn outer(a: DVec3, b: DVec3) -> DMat3 {
     DMat3::from_cols(a * b.x, a * b.y, a * b.z)
 }
 
-/// Inverse of a symmetric positive-definite arm matrix by Cholesky (the arm's mass sub-block always
-/// is one; were it not, which compilation rules out, the inverse is zero: no task inertia to act
-/// through).
-fn inverse_spd(a: &ArmMat) -> ArmMat {
+/// Inverse of the leading `n × n` block of a symmetric positive-definite arm matrix by Cholesky (the
+/// arm's mass sub-block always is one; were it not, which compilation rules out, the inverse is zero:
+/// no task inertia to act through).
+fn inverse_spd(a: &ArmMat, n: usize) -> ArmMat {
     let mut l = *a;
-    let mut inv = [[0.0; ARM_JOINTS]; ARM_JOINTS];
-    if !cholesky_factor(&mut l) {
+    let mut inv = [[0.0; MAX_ARM_JOINTS]; MAX_ARM_JOINTS];
+    if !cholesky_factor(&mut l, n) {
         return inv;
     }
-    for (c, col) in inv.iter_mut().enumerate() {
+    for (c, col) in inv.iter_mut().enumerate().take(n) {
         col[c] = 1.0;
-        cholesky_substitute(&l, col);
+        cholesky_substitute(&l, col, n);
     }
     // Symmetric: the columns are the rows.
     inv
@@ -217,18 +253,23 @@ mod tests {
 
     #[test]
     fn the_cholesky_inverse_inverts() {
-        let mut a = [[0.0; ARM_JOINTS]; ARM_JOINTS];
-        for i in 0..ARM_JOINTS {
-            for j in 0..ARM_JOINTS {
-                a[i][j] =
-                    1.0 / (1.0 + (i as f64 - j as f64).abs()) + if i == j { 2.0 } else { 0.0 };
+        for n in [3, 5, MAX_ARM_JOINTS] {
+            let mut a = [[0.0; MAX_ARM_JOINTS]; MAX_ARM_JOINTS];
+            for i in 0..n {
+                for j in 0..n {
+                    a[i][j] =
+                        1.0 / (1.0 + (i as f64 - j as f64).abs()) + if i == j { 2.0 } else { 0.0 };
+                }
             }
-        }
-        let inv = inverse_spd(&a);
-        for i in 0..ARM_JOINTS {
-            for j in 0..ARM_JOINTS {
-                let p: f64 = (0..ARM_JOINTS).map(|k| a[i][k] * inv[k][j]).sum();
-                assert!((p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
+            let inv = inverse_spd(&a, n);
+            for i in 0..n {
+                for j in 0..n {
+                    let p: f64 = (0..n).map(|k| a[i][k] * inv[k][j]).sum();
+                    assert!(
+                        (p - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12,
+                        "n = {n}"
+                    );
+                }
             }
         }
     }

@@ -5,26 +5,26 @@
 
 use super::linalg::{Mat, cholesky_factor, cholesky_substitute};
 use super::mass::BodyJacobian;
-use super::tree::NV;
+use super::tree::MAX_NV;
 use crate::math::{DMat3, DVec3};
 
-/// `Λ` (kg, world axes) of the point of `jac` against `a`; `None` if `a` is not positive definite or
+/// `Λ` (kg, world axes) of the point of `jac` against the leading `nv × nv` block of `a`; `None` if `a` is not positive definite or
 /// the point cannot move (a singular `J·A⁻¹·Jᵀ`).
-pub fn effective_mass(a: &Mat, jac: &BodyJacobian) -> Option<DMat3> {
+pub fn effective_mass(a: &Mat, nv: usize, jac: &BodyJacobian) -> Option<DMat3> {
     // Rows of J (one per world axis) and A⁻¹·Jᵀ column by column.
-    let rows: [[f64; NV]; 3] = std::array::from_fn(|k| {
+    let rows: [[f64; MAX_NV]; 3] = std::array::from_fn(|k| {
         let axis = DVec3::AXES[k];
         std::array::from_fn(|c| jac.linear[c].dot(axis))
     });
     let mut factor = *a;
-    if !cholesky_factor(&mut factor) {
+    if !cholesky_factor(&mut factor, nv) {
         return None;
     }
     let mut inv_a_jt = rows;
     for col in &mut inv_a_jt {
-        cholesky_substitute(&factor, col);
+        cholesky_substitute(&factor, col, nv);
     }
-    let entry = |r: usize, c: usize| (0..NV).map(|i| rows[r][i] * inv_a_jt[c][i]).sum::<f64>();
+    let entry = |r: usize, c: usize| (0..nv).map(|i| rows[r][i] * inv_a_jt[c][i]).sum::<f64>();
     let mobility = DMat3::from_cols_array_2d(&std::array::from_fn(|c| {
         std::array::from_fn(|r| entry(r, c))
     }));

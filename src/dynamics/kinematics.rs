@@ -1,52 +1,48 @@
 //! Forward kinematics: poses, velocities and velocity-product ("bias") accelerations of every body.
 
-use super::tree::{DOF_COUNT, DYN_BODY_COUNT, NV, Tree};
+use super::linalg::Vector;
+use super::tree::{Coords, MAX_BODIES, Tree};
 use crate::math::{DMat3, DQuat, DVec3, Pose};
 
-/// Per-body kinematic quantities in the world frame, recomputed each tick.
+/// Per-body kinematic quantities in the world frame, recomputed each tick; the first `Tree::bodies.len()`
+/// entries are valid.
 #[derive(Clone, Copy, Debug)]
 pub struct Kinematics {
     /// Body frame poses (origin on the body's joint axis).
-    pub pose: [Pose; DYN_BODY_COUNT],
+    pub pose: [Pose; MAX_BODIES],
     /// Joint axis, world, multiplied by the coupling sign: the body turns by `axis·q̇` about it.
-    pub axis: [DVec3; DYN_BODY_COUNT],
+    pub axis: [DVec3; MAX_BODIES],
     /// Centre of mass, world, m.
-    pub com: [DVec3; DYN_BODY_COUNT],
+    pub com: [DVec3; MAX_BODIES],
     /// Inertia about the centre of mass, world axes, kg·m².
-    pub inertia: [DMat3; DYN_BODY_COUNT],
+    pub inertia: [DMat3; MAX_BODIES],
     /// Angular velocity, rad/s.
-    pub omega: [DVec3; DYN_BODY_COUNT],
+    pub omega: [DVec3; MAX_BODIES],
     /// Velocity of the frame origin, m/s.
-    pub v_origin: [DVec3; DYN_BODY_COUNT],
+    pub v_origin: [DVec3; MAX_BODIES],
     /// Angular acceleration with zero generalised acceleration, rad/s².
-    pub alpha_bias: [DVec3; DYN_BODY_COUNT],
+    pub alpha_bias: [DVec3; MAX_BODIES],
     /// Acceleration of the frame origin with zero generalised acceleration, m/s².
-    pub a_origin_bias: [DVec3; DYN_BODY_COUNT],
+    pub a_origin_bias: [DVec3; MAX_BODIES],
 }
 
 impl Default for Kinematics {
     fn default() -> Self {
         Self {
-            pose: [Pose::IDENTITY; DYN_BODY_COUNT],
-            axis: [DVec3::ZERO; DYN_BODY_COUNT],
-            com: [DVec3::ZERO; DYN_BODY_COUNT],
-            inertia: [DMat3::ZERO; DYN_BODY_COUNT],
-            omega: [DVec3::ZERO; DYN_BODY_COUNT],
-            v_origin: [DVec3::ZERO; DYN_BODY_COUNT],
-            alpha_bias: [DVec3::ZERO; DYN_BODY_COUNT],
-            a_origin_bias: [DVec3::ZERO; DYN_BODY_COUNT],
+            pose: [Pose::IDENTITY; MAX_BODIES],
+            axis: [DVec3::ZERO; MAX_BODIES],
+            com: [DVec3::ZERO; MAX_BODIES],
+            inertia: [DMat3::ZERO; MAX_BODIES],
+            omega: [DVec3::ZERO; MAX_BODIES],
+            v_origin: [DVec3::ZERO; MAX_BODIES],
+            alpha_bias: [DVec3::ZERO; MAX_BODIES],
+            a_origin_bias: [DVec3::ZERO; MAX_BODIES],
         }
     }
 }
 
 /// Computes `out` from the chassis pose, the joint angles `q` (rad) and the generalised velocity `v`.
-pub fn forward(
-    tree: &Tree,
-    base: &Pose,
-    q: &[f64; DOF_COUNT],
-    v: &[f64; NV],
-    out: &mut Kinematics,
-) {
+pub fn forward(tree: &Tree, base: &Pose, q: &Coords, v: &Vector, out: &mut Kinematics) {
     let v_lin = DVec3::new(v[0], v[1], v[2]);
     let w = DVec3::new(v[3], v[4], v[5]);
     for (i, b) in tree.bodies.iter().enumerate() {

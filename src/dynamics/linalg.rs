@@ -1,27 +1,28 @@
-//! Fixed-size dense linear algebra: Cholesky for the `NV × NV` system and the smaller symmetric
-//! positive-definite systems of the controller and the IK (any size `N`, no allocation).
+//! Dense linear algebra in fixed-capacity arrays: Cholesky for the `nv × nv` system and the smaller
+//! symmetric positive-definite systems of the controller and the IK. Each routine works on the leading
+//! `n × n` block of an `N × N` array (`n ≤ N`, the model's size within the capacity): no allocation.
 
-use super::tree::NV;
+use super::tree::MAX_NV;
 
-/// A generalised vector.
-pub type Vector = [f64; NV];
-/// A generalised square matrix, row-major.
-pub type Mat = [[f64; NV]; NV];
+/// A generalised vector; the first `Tree::nv()` entries are valid, the rest zero.
+pub type Vector = [f64; MAX_NV];
+/// A generalised square matrix, row-major; its leading `nv × nv` block is valid, the rest zero.
+pub type Mat = [[f64; MAX_NV]; MAX_NV];
 
 /// Solves `a·x = b` for symmetric positive-definite `a` by Cholesky factorisation, in place: `a` is
 /// overwritten by its factor and `b` by the solution. Returns false if `a` is not positive definite.
-pub fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N]) -> bool {
-    if !cholesky_factor(a) {
+pub fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], n: usize) -> bool {
+    if !cholesky_factor(a, n) {
         return false;
     }
-    cholesky_substitute(a, b);
+    cholesky_substitute(a, b, n);
     true
 }
 
-/// Overwrites the lower triangle of symmetric `a` with its Cholesky factor `L` (`a = L·Lᵀ`). Returns
-/// false if `a` is not positive definite.
-pub fn cholesky_factor<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
-    for j in 0..N {
+/// Overwrites the lower triangle of the leading `n × n` block of symmetric `a` with its Cholesky factor
+/// `L` (`a = L·Lᵀ`). Returns false if that block is not positive definite.
+pub fn cholesky_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> bool {
+    for j in 0..n {
         let mut d = a[j][j];
         for k in 0..j {
             d -= a[j][k] * a[j][k];
@@ -31,7 +32,7 @@ pub fn cholesky_factor<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
         }
         let d = d.sqrt();
         a[j][j] = d;
-        for i in j + 1..N {
+        for i in j + 1..n {
             let mut s = a[i][j];
             for k in 0..j {
                 s -= a[i][k] * a[j][k];
@@ -42,18 +43,19 @@ pub fn cholesky_factor<const N: usize>(a: &mut [[f64; N]; N]) -> bool {
     true
 }
 
-/// Solves `L·Lᵀ·x = b` in place, `L` the factor [`cholesky_factor`] left in `l`'s lower triangle.
-pub fn cholesky_substitute<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N]) {
-    for i in 0..N {
+/// Solves `L·Lᵀ·x = b` over the leading `n` entries in place, `L` the factor [`cholesky_factor`] left in
+/// `l`'s lower triangle.
+pub fn cholesky_substitute<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N], n: usize) {
+    for i in 0..n {
         let mut s = b[i];
         for k in 0..i {
             s -= l[i][k] * b[k];
         }
         b[i] = s / l[i][i];
     }
-    for i in (0..N).rev() {
+    for i in (0..n).rev() {
         let mut s = b[i];
-        for k in i + 1..N {
+        for k in i + 1..n {
             s -= l[k][i] * b[k];
         }
         b[i] = s / l[i][i];
@@ -64,35 +66,45 @@ pub fn cholesky_substitute<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N]) 
 mod tests {
     use super::*;
 
-    #[test]
-    fn solves_a_known_spd_system() {
-        // a = Lᵀ·L + I with a known solution x.
-        let mut a = [[0.0; NV]; NV];
-        for (i, row) in a.iter_mut().enumerate() {
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = 1.0 / (1.0 + (i as f64 - j as f64).abs())
-                    + if i == j { NV as f64 } else { 0.0 };
+    /// A diagonally dominant SPD block of size `n` in a capacity-size array, garbage outside it.
+    fn spd(n: usize) -> Mat {
+        let mut a = [[f64::NAN; MAX_NV]; MAX_NV];
+        for i in 0..n {
+            for j in 0..n {
+                a[i][j] =
+                    1.0 / (1.0 + (i as f64 - j as f64).abs()) + if i == j { n as f64 } else { 0.0 };
             }
         }
-        let x: Vector = std::array::from_fn(|i| (i as f64 * 0.7).sin());
-        let mut b = [0.0; NV];
-        for i in 0..NV {
-            b[i] = (0..NV).map(|j| a[i][j] * x[j]).sum();
-        }
-        let mut f = a;
-        assert!(cholesky_solve(&mut f, &mut b));
-        for i in 0..NV {
-            assert!((b[i] - x[i]).abs() < 1e-12, "x[{i}] = {} vs {}", b[i], x[i]);
+        a
+    }
+
+    #[test]
+    fn solves_a_known_spd_system_of_any_size_within_the_capacity() {
+        for n in [1, 3, 14, MAX_NV] {
+            let a = spd(n);
+            let x: Vector = std::array::from_fn(|i| (i as f64 * 0.7).sin());
+            let mut b = [f64::NAN; MAX_NV];
+            for i in 0..n {
+                b[i] = (0..n).map(|j| a[i][j] * x[j]).sum();
+            }
+            let mut f = a;
+            assert!(cholesky_solve(&mut f, &mut b, n), "n = {n}");
+            for i in 0..n {
+                assert!(
+                    (b[i] - x[i]).abs() < 1e-12,
+                    "n = {n}: x[{i}] = {} vs {}",
+                    b[i],
+                    x[i]
+                );
+            }
         }
     }
 
     #[test]
     fn rejects_an_indefinite_matrix() {
-        let mut a = [[0.0; NV]; NV];
-        for (i, row) in a.iter_mut().enumerate() {
-            row[i] = if i == 3 { -1.0 } else { 1.0 };
-        }
-        let mut b = [1.0; NV];
-        assert!(!cholesky_solve(&mut a, &mut b));
+        let mut a = spd(8);
+        a[3][3] = -1.0;
+        let mut b = [1.0; MAX_NV];
+        assert!(!cholesky_solve(&mut a, &mut b, 8));
     }
 }

@@ -2,18 +2,18 @@
 
 use super::kinematics::Kinematics;
 use super::linalg::{Mat, Vector};
-use super::tree::{DYN_BODY_COUNT, NV, Tree};
+use super::tree::{MAX_NV, Tree};
 use crate::math::DVec3;
 
 /// Linear-velocity Jacobian of a point fixed to a body, by column, with the list of non-zero columns.
 #[derive(Clone, Copy, Debug)]
 pub struct BodyJacobian {
     /// `∂ẋ/∂v_k` for each generalised velocity component, m/s per unit.
-    pub linear: [DVec3; NV],
+    pub linear: [DVec3; MAX_NV],
     /// `∂ω/∂v_k`, rad/s per unit.
-    pub angular: [DVec3; NV],
+    pub angular: [DVec3; MAX_NV],
     /// Indices of the columns that can be non-zero.
-    pub cols: [usize; NV],
+    pub cols: [usize; MAX_NV],
     pub n_cols: usize,
 }
 
@@ -21,9 +21,9 @@ impl BodyJacobian {
     /// The Jacobian of world point `x` on `body`.
     pub fn at(tree: &Tree, kin: &Kinematics, body: usize, x: DVec3) -> Self {
         let mut j = BodyJacobian {
-            linear: [DVec3::ZERO; NV],
-            angular: [DVec3::ZERO; NV],
-            cols: [0; NV],
+            linear: [DVec3::ZERO; MAX_NV],
+            angular: [DVec3::ZERO; MAX_NV],
+            cols: [0; MAX_NV],
             n_cols: 6,
         };
         let r0 = x - kin.pose[0].position;
@@ -35,7 +35,7 @@ impl BodyJacobian {
             j.linear[3 + k] = e.cross(r0);
             j.angular[3 + k] = e;
         }
-        for &b in &tree.chain[body][..tree.chain_len[body]] {
+        for &b in &tree.chain[body] {
             if let Some((dof, _)) = tree.bodies[b].dof {
                 let c = 6 + dof;
                 let s = kin.axis[b];
@@ -79,7 +79,7 @@ impl BodyJacobian {
     /// Adds `k·(dᵀJ)ᵀ(dᵀJ)` to `a`: a stiffness or damping `k` acting along world direction `d`.
     pub fn add_directional(&self, d: DVec3, k: f64, a: &mut Mat) {
         let cols = &self.cols[..self.n_cols];
-        let mut row = [0.0; NV];
+        let mut row = [0.0; MAX_NV];
         for &c in cols {
             row[c] = self.linear[c].dot(d);
         }
@@ -93,7 +93,8 @@ impl BodyJacobian {
 }
 
 /// Assembles the mass matrix `m` and the bias force `bias` (velocity products minus gravity, so that
-/// `M·v̇ = Q − bias`), and the generalised gravity force `gravity_force` (N or N·m per coordinate).
+/// `M·v̇ = Q − bias`), and the generalised gravity force `gravity_force` (N or N·m per coordinate), over
+/// the tree's leading `nv` entries (the rest of each array is left as it was: zero).
 pub fn assemble(
     tree: &Tree,
     kin: &Kinematics,
@@ -102,10 +103,13 @@ pub fn assemble(
     bias: &mut Vector,
     gravity_force: &mut Vector,
 ) {
-    *m = [[0.0; NV]; NV];
-    *bias = [0.0; NV];
-    *gravity_force = [0.0; NV];
-    for i in 0..DYN_BODY_COUNT {
+    let nv = tree.nv();
+    for row in &mut m[..nv] {
+        row[..nv].fill(0.0);
+    }
+    bias[..nv].fill(0.0);
+    gravity_force[..nv].fill(0.0);
+    for i in 0..tree.bodies.len() {
         let b = &tree.bodies[i];
         let c = kin.com[i];
         let j = BodyJacobian::at(tree, kin, i, c);
@@ -118,7 +122,7 @@ pub fn assemble(
         let t_bias = inertia * alpha + w.cross(inertia * w);
         let f_g = gravity * b.mass_kg;
         let cols = &j.cols[..j.n_cols];
-        let mut i_ang = [DVec3::ZERO; NV];
+        let mut i_ang = [DVec3::ZERO; MAX_NV];
         for &col in cols {
             i_ang[col] = inertia * j.angular[col];
             bias[col] += j.linear[col].dot(f_bias - f_g) + j.angular[col].dot(t_bias);

@@ -4,10 +4,13 @@
 //!
 //! The equations of motion are formed by projecting each body's Newton–Euler equations through its
 //! Jacobian (Kane's method): `M(q)·v̇ + b(q, v) = Σ Jᵀ·F`, with `M = Σ mᵢ·Jcᵢᵀ·Jcᵢ + Jωᵢᵀ·Iᵢ·Jωᵢ`.
-//! Everything is fixed-size: a tick allocates nothing.
+//! Sizes come from the tree (any number of bodies and coordinates within [`MAX_BODIES`] and
+//! [`MAX_DOFS`]); the arrays are of fixed capacity, so a tick allocates nothing. Nothing here knows which
+//! rover it steps.
 //!
-//! Generalised velocity layout (`NV = 14`): chassis linear velocity (world, m/s), chassis angular velocity
-//! (world, rad/s), then the joint rates `[differential, bogie left, bogie right, arm 1..5]` (rad/s).
+//! Generalised velocity layout (`nv = 6 + dofs`): chassis linear velocity (world, m/s), chassis angular
+//! velocity (world, rad/s), then the joint rates in coordinate order (rad/s). For Rocky 8: `[differential,
+//! bogie left, bogie right, arm 1..5]`, nv = 14.
 
 mod effective_mass;
 mod kinematics;
@@ -19,4 +22,4 @@ pub use effective_mass::effective_mass;
 pub use kinematics::{Kinematics, forward};
 pub use linalg::{Mat, Vector, cholesky_factor, cholesky_solve, cholesky_substitute};
 pub use mass::{BodyJacobian, assemble};
-pub use tree::{DOF_COUNT, DYN_BODY_COUNT, DynBody, NV, Tree};
+pub use tree::{Configuration, Coords, DynBody, MAX_BODIES, MAX_DOFS, MAX_NV, Tree, TreeError};

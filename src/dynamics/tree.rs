@@ -1,10 +1,28 @@
-//! The kinematic tree: bodies, their joints and which coordinates move them.
+//! The kinematic tree: bodies, their joints and which coordinates move them. Its sizes are the model's,
+//! known when a run starts; the arrays the tick works in have fixed capacities ([`MAX_BODIES`],
+//! [`MAX_DOFS`]) so the step allocates nothing, and a description that needs more is refused when it
+//! is compiled.
 
-use crate::math::{DMat3, DVec3};
+use crate::math::{DMat3, DVec3, Pose};
 
-pub use crate::model::layout::{DOF_COUNT, DYN_BODY_COUNT};
-/// Length of the generalised velocity: 6 for the floating chassis plus the joint rates.
-pub const NV: usize = 6 + DOF_COUNT;
+/// Most dynamic bodies a tree may have (rigid groups: the chassis, each suspension link, each arm link).
+pub const MAX_BODIES: usize = 16;
+/// Most joint coordinates a tree may have (suspension joints plus arm joints).
+pub const MAX_DOFS: usize = 14;
+/// Capacity of a generalised velocity: 6 for the floating chassis plus [`MAX_DOFS`] joint rates.
+pub const MAX_NV: usize = 6 + MAX_DOFS;
+
+/// Joint coordinates, rad; the first `Tree::dofs` are valid, the rest zero.
+pub type Coords = [f64; MAX_DOFS];
+
+/// A configuration of a rover: the chassis pose and the joint coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Configuration {
+    /// Chassis frame pose (origin at the chassis centre of mass), m, world.
+    pub base: Pose,
+    /// Joint coordinates, rad, in the tree's coordinate order (`Model::joint_names`).
+    pub q: Coords,
+}
 
 /// One rigid body of the tree, described at zero joint angles.
 #[derive(Clone, Copy, Debug)]
@@ -16,7 +34,8 @@ pub struct DynBody {
     pub origin: DVec3,
     /// Joint axis, unit, in this body's frame.
     pub axis: DVec3,
-    /// Joint coordinate index and the sense in which it turns this joint (±1); `None` for the root.
+    /// Joint coordinate index and the sense in which it turns this joint (the coupling ratio: ±1 for
+    /// the rocker differential); `None` for the root.
     pub dof: Option<(usize, f64)>,
     /// Mass, kg.
     pub mass_kg: f64,
@@ -29,42 +48,78 @@ pub struct DynBody {
 /// A tree in topological order (every parent before its children).
 #[derive(Clone, Debug)]
 pub struct Tree {
-    pub bodies: [DynBody; DYN_BODY_COUNT],
+    pub bodies: Vec<DynBody>,
+    /// Number of joint coordinates.
+    pub dofs: usize,
     /// For each body, the bodies on the path from the root to it (itself included) whose joints move it.
-    pub chain: [[usize; DYN_BODY_COUNT]; DYN_BODY_COUNT],
-    /// Number of valid entries in each `chain` row.
-    pub chain_len: [usize; DYN_BODY_COUNT],
+    pub chain: Vec<Vec<usize>>,
+}
+
+/// Why a list of bodies is not a tree the dynamics can step.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TreeError {
+    #[error("has {0} rigid bodies; at most {MAX_BODIES} are supported")]
+    TooManyBodies(usize),
+    #[error("has {0} joint coordinates; at most {MAX_DOFS} are supported")]
+    TooManyDofs(usize),
+    #[error(
+        "body {0} has no parent before it: the first body is the root, every other needs an earlier parent"
+    )]
+    NotTopological(usize),
+    #[error("body {0} is a root but not the first body")]
+    SecondRoot(usize),
+    #[error("joint coordinate {0} moves no body")]
+    UnusedDof(usize),
 }
 
 impl Tree {
-    /// Builds the ancestor chains. Panics only on a malformed tree, which `Model` compilation never builds.
-    pub fn new(bodies: [DynBody; DYN_BODY_COUNT]) -> Self {
-        let mut chain = [[0; DYN_BODY_COUNT]; DYN_BODY_COUNT];
-        let mut chain_len = [0; DYN_BODY_COUNT];
-        for i in 0..DYN_BODY_COUNT {
-            let mut path = [0; DYN_BODY_COUNT];
-            let mut n = 0;
+    /// Builds the ancestor chains and checks the sizes and the order.
+    pub fn new(bodies: Vec<DynBody>) -> Result<Self, TreeError> {
+        if bodies.len() > MAX_BODIES || bodies.is_empty() {
+            return Err(TreeError::TooManyBodies(bodies.len()));
+        }
+        let dofs = bodies
+            .iter()
+            .filter_map(|b| b.dof.map(|(k, _)| k + 1))
+            .max()
+            .unwrap_or(0);
+        if dofs > MAX_DOFS {
+            return Err(TreeError::TooManyDofs(dofs));
+        }
+        for k in 0..dofs {
+            if !bodies.iter().any(|b| b.dof.is_some_and(|(d, _)| d == k)) {
+                return Err(TreeError::UnusedDof(k));
+            }
+        }
+        let mut chain = Vec::with_capacity(bodies.len());
+        for (i, b) in bodies.iter().enumerate() {
+            match b.parent {
+                None if i > 0 => return Err(TreeError::SecondRoot(i)),
+                Some(p) if p >= i => return Err(TreeError::NotTopological(i)),
+                _ => {}
+            }
+            let mut path = Vec::new();
             let mut at = Some(i);
             while let Some(b) = at {
                 if bodies[b].dof.is_some() {
-                    path[n] = b;
-                    n += 1;
+                    path.push(b);
                 }
-                assert!(
-                    bodies[b].parent.is_none_or(|p| p < b),
-                    "tree not in topological order"
-                );
                 at = bodies[b].parent;
             }
-            path[..n].reverse();
-            chain[i] = path;
-            chain_len[i] = n;
+            path.reverse();
+            chain.push(path);
         }
-        Self {
+        Ok(Self {
             bodies,
+            dofs,
             chain,
-            chain_len,
-        }
+        })
+    }
+
+    /// Length of the generalised velocity: 6 for the floating chassis plus the joint rates.
+    #[inline]
+    pub fn nv(&self) -> usize {
+        6 + self.dofs
     }
 
     /// Total mass, kg.

@@ -9,7 +9,6 @@ use super::outcome::{ExperimentError, run_for};
 use crate::dynamics::effective_mass;
 use crate::math::{DMat3, DVec3};
 use crate::model::ForcePoint;
-use crate::model::layout::{WHEEL_COUNT, WHEEL_NAMES};
 use crate::runtime::{ForceSource, Prepared, Push, ScriptedPush};
 use crate::sim::probe::{mass_matrix, point_jacobian, point_position, tick_matrix};
 
@@ -31,8 +30,9 @@ pub struct PointReport {
     pub effective_mass_tick_kg: [[f64; 3]; 3],
     /// Change of each wheel's ground reaction force (N, world) per newton of steady force at the point
     /// along world x, y and z: `grf_per_newton[axis][wheel]`, wheels in `wheels` order.
-    pub grf_per_newton: [[[f64; 3]; WHEEL_COUNT]; 3],
-    pub wheels: [&'static str; WHEEL_COUNT],
+    pub grf_per_newton: [Vec<[f64; 3]>; 3],
+    /// The rover's wheel names.
+    pub wheels: Vec<String>,
 }
 
 fn rows(m: DMat3) -> [[f64; 3]; 3] {
@@ -48,11 +48,13 @@ pub fn point_report(
     let (model, start) = (&prepared.model, &prepared.start);
     let jac = point_jacobian(model, start, point);
     let nan = DMat3::from_cols_array(&[f64::NAN; 9]);
-    let free = effective_mass(&mass_matrix(model, start), &jac).unwrap_or(nan);
-    let tick = effective_mass(&tick_matrix(model, start), &jac).unwrap_or(nan);
+    let nv = model.tree.nv();
+    let free = effective_mass(&mass_matrix(model, start), nv, &jac).unwrap_or(nan);
+    let tick = effective_mass(&tick_matrix(model, start), nv, &jac).unwrap_or(nan);
     let ticks = (PROBE_S * f64::from(model.tick_rate_hz)).round() as u64;
     let (_, reference) = run_for(prepared, Vec::new(), ticks)?;
-    let mut grf_per_newton = [[[0.0; 3]; WHEEL_COUNT]; 3];
+    let wheels = model.wheels.len();
+    let mut grf_per_newton: [Vec<[f64; 3]>; 3] = std::array::from_fn(|_| vec![[0.0; 3]; wheels]);
     for (axis, out) in grf_per_newton.iter_mut().enumerate() {
         let push = Push {
             point,
@@ -62,7 +64,7 @@ pub fn point_report(
         };
         let probe: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
         let (_, pushed) = run_for(prepared, probe, ticks)?;
-        for w in 0..WHEEL_COUNT {
+        for w in 0..wheels {
             let d = pushed.snapshot.wheels[w].force - reference.snapshot.wheels[w].force;
             out[w] = (d / PROBE_N).to_array();
         }
@@ -73,6 +75,6 @@ pub fn point_report(
         effective_mass_free_kg: rows(free),
         effective_mass_tick_kg: rows(tick),
         grf_per_newton,
-        wheels: WHEEL_NAMES,
+        wheels: model.layout.wheel_names.clone(),
     })
 }

@@ -1,12 +1,12 @@
 //! The arm's controller, the rock face and the mechanism limits, compiled from the scenario.
 
-use super::layout::{ARM_JOINTS, DOF_COUNT};
+use super::layout::ArmJoints;
 use super::limits::Limits;
 use super::rock::Rock;
 use super::terrain::Terrain;
 use super::validate::Checker;
-use crate::control::{Anchor, ArmController, ForceTask, JointPd, Osc, arm_col};
-use crate::dynamics::{BodyJacobian, Kinematics, NV, Tree, forward};
+use crate::control::{Anchor, ArmArray, ArmController, ForceTask, JointPd, MAX_ARM_JOINTS, Osc};
+use crate::dynamics::{BodyJacobian, Configuration, Coords, Kinematics, MAX_NV, Tree, forward};
 use crate::math::{DVec3, Pose};
 use crate::scenario::{ControllerSpec, OscSpec, Scenario, ScenarioError};
 
@@ -26,9 +26,15 @@ pub struct ArmContext<'a> {
     pub tool_body: usize,
     /// Tool tip in the tool body's frame, m.
     pub tip: DVec3,
+    /// Tool axis in the tool body's frame, unit.
+    pub tool_axis: DVec3,
+    /// The arm's coordinates.
+    pub arm: ArmJoints,
+    /// Suspension coordinates after the differential (one per bogie: 2 or 0).
+    pub bogies: usize,
     pub placement: Pose,
-    pub placement_q: [f64; DOF_COUNT],
-    pub targets_rad: [f64; ARM_JOINTS],
+    pub placement_q: Coords,
+    pub targets_rad: ArmArray<f64>,
 }
 
 /// The compiled controller, rock and limits.
@@ -55,7 +61,7 @@ fn placed_tool(ctx: &ArmContext) -> PlacedTool {
         ctx.tree,
         &ctx.placement,
         &ctx.placement_q,
-        &[0.0; NV],
+        &[0.0; MAX_NV],
         &mut kin,
     );
     let pose = kin.pose[ctx.tool_body];
@@ -63,14 +69,24 @@ fn placed_tool(ctx: &ArmContext) -> PlacedTool {
         kin,
         pose,
         tip: pose.transform_point(ctx.tip),
-        axis: pose.rotation * DVec3::X,
+        axis: pose.rotation * ctx.tool_axis,
     }
 }
 
 /// Compiles `s.arm.controller`, `s.rock` and `s.limits`.
 pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmParts, ScenarioError> {
     let a = &s.arm;
-    let limits = Limits::compile(c, &s.limits, &ctx.targets_rad)?;
+    let limits = Limits::compile(c, &s.limits, ctx.bogies, ctx.arm, &ctx.targets_rad)?;
+    let per_joint = |v: &[f64]| {
+        let mut out = [0.0; MAX_ARM_JOINTS];
+        out[..v.len()].copy_from_slice(v);
+        out
+    };
+    let (kp, kd, torque_limit_nm) = (
+        per_joint(&a.kp_nm_per_rad),
+        per_joint(&a.kd_nms_per_rad),
+        per_joint(&a.torque_limit_nm),
+    );
     let placed = placed_tool(ctx);
     let rock = match &s.rock {
         Some(spec) => Some(Rock::compile(
@@ -84,10 +100,11 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
     };
     let controller = match &a.controller {
         ControllerSpec::JointPd => ArmController::JointPd(JointPd {
+            arm: ctx.arm,
             targets_rad: ctx.targets_rad,
-            kp: a.kp_nm_per_rad,
-            kd: a.kd_nms_per_rad,
-            torque_limit_nm: a.torque_limit_nm,
+            kp,
+            kd,
+            torque_limit_nm,
             gravity_compensation: a.gravity_compensation,
         }),
         ControllerSpec::Osc(o) => {
@@ -96,14 +113,7 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
                 (None, Some(tool)) => tool.preload_n(),
                 (None, None) => 0.0,
             };
-            let mut osc = osc(
-                c,
-                o,
-                ctx,
-                a.kp_nm_per_rad,
-                a.kd_nms_per_rad,
-                a.torque_limit_nm,
-            )?;
+            let mut osc = osc(c, o, ctx, kp, kd, torque_limit_nm)?;
             if rock.is_some() {
                 check_axial_reach(c, a, ctx, &placed, &osc.active)?;
             }
@@ -113,7 +123,11 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
                 ramp_s: PRESS_ON_S,
                 damping_ns_per_m: o.axial_damping_ns_per_m,
             });
-            osc.anchor_here(&ctx.placement, &placed.pose, &ctx.targets_rad);
+            osc.anchor_here(
+                &ctx.placement,
+                &placed.pose,
+                &ctx.targets_rad[..ctx.arm.count],
+            );
             ArmController::Osc(Box::new(osc))
         }
     };
@@ -131,12 +145,14 @@ fn check_axial_reach(
     a: &crate::scenario::ArmSpec,
     ctx: &ArmContext,
     placed: &PlacedTool,
-    active: &[bool; ARM_JOINTS],
+    active: &ArmArray<bool>,
 ) -> Result<(), ScenarioError> {
     let jac = BodyJacobian::at(ctx.tree, &placed.kin, ctx.tool_body, placed.tip);
-    let reach = (0..ARM_JOINTS)
+    let reach = ctx
+        .arm
+        .joints()
         .filter(|&j| active[j])
-        .map(|j| jac.linear[arm_col(j)].dot(placed.axis).abs())
+        .map(|j| jac.linear[ctx.arm.col(j)].dot(placed.axis).abs())
         .fold(0.0, f64::max);
     if reach >= MIN_AXIAL_REACH_M_PER_RAD {
         return Ok(());
@@ -163,9 +179,9 @@ fn osc(
     c: &Checker,
     o: &OscSpec,
     ctx: &ArmContext,
-    kp: [f64; ARM_JOINTS],
-    kd: [f64; ARM_JOINTS],
-    torque_limit_nm: [f64; ARM_JOINTS],
+    kp: ArmArray<f64>,
+    kd: ArmArray<f64>,
+    torque_limit_nm: ArmArray<f64>,
 ) -> Result<Osc, ScenarioError> {
     let f = "arm.controller";
     c.positive(&format!("{f}.position_hz"), o.position_hz)?;
@@ -186,18 +202,19 @@ fn osc(
         }
         None => None,
     };
-    // Roll turns about the tool axis: it moves neither the tip nor the axis. The three-DOF variant
-    // also freezes the yaw (the paper's proposal: accommodation in the arm's vertical plane).
-    let active = if o.three_dof {
-        [false, true, true, true, false]
-    } else {
-        [true, true, true, true, false]
-    };
+    // Roll (the last joint) turns about the tool axis: it moves neither the tip nor the axis. The
+    // three-DOF variant also freezes the yaw (the paper's proposal: accommodation in the arm's
+    // vertical plane).
+    let n = ctx.arm.count;
+    let mut active = [false; MAX_ARM_JOINTS];
+    for (j, on) in active.iter_mut().enumerate().take(n - 1) {
+        *on = !(o.three_dof && j == 0);
+    }
     let placeholder = DVec3::ZERO;
     Ok(Osc {
         tool_body: ctx.tool_body,
         tip: ctx.tip,
-        axis: DVec3::X,
+        axis: ctx.tool_axis,
         anchor: if o.accommodation {
             Anchor::World {
                 tip: placeholder,
@@ -215,6 +232,7 @@ fn osc(
         axis_omega_radps: 2.0 * std::f64::consts::PI * o.axis_hz,
         axis_zeta: o.axis_damping_ratio,
         force: None,
+        arm: ctx.arm,
         active,
         hold_rad: ctx.targets_rad,
         hold_kp: kp,
@@ -230,10 +248,10 @@ pub fn anchor_to_start(
     model: &mut super::Model,
     s: &Scenario,
     file: &str,
-    at: &crate::sim::Configuration,
+    at: &Configuration,
 ) -> Result<(), ScenarioError> {
     let mut kin = Kinematics::default();
-    forward(&model.tree, &at.base, &at.q, &[0.0; NV], &mut kin);
+    forward(&model.tree, &at.base, &at.q, &[0.0; MAX_NV], &mut kin);
     let pose = kin.pose[model.tool_dyn_body];
     model.controller.anchor_here(&at.base, &pose, &at.q);
     if let Some(spec) = &s.rock {
@@ -243,7 +261,7 @@ pub fn anchor_to_start(
             spec,
             &model.terrain,
             tip,
-            pose.rotation * DVec3::X,
+            pose.rotation * model.tool.axis,
         )?);
     }
     Ok(())

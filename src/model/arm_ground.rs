@@ -5,21 +5,16 @@
 //! an arm in the ground is an error; during a run each such point meets a frictionless, implicit
 //! spring–damper (`sim::stage::arm_ground`).
 
-use super::layout::{ARM_JOINTS, dyn_body};
 use super::validate::Checker;
 use super::{Terrain, ToolBody};
-use crate::dynamics::{Kinematics, NV, Tree, forward};
+use crate::dynamics::{Configuration, Kinematics, MAX_NV, Tree, forward};
 use crate::math::DVec3;
 use crate::scenario::{ArmSpec, ScenarioError};
-use crate::sim::Configuration;
-
-/// Number of arm points checked against the ground.
-pub const ARM_GROUND_POINTS: usize = 6;
 
 /// A point of the arm checked against the ground.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ArmPoint {
-    pub name: &'static str,
+    pub name: String,
     /// Dynamic body carrying it.
     pub dyn_body: usize,
     /// In that body's frame, m.
@@ -30,32 +25,40 @@ pub struct ArmPoint {
     pub tool_tip: bool,
 }
 
-/// The arm's ground-check points.
-pub fn arm_points(arm: &ArmSpec, tool: &ToolBody) -> [ArmPoint; ARM_GROUND_POINTS] {
-    let at = |name, k: usize, local, radius_m| ArmPoint {
+/// The arm's ground-check points: every joint from the elbow (the third) out, then the tool's mount,
+/// middle and tip. `arm_bodies` are the links' dynamic bodies, base to tool.
+pub fn arm_points(arm: &ArmSpec, tool: &ToolBody, arm_bodies: &[usize]) -> Vec<ArmPoint> {
+    let n = arm_bodies.len();
+    let last = n - 1;
+    let at = |name: String, k: usize, local, radius_m| ArmPoint {
         name,
-        dyn_body: dyn_body::ARM_0 + k,
+        dyn_body: arm_bodies[k],
         local,
         radius_m,
         tool_tip: false,
     };
     let r = |k: usize| arm.links[k].radius_m;
-    [
-        at("elbow", 2, DVec3::ZERO, r(1).max(r(2))),
-        at("wrist", 3, DVec3::ZERO, r(2).max(r(3))),
-        at("roll joint", 4, DVec3::ZERO, r(3).max(r(4))),
-        at("tool mount", ARM_JOINTS - 1, tool.mount, arm.tool.radius_m),
-        at(
-            "tool middle",
-            ARM_JOINTS - 1,
-            (tool.mount + tool.tip) * 0.5,
-            arm.tool.radius_m,
-        ),
-        ArmPoint {
-            tool_tip: true,
-            ..at("tool tip", ARM_JOINTS - 1, tool.tip, 0.0)
-        },
-    ]
+    let joint_name = |k: usize| match k {
+        2 => "elbow".to_string(),
+        k if k == last => "roll joint".to_string(),
+        k if k + 2 == n => "wrist".to_string(),
+        k => format!("joint {}", k + 1),
+    };
+    let mut points: Vec<ArmPoint> = (2..n)
+        .map(|k| at(joint_name(k), k, DVec3::ZERO, r(k - 1).max(r(k))))
+        .collect();
+    points.push(at("tool mount".into(), last, tool.mount, arm.tool.radius_m));
+    points.push(at(
+        "tool middle".into(),
+        last,
+        (tool.mount + tool.tip) * 0.5,
+        arm.tool.radius_m,
+    ));
+    points.push(ArmPoint {
+        tool_tip: true,
+        ..at("tool tip".into(), last, tool.tip, 0.0)
+    });
+    points
 }
 
 /// How far arm point `p`, at world `x`, is into the ground or a rock, m, and the outward normal there;
@@ -76,12 +79,12 @@ pub fn check_placement(
     arm: &ArmSpec,
     terrain: &Terrain,
     tree: &Tree,
-    points: &[ArmPoint; ARM_GROUND_POINTS],
+    points: &[ArmPoint],
     at: &Configuration,
     cored: Option<usize>,
 ) -> Result<(), ScenarioError> {
     let mut kin = Kinematics::default();
-    forward(tree, &at.base, &at.q, &[0.0; NV], &mut kin);
+    forward(tree, &at.base, &at.q, &[0.0; MAX_NV], &mut kin);
     for p in points {
         let x = kin.pose[p.dyn_body].transform_point(p.local);
         if let Some((d, _)) = touch(terrain, p, x, cored) {

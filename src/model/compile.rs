@@ -5,12 +5,13 @@ use std::time::Duration;
 use super::arm::{ArmContext, compile_arm};
 use super::arm_ground::{arm_points, check_placement};
 use super::ik::{self, IkArm};
-use super::layout::{WHEEL_NAMES, dof, wheel_index};
+use super::layout::{Layout, MAX_ARM_JOINTS, MIN_ARM_JOINTS};
 use super::rover::{layout, non_chassis_mass_kg};
 use super::terrain::{build_terrain, place_on};
 use super::validate::Checker;
 use super::{Contact, ForcePoint, Friction, Model, SoilMap, SoilRegion, TractionLaw};
-use crate::dynamics::DOF_COUNT;
+use crate::control::ArmArray;
+use crate::dynamics::Configuration;
 use crate::math::{DVec2, DVec3};
 use crate::scenario::{PointSpec, Scenario, ScenarioError};
 use crate::soil::WheelSoil;
@@ -31,6 +32,13 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     c.positive("slip_threshold_m", s.slip_threshold_m)?;
 
     let r = &s.rover;
+    if r.wheels != 4 && r.wheels != 6 {
+        return Err(c.custom(
+            "rover.wheels",
+            r.wheels,
+            "the rocker-bogie family has 6 wheels (rocker and bogie each side) or 4 (a rocker each side)",
+        ));
+    }
     c.positive("rover.total_mass_kg", r.total_mass_kg)?;
     c.finite("rover.heading_deg", r.heading_deg)?;
     c.positive("rover.wheel_radius_m", r.wheel_radius_m)?;
@@ -58,8 +66,18 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     for (i, v) in a.mount_m.iter().enumerate() {
         c.finite(&format!("arm.mount_m[{i}]"), *v)?;
     }
+    let joints = a.links.len();
+    if !(MIN_ARM_JOINTS..=MAX_ARM_JOINTS).contains(&joints) {
+        return Err(c.custom(
+            "arm.links",
+            format!("{joints} links"),
+            &format!(
+                "an arm has {MIN_ARM_JOINTS} to {MAX_ARM_JOINTS} joints, one link after each (yaw,                  pitches, roll)"
+            ),
+        ));
+    }
     for (i, l) in a.links.iter().chain(std::iter::once(&a.tool)).enumerate() {
-        let name = if i < 5 {
+        let name = if i < joints {
             format!("arm.links[{i}]")
         } else {
             "arm.tool".to_string()
@@ -68,7 +86,16 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         c.positive(&format!("{name}.mass_kg"), l.mass_kg)?;
         c.positive(&format!("{name}.radius_m"), l.radius_m)?;
     }
-    for i in 0..5 {
+    per_joint(
+        &c,
+        "arm.joint_targets_deg",
+        a.joint_targets_deg.len(),
+        joints,
+    )?;
+    per_joint(&c, "arm.kp_nm_per_rad", a.kp_nm_per_rad.len(), joints)?;
+    per_joint(&c, "arm.kd_nms_per_rad", a.kd_nms_per_rad.len(), joints)?;
+    per_joint(&c, "arm.torque_limit_nm", a.torque_limit_nm.len(), joints)?;
+    for i in 0..joints {
         c.finite(
             &format!("arm.joint_targets_deg[{i}]"),
             a.joint_targets_deg[i],
@@ -145,18 +172,22 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     let mut terrain = build_terrain(s, &c)?;
     let gravity = DVec3::new(0.0, 0.0, -s.gravity_mps2);
     // Rest the rover on the ground with each wheel sunk by its share of the normal load.
-    let level_sinkage = r.total_mass_kg * s.gravity_mps2 / 6.0 / s.contact.stiffness_n_per_m;
-    let wheels_xy = layout.wheel_centers.map(|w| w.truncate());
+    let wheel_count = layout.wheels.len() as f64;
+    let level_sinkage =
+        r.total_mass_kg * s.gravity_mps2 / wheel_count / s.contact.stiffness_n_per_m;
+    let wheels_xy: Vec<DVec2> = layout.wheel_centers.iter().map(|w| w.truncate()).collect();
     let placement = place_on(
         &mut terrain,
         r.heading_deg.to_radians(),
         &wheels_xy,
+        &layout.layout.wheel_names,
         r.wheel_radius_m,
         layout.chassis_com,
         level_sinkage,
         &c,
     )?;
-    let set_points = a.joint_targets_deg.map(f64::to_radians);
+    let arm_joints = layout.layout.arm;
+    let set_points = arm_array(a.joint_targets_deg.iter().map(|d| d.to_radians()));
     let targets_rad = match &a.tool_target {
         Some(target) => ik::solve(
             &c,
@@ -165,26 +196,30 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
                 tree: &layout.tree,
                 tool_body: layout.tool_dyn_body,
                 tip: layout.tool.tip,
+                axis: layout.tool.axis,
                 chassis_com: layout.chassis_com,
-                range_rad: s
-                    .limits
-                    .arm_deg
-                    .map(|(lo, hi)| (lo.to_radians(), hi.to_radians())),
+                arm: arm_joints,
+                range_rad: arm_array(
+                    s.limits
+                        .arm_deg
+                        .iter()
+                        .map(|(lo, hi)| (lo.to_radians(), hi.to_radians())),
+                ),
             },
             set_points,
         )?,
         None => set_points,
     };
-    let mut placement_q = [0.0; DOF_COUNT];
-    placement_q[dof::ARM_0..].copy_from_slice(&targets_rad);
-    let arm_points = arm_points(a, &layout.tool);
+    let mut placement_q = [0.0; crate::dynamics::MAX_DOFS];
+    placement_q[arm_joints.dof(0)..arm_joints.dof(joints)].copy_from_slice(&targets_rad[..joints]);
+    let arm_points = arm_points(a, &layout.tool, &layout.arm_bodies);
     check_placement(
         &c,
         a,
         &terrain,
         &layout.tree,
         &arm_points,
-        &crate::sim::Configuration {
+        &Configuration {
             base: placement,
             q: placement_q,
         },
@@ -198,6 +233,9 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             terrain: &terrain,
             tool_body: layout.tool_dyn_body,
             tip: layout.tool.tip,
+            tool_axis: layout.tool.axis,
+            arm: arm_joints,
+            bogies: if r.wheels == 6 { 2 } else { 0 },
             placement,
             placement_q,
             targets_rad,
@@ -213,6 +251,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         gravity,
         terrain,
         tree: layout.tree,
+        layout: layout.layout,
         bodies: layout.bodies,
         wheels: layout.wheels,
         controller: arm.controller,
@@ -240,16 +279,47 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     })
 }
 
-/// Resolves a point name.
-pub fn force_point(c: &Checker, field: &str, p: &PointSpec) -> Result<ForcePoint, ScenarioError> {
+/// Refuses a per-joint list whose length is not the arm's joint count.
+pub(super) fn per_joint(
+    c: &Checker,
+    field: &str,
+    len: usize,
+    joints: usize,
+) -> Result<(), ScenarioError> {
+    if len == joints {
+        return Ok(());
+    }
+    Err(c.custom(
+        field,
+        format!("{len} values"),
+        &format!("needs one value per arm joint: the arm has {joints} (`arm.links`)"),
+    ))
+}
+
+/// The per-joint values of `values` (at most `MAX_ARM_JOINTS`, checked by the caller) in a fixed array.
+fn arm_array<T: Copy + Default>(values: impl Iterator<Item = T>) -> ArmArray<T> {
+    let mut out = [T::default(); MAX_ARM_JOINTS];
+    for (slot, v) in out.iter_mut().zip(values) {
+        *slot = v;
+    }
+    out
+}
+
+/// Resolves a point name against the rover's layout.
+pub fn force_point(
+    c: &Checker,
+    layout: &Layout,
+    field: &str,
+    p: &PointSpec,
+) -> Result<ForcePoint, ScenarioError> {
     Ok(match p {
         PointSpec::ToolTip => ForcePoint::ToolTip,
         PointSpec::Chassis => ForcePoint::Chassis,
-        PointSpec::Wheel(name) => ForcePoint::Wheel(wheel_index(name).ok_or_else(|| {
+        PointSpec::Wheel(name) => ForcePoint::Wheel(layout.wheel_index(name).ok_or_else(|| {
             c.custom(
                 field,
                 format!("Wheel({name:?})"),
-                &format!("unknown wheel; one of {}", WHEEL_NAMES.join(", ")),
+                &format!("unknown wheel; one of {}", layout.wheel_list()),
             )
         })?),
     })

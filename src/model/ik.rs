@@ -2,14 +2,16 @@
 //! tool axis along a direction, in the rover frame, within the joint stops.
 //!
 //! Damped least squares (Levenberg–Marquardt; Wampler 1986, Nakamura & Hanafusa 1986) on the residual
-//! `[tip − p*; w·(a − a*)]` with `w = 0.3 m/rad`, over the yaw and the three pitches, from several
-//! starts; the roll keeps its set-point (it turns about the tool axis). The arm has four joints for
-//! five coordinates: the axis's azimuth must lie in the arm's plane through the tip. A target the
+//! `[tip − p*; w·(a − a*)]` with `w = 0.3 m/rad`, over every joint but the last (the yaw and the
+//! pitches), from several starts; the roll keeps its set-point (it turns about the tool axis). Rocky 8's
+//! arm has four such joints for five coordinates: the axis's azimuth must lie in the arm's plane
+//! through the tip; an arm with fewer pitches reaches fewer tool directions at a point. A target the
 //! solver cannot meet within 1 mm and 0.01 rad is refused with the nearest pose it reached.
 
-use super::layout::{ARM_JOINTS, DOF_COUNT, dof};
+use super::layout::{ArmJoints, MAX_ARM_JOINTS};
 use super::validate::Checker;
-use crate::dynamics::{Kinematics, NV, Tree, cholesky_solve, forward};
+use crate::control::ArmArray;
+use crate::dynamics::{Kinematics, MAX_DOFS, MAX_NV, Tree, cholesky_solve, forward};
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{ScenarioError, ToolTargetSpec};
 
@@ -26,45 +28,52 @@ pub struct IkArm<'a> {
     pub tool_body: usize,
     /// Tool tip in the tool body's frame, m.
     pub tip: DVec3,
+    /// Tool axis in the tool body's frame, unit.
+    pub axis: DVec3,
     /// Chassis centre of mass in the rover frame, m (the tree's root frame origin).
     pub chassis_com: DVec3,
+    /// The arm's coordinates.
+    pub arm: ArmJoints,
     /// Joint stops, (min, max) rad per arm joint.
-    pub range_rad: [(f64, f64); ARM_JOINTS],
+    pub range_rad: ArmArray<(f64, f64)>,
 }
 
 impl IkArm<'_> {
     /// Tool tip (m) and axis in the rover frame at arm angles `q`.
-    fn tool(&self, q: &[f64; ARM_JOINTS]) -> (DVec3, DVec3) {
-        let mut full = [0.0; DOF_COUNT];
-        full[dof::ARM_0..].copy_from_slice(q);
+    fn tool(&self, q: &ArmArray<f64>) -> (DVec3, DVec3) {
+        let n = self.arm.count;
+        let mut full = [0.0; MAX_DOFS];
+        full[self.arm.dof(0)..self.arm.dof(n)].copy_from_slice(&q[..n]);
         let mut kin = Kinematics::default();
         let base = Pose::new(self.chassis_com, DQuat::IDENTITY);
-        forward(self.tree, &base, &full, &[0.0; NV], &mut kin);
+        forward(self.tree, &base, &full, &[0.0; MAX_NV], &mut kin);
         let pose = kin.pose[self.tool_body];
-        (pose.transform_point(self.tip), pose.rotation * DVec3::X)
+        (pose.transform_point(self.tip), pose.rotation * self.axis)
     }
 
-    fn residual(&self, q: &[f64; ARM_JOINTS], p: DVec3, a: DVec3) -> [f64; 6] {
+    fn residual(&self, q: &ArmArray<f64>, p: DVec3, a: DVec3) -> [f64; 6] {
         let (tip, axis) = self.tool(q);
         let (e, f) = (tip - p, (axis - a) * AXIS_WEIGHT_M);
         [e.x, e.y, e.z, f.x, f.y, f.z]
     }
 
-    fn clamp(&self, q: &mut [f64; ARM_JOINTS]) {
-        for (x, (lo, hi)) in q.iter_mut().zip(self.range_rad) {
+    fn clamp(&self, q: &mut ArmArray<f64>) {
+        for (x, (lo, hi)) in q.iter_mut().zip(self.range_rad).take(self.arm.count) {
             *x = x.clamp(lo, hi);
         }
     }
 
     /// Levenberg–Marquardt from `q`; returns the angles and the squared residual.
-    fn descend(&self, mut q: [f64; ARM_JOINTS], p: DVec3, a: DVec3) -> ([f64; ARM_JOINTS], f64) {
+    fn descend(&self, mut q: ArmArray<f64>, p: DVec3, a: DVec3) -> (ArmArray<f64>, f64) {
         let norm2 = |r: &[f64; 6]| r.iter().map(|x| x * x).sum::<f64>();
+        // Every joint but the roll.
+        let task = self.arm.count - 1;
         let mut r = self.residual(&q, p, a);
         let mut lambda = 1e-3;
         for _ in 0..300 {
-            // Numerical Jacobian over the yaw and the pitches (columns 0..4).
-            let mut jac = [[0.0; 4]; 6];
-            for k in 0..4 {
+            // Numerical Jacobian over the yaw and the pitches.
+            let mut jac = [[0.0; MAX_ARM_JOINTS]; 6];
+            for k in 0..task {
                 let mut qk = q;
                 qk[k] += 1e-7;
                 let rk = self.residual(&qk, p, a);
@@ -72,21 +81,21 @@ impl IkArm<'_> {
                     jac[i][k] = (rk[i] - r[i]) / 1e-7;
                 }
             }
-            let mut a4 = [[0.0; 4]; 4];
-            let mut g = [0.0; 4];
-            for i in 0..4 {
-                for j in 0..4 {
-                    a4[i][j] = (0..6).map(|m| jac[m][i] * jac[m][j]).sum();
+            let mut normal = [[0.0; MAX_ARM_JOINTS]; MAX_ARM_JOINTS];
+            let mut g = [0.0; MAX_ARM_JOINTS];
+            for i in 0..task {
+                for j in 0..task {
+                    normal[i][j] = (0..6).map(|m| jac[m][i] * jac[m][j]).sum();
                 }
-                a4[i][i] += lambda;
+                normal[i][i] += lambda;
                 g[i] = -(0..6).map(|m| jac[m][i] * r[m]).sum::<f64>();
             }
             let mut dq = g;
-            if !cholesky_solve(&mut a4, &mut dq) {
+            if !cholesky_solve(&mut normal, &mut dq, task) {
                 break;
             }
             let mut trial = q;
-            for k in 0..4 {
+            for k in 0..task {
                 trial[k] += dq[k];
             }
             self.clamp(&mut trial);
@@ -110,8 +119,8 @@ pub fn solve(
     c: &Checker,
     target: &ToolTargetSpec,
     arm: &IkArm,
-    start_rad: [f64; ARM_JOINTS],
-) -> Result<[f64; ARM_JOINTS], ScenarioError> {
+    start_rad: ArmArray<f64>,
+) -> Result<ArmArray<f64>, ScenarioError> {
     for (i, v) in target.point_m.iter().chain(&target.direction).enumerate() {
         let field = if i < 3 {
             format!("arm.tool_target.point_m[{i}]")
@@ -130,11 +139,22 @@ pub fn solve(
         ));
     }
     let a = a.normalize();
+    // The set-points, then three bends of the pitches (Rocky 8's: shoulder, elbow, wrist); the roll
+    // keeps its set-point.
+    let n = arm.arm.count;
+    let start = |pitches: [f64; 3]| {
+        let mut s = start_rad;
+        for k in 1..n - 1 {
+            s[k] = pitches[(k - 1).min(2)];
+        }
+        s[0] = 0.0;
+        s
+    };
     let starts = [
         start_rad,
-        [0.0, -0.5, 1.0, -0.5, start_rad[4]],
-        [0.0, -1.0, 2.0, 0.5, start_rad[4]],
-        [0.0, 0.3, 0.5, 0.3, start_rad[4]],
+        start([-0.5, 1.0, -0.5]),
+        start([-1.0, 2.0, 0.5]),
+        start([0.3, 0.5, 0.3]),
     ];
     let mut best = (start_rad, f64::INFINITY);
     for mut s in starts {
@@ -155,7 +175,7 @@ pub fn solve(
         format!("(point_m: {:?}, direction: {:?})", target.point_m, target.direction),
         &format!(
             "unreachable within the joint stops; nearest reachable pose: tip at ({:.3}, {:.3}, {:.3}) m \
-             ({:.3} m away), axis ({:.3}, {:.3}, {:.3}) ({:.3} rad off), joints ({:.1}, {:.1}, {:.1}, {:.1}, {:.1})°",
+             ({:.3} m away), axis ({:.3}, {:.3}, {:.3}) ({:.3} rad off), joints ({})°",
             tip.x,
             tip.y,
             tip.z,
@@ -164,11 +184,11 @@ pub fn solve(
             axis.y,
             axis.z,
             tilt,
-            q[0].to_degrees(),
-            q[1].to_degrees(),
-            q[2].to_degrees(),
-            q[3].to_degrees(),
-            q[4].to_degrees()
+            q[..n]
+                .iter()
+                .map(|x| format!("{:.1}", x.to_degrees()))
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     ))
 }

@@ -15,10 +15,11 @@ mod validate;
 
 pub use arm::{PRESS_ON_S, anchor_to_start};
 pub use compile::{compile, force_point};
-pub use layout::{body, dof};
+pub use layout::Layout;
+
 pub use limits::Limits;
 pub use rock::{Rock, RockShape, RockTouch};
-pub use rover::non_chassis_mass_kg;
+pub use rover::{non_chassis_mass_kg, wheel_names};
 pub use soil_map::{SoilMap, SoilRegion};
 pub use terrain::{Surface, Terrain};
 pub use validate::Checker;
@@ -26,10 +27,9 @@ pub use validate::Checker;
 use std::time::Duration;
 
 use crate::control::ArmController;
-use crate::dynamics::{DOF_COUNT, Tree};
+use crate::dynamics::{Coords, Tree};
 use crate::math::{DVec3, Pose};
 use crate::soil::{Soil, WheelSoil, traction_n};
-use layout::{BODY_COUNT, WHEEL_COUNT};
 
 /// Shape of a body for drawing, in the body's frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,10 +47,23 @@ pub enum VisualShape {
     Segment { from: DVec3, to: DVec3, radius: f64 },
 }
 
+/// What part a body plays (for drawing and picking).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BodyRole {
+    Chassis,
+    /// A rocker, a bogie or another suspension link.
+    Linkage,
+    /// Wheel by index in `Model::layout.wheel_names` order.
+    Wheel(usize),
+    ArmLink,
+    Tool,
+}
+
 /// A body as the outside world sees it: which dynamic body carries it, where, and how it looks.
 #[derive(Clone, Debug)]
 pub struct Body {
-    pub name: &'static str,
+    pub name: String,
+    pub role: BodyRole,
     /// Index of the dynamic body it is rigidly part of.
     pub dyn_body: usize,
     /// Its frame in the dynamic body's frame.
@@ -128,7 +141,7 @@ pub enum ForcePoint {
     ToolTip,
     /// The chassis centre of mass.
     Chassis,
-    /// A wheel's centre, by index in [`layout::WHEEL_NAMES`] order.
+    /// A wheel's centre, by index in `Model::layout.wheel_names` order.
     Wheel(usize),
     /// A point fixed to a body: index into `Model::bodies` and the offset in that body's frame, m.
     Body { body: usize, offset: DVec3 },
@@ -147,6 +160,8 @@ pub struct ToolBody {
     pub mount: DVec3,
     /// Tool tip, m, roll-link frame.
     pub tip: DVec3,
+    /// Tool axis (unit, from the mount toward the tip), roll-link frame.
+    pub axis: DVec3,
 }
 
 /// The plant: everything `step` reads, fixed for a run. What a run *does* (pushes, the tool, duration)
@@ -166,8 +181,12 @@ pub struct Model {
     pub gravity: DVec3,
     pub terrain: Terrain,
     pub tree: Tree,
-    pub bodies: [Body; BODY_COUNT],
-    pub wheels: [Wheel; WHEEL_COUNT],
+    /// Names and roles of the rover's parts: wheel and joint names, the arm's coordinates.
+    pub layout: Layout,
+    /// The bodies as drawn and as load points (`Body` loads index them), chassis first.
+    pub bodies: Vec<Body>,
+    /// The wheels, in `layout.wheel_names` order.
+    pub wheels: Vec<Wheel>,
     /// What commands the arm's joints.
     pub controller: ArmController,
     /// The rock face the tool presses on, if any.
@@ -175,7 +194,7 @@ pub struct Model {
     /// Joint stops and rate limits.
     pub limits: Limits,
     /// The arm's points checked against the ground.
-    pub arm_points: [arm_ground::ArmPoint; arm_ground::ARM_GROUND_POINTS],
+    pub arm_points: Vec<arm_ground::ArmPoint>,
     /// Dynamic body of the roll link, which carries the tool.
     pub tool_dyn_body: usize,
     pub tool: ToolBody,
@@ -189,7 +208,7 @@ pub struct Model {
     /// share of the weight (`runtime::prepare` settles it from here).
     pub placement: Pose,
     /// Joint coordinates at placement, rad: suspension level, arm at its set-points.
-    pub placement_q: [f64; DOF_COUNT],
+    pub placement_q: Coords,
     /// A wheel whose accumulated sliding exceeds this has slipped, m.
     pub slip_threshold_m: f64,
 }

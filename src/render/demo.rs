@@ -6,8 +6,6 @@
 
 use glam::{Quat, Vec3};
 
-use crate::model::layout::WHEEL_NAMES;
-
 use super::frame::{Arrow, ArrowKind, Camera, CameraPreset, Frame, Primitive, Shape, Terrain};
 use super::palette::{ARM, CHASSIS, LINKAGE, ROCK, SLIPPING, TOOL, WHEEL};
 
@@ -15,6 +13,8 @@ use super::palette::{ARM, CHASSIS, LINKAGE, ROCK, SLIPPING, TOOL, WHEEL};
 const MASS_KG: f32 = 62.0;
 const MARS_G: f32 = 3.693;
 /// Wheel radius and half width, m (paper: diameter 0.200 m, width 0.123 m).
+/// The hand-posed scene is Rocky 8's: its six wheels, by name.
+pub const ROCKY8_WHEELS: [&str; 6] = ["lf", "lm", "lr", "rf", "rm", "rr"];
 const WHEEL_R: f32 = 0.100;
 const WHEEL_HALF_W: f32 = 0.0615;
 /// Wheel hub positions (x, |y|), m, rover frame: front, middle, rear.
@@ -57,8 +57,8 @@ pub struct RoverScene {
     pub arm: ArmPose,
     /// Nose-up slope of the terrain, degrees.
     pub slope_deg: f32,
-    /// Wheels drawn red (slipping), in [`WHEEL_NAMES`] order.
-    pub slipping: [bool; 6],
+    /// Wheels drawn red (slipping), in [`ROCKY8_WHEELS`] order.
+    pub slipping: [bool; ROCKY8_WHEELS.len()],
     /// Whether to draw the ground reaction force arrows.
     pub grf_arrows: bool,
     /// Push of the tool on the rock along the tool axis, N (0: no applied-force arrow).
@@ -245,7 +245,7 @@ impl RoverScene {
         if self.slope_deg != 0.0 {
             overlay_lines.push(format!("slope: {:.0}°", self.slope_deg));
         }
-        let slipping: Vec<&str> = WHEEL_NAMES
+        let slipping: Vec<&str> = ROCKY8_WHEELS
             .iter()
             .zip(self.slipping)
             .filter(|(_, s)| *s)

@@ -12,8 +12,8 @@ use super::frame::{Arrow, ArrowKind, Camera, Frame, Primitive, Shape, Terrain};
 use super::ground::GroundMesh;
 use super::palette::{ARM, CHASSIS, LIFTED, LINKAGE, ROCK, SLIPPING, START, TOOL, WHEEL};
 use crate::math::Pose;
-use crate::model::layout::{WHEEL_COUNT, WHEEL_NAMES};
-use crate::model::{Model, RockShape, VisualShape, body};
+use crate::model::layout::CHASSIS as CHASSIS_BODY;
+use crate::model::{BodyRole, Model, RockShape, VisualShape};
 use crate::sim::snapshot::Snapshot;
 
 /// Drawn arrow length per newton, m/N: the rover's 229 N weight spread over six wheels draws ≈ 0.2 m.
@@ -42,7 +42,7 @@ const ARROW_OUTBOARD_M: f64 = 0.03;
 impl Extractor {
     /// The extractor for runs of `model` that start at `start` (where the rock is placed).
     pub fn new(model: &Model, start: &Snapshot) -> Self {
-        let chassis = start.body_poses[body::CHASSIS];
+        let chassis = start.body_poses[CHASSIS_BODY];
         let at = chassis.position;
         let ground = model.terrain.ground_z(at.truncate()).unwrap_or(at.z) + 0.004;
         let heading = chassis.rotation * DVec3::X;
@@ -72,24 +72,24 @@ impl Extractor {
     /// The frame for `snap`, seen from `camera`.
     pub fn frame(&self, model: &Model, snap: &Snapshot, camera: Camera) -> Frame {
         let mut primitives = Vec::with_capacity(40);
-        for (i, (b, pose)) in model.bodies.iter().zip(&snap.body_poses).enumerate() {
-            let color = color_of(i, snap);
+        for (b, pose) in model.bodies.iter().zip(&snap.body_poses) {
+            let color = color_of(b.role, snap);
             for shape in &b.shapes {
                 primitives.push(primitive(pose.position, pose.rotation, shape, color));
             }
         }
         primitives.extend(self.rock);
         primitives.extend(self.start_marker);
-        let chassis = snap.body_poses[body::CHASSIS];
+        let chassis = snap.body_poses[CHASSIS_BODY];
         let left = chassis.rotation * DVec3::Y;
-        let mut arrows = Vec::with_capacity(2 * WHEEL_COUNT + snap.applied_count);
+        let mut arrows = Vec::with_capacity(2 * snap.wheels.len() + snap.applied_count);
         let mut lifted = Vec::new();
         for (w, c) in snap.wheels.iter().enumerate() {
             let wheel = &model.wheels[w];
-            let pose = snap.body_poses[body::WHEEL_0 + w];
+            let pose = snap.body_poses[model.layout.wheel_bodies[w]];
             if !c.in_contact {
                 // A lifted wheel: a marker above its top.
-                lifted.push(WHEEL_NAMES[w]);
+                lifted.push(model.layout.wheel_names[w].as_str());
                 let top = pose.position + DVec3::Z * (wheel.radius_m + 0.07);
                 primitives.push(Primitive::at_pose(
                     Shape::Box {
@@ -125,11 +125,13 @@ impl Extractor {
                 ArrowKind::RockReaction,
             ));
         }
-        let slipping: Vec<&str> = WHEEL_NAMES
+        let slipping: Vec<&str> = model
+            .layout
+            .wheel_names
             .iter()
             .zip(&snap.wheels)
             .filter(|(_, w)| w.slipping)
-            .map(|(n, _)| *n)
+            .map(|(n, _)| n.as_str())
             .collect();
         let mut overlay_lines = vec![self.title.clone()];
         let grf_z: f64 = snap.wheels.iter().map(|w| w.force.z).sum();
@@ -164,19 +166,14 @@ impl Extractor {
     }
 }
 
-fn color_of(body_index: usize, snap: &Snapshot) -> [f32; 3] {
-    match body_index {
-        body::CHASSIS => CHASSIS,
-        w if (body::WHEEL_0..body::WHEEL_0 + WHEEL_COUNT).contains(&w) => {
-            if snap.wheels[w - body::WHEEL_0].slipping {
-                SLIPPING
-            } else {
-                WHEEL
-            }
-        }
-        body::TOOL => TOOL,
-        a if a >= body::ARM_0 => ARM,
-        _ => LINKAGE,
+fn color_of(role: BodyRole, snap: &Snapshot) -> [f32; 3] {
+    match role {
+        BodyRole::Chassis => CHASSIS,
+        BodyRole::Wheel(w) if snap.wheels[w].slipping => SLIPPING,
+        BodyRole::Wheel(_) => WHEEL,
+        BodyRole::Tool => TOOL,
+        BodyRole::ArmLink => ARM,
+        BodyRole::Linkage => LINKAGE,
     }
 }
 
@@ -250,14 +247,14 @@ fn rock(model: &Model, start: &Snapshot) -> Option<Primitive> {
         Some((RockShape::Plane(_), _)) | None => {}
     }
     let tip = start.tool_tip;
-    let axis = start.body_poses[body::TOOL].rotation * DVec3::X;
+    let axis = start.tool_axis;
     let n = model.terrain.normal;
     let height = model.terrain.height(tip);
     let across = axis - n * n.dot(axis);
     let heading = if across.length() > 0.3 {
         across.normalize()
     } else {
-        start.body_poses[body::CHASSIS].rotation * DVec3::X
+        start.body_poses[CHASSIS_BODY].rotation * DVec3::X
     };
     let frame = DQuat::from_rotation_arc(DVec3::Z, n);
     let yaw = DQuat::from_rotation_arc(frame * DVec3::X, heading);

@@ -17,10 +17,9 @@ use serde::Serialize;
 
 use super::tool_source::LOSE_ROCK_M;
 use crate::control::{ArmController, TaskSpace};
-use crate::dynamics::{Kinematics, NV, assemble, forward};
+use crate::dynamics::{Kinematics, MAX_NV, assemble, forward};
 use crate::math::DVec3;
-use crate::model::layout::{ARM_JOINTS, JOINT_NAMES, WHEEL_NAMES, dof};
-use crate::model::{Model, PRESS_ON_S, body};
+use crate::model::{Model, PRESS_ON_S};
 use crate::sim::State;
 
 /// Ticks without rock contact, once pressed on, after which the tool has lost the rock.
@@ -146,14 +145,14 @@ impl CoringMonitor {
             return;
         }
         if let Some(e) = state.events.tip {
-            let wheel = WHEEL_NAMES[e.wheel];
+            let wheel = &model.layout.wheel_names[e.wheel];
             self.ended = Some((t, Reason::Tip, format!("wheel {wheel} left the ground")));
             return;
         }
         if t < self.start_s + PRESS_ON_S {
             return;
         }
-        let axis = snap.body_poses[body::TOOL].rotation * DVec3::X;
+        let axis = snap.tool_axis;
         let (hole, hole_axis) = *self.hole.get_or_insert((snap.tool_tip, axis));
         if self.lambda.is_none() {
             self.lambda = Some(effective_mass(model, state, axis));
@@ -186,7 +185,7 @@ impl CoringMonitor {
         let snap = &state.snapshot;
         let ev = &state.events;
         if self.limit.is_none() {
-            self.limit = limit_now(snap);
+            self.limit = limit_now(model, snap);
         }
         let lost = if drift > HOLE_CLEARANCE_M || tilt > HOLE_TILT_RAD {
             Some(format!(
@@ -206,7 +205,10 @@ impl CoringMonitor {
             (Some(l), _) => (Reason::Limit, format!("{lost}; {l}")),
             (None, Some(e)) => (
                 Reason::Slip,
-                format!("{lost}; wheel {} slipped", WHEEL_NAMES[e.wheel]),
+                format!(
+                    "{lost}; wheel {} slipped",
+                    model.layout.wheel_names[e.wheel]
+                ),
             ),
             (None, None) => (Reason::LostContact, lost),
         })
@@ -255,20 +257,22 @@ impl CoringMonitor {
 }
 
 /// The first joint at a stop, a rate limit or a torque limit this tick, named.
-fn limit_now(snap: &crate::sim::snapshot::Snapshot) -> Option<String> {
-    for j in 0..JOINT_NAMES.len() {
+fn limit_now(model: &Model, snap: &crate::sim::snapshot::Snapshot) -> Option<String> {
+    let names = &model.layout.joint_names;
+    for j in 0..names.len() {
         if snap.at_stop[j] || snap.rate_limited[j] {
             let what = if snap.at_stop[j] {
                 "stop"
             } else {
                 "rate limit"
             };
-            return Some(format!("{} at its {what}", JOINT_NAMES[j]));
+            return Some(format!("{} at its {what}", names[j]));
         }
     }
-    (0..ARM_JOINTS)
+    let arm = model.layout.arm;
+    arm.joints()
         .find(|&j| snap.joint_saturated[j])
-        .map(|j| format!("{} at its torque limit", JOINT_NAMES[dof::ARM_0 + j]))
+        .map(|j| format!("{} at its torque limit", names[arm.dof(j)]))
 }
 
 /// Λ at the tool tip and the effective mass along `axis` (kg), over the controller's task joints (the
@@ -276,15 +280,16 @@ fn limit_now(snap: &crate::sim::snapshot::Snapshot) -> Option<String> {
 fn effective_mass(model: &Model, state: &State, axis: DVec3) -> (Option<f64>, [[f64; 3]; 3]) {
     let mut kin = Kinematics::default();
     forward(&model.tree, &state.base, &state.q, &state.v, &mut kin);
-    let (mut m, mut bias, mut g) = ([[0.0; NV]; NV], [0.0; NV], [0.0; NV]);
+    let (mut m, mut bias, mut g) = ([[0.0; MAX_NV]; MAX_NV], [0.0; MAX_NV], [0.0; MAX_NV]);
     assemble(&model.tree, &kin, model.gravity, &mut m, &mut bias, &mut g);
+    let arm = model.layout.arm;
     let active = match &model.controller {
         ArmController::Osc(o) => o.active,
-        ArmController::JointPd(_) => [true, true, true, true, false],
+        ArmController::JointPd(_) => std::array::from_fn(|j| j + 1 < arm.count),
     };
     let body = model.tool_dyn_body;
     let tip = kin.pose[body].transform_point(model.tool.tip);
-    let ts = TaskSpace::at(&model.tree, &kin, &m, body, tip, &active);
+    let ts = TaskSpace::at(&model.tree, &kin, &m, body, tip, arm, &active);
     let inv = axis.dot(ts.lambda_inv * axis);
     let scale = ts.lambda_inv.x_axis.x + ts.lambda_inv.y_axis.y + ts.lambda_inv.z_axis.z;
     (

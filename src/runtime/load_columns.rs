@@ -10,9 +10,7 @@
 
 use std::fmt::Write as _;
 
-use crate::dynamics::NV;
 use crate::math::DVec3;
-use crate::model::layout::{WHEEL_NAMES, wheel_index};
 use crate::model::{ForcePoint, Model};
 use crate::sim::{ExternalLoad, Inputs, LoadError, MAX_APPLIED, MAX_SPRINGS, Spring};
 
@@ -30,12 +28,14 @@ const SPRING_FIELDS: [&str; 8] = [
 /// Fields per load slot and per spring slot, `_at` included.
 const PER_LOAD: usize = 1 + LOAD_FIELDS.len();
 const PER_SPRING: usize = 1 + SPRING_FIELDS.len();
-/// Number of input columns.
-pub const INPUT_COLUMNS: usize = MAX_APPLIED * PER_LOAD + MAX_SPRINGS * PER_SPRING + NV;
+/// Number of input columns for `model` (one generalised force per coordinate of its velocity).
+pub fn input_columns(model: &Model) -> usize {
+    MAX_APPLIED * PER_LOAD + MAX_SPRINGS * PER_SPRING + model.tree.nv()
+}
 
 /// The input columns' names.
-pub fn header() -> Vec<String> {
-    let mut cols = Vec::with_capacity(INPUT_COLUMNS);
+pub fn header(model: &Model) -> Vec<String> {
+    let mut cols = Vec::with_capacity(input_columns(model));
     for i in 0..MAX_APPLIED {
         cols.push(format!("load{i}_at"));
         cols.extend(LOAD_FIELDS.iter().map(|f| format!("load{i}_{f}")));
@@ -44,7 +44,7 @@ pub fn header() -> Vec<String> {
         cols.push(format!("spring{j}_at"));
         cols.extend(SPRING_FIELDS.iter().map(|f| format!("spring{j}_{f}")));
     }
-    cols.extend((0..NV).map(|k| format!("gen{k}")));
+    cols.extend((0..model.tree.nv()).map(|k| format!("gen{k}")));
     cols
 }
 
@@ -53,7 +53,7 @@ pub fn write_point(model: &Model, p: ForcePoint, out: &mut String) {
     let _ = match p {
         ForcePoint::ToolTip => write!(out, "tool"),
         ForcePoint::Chassis => write!(out, "chassis"),
-        ForcePoint::Wheel(w) => write!(out, "wheel:{}", WHEEL_NAMES[w]),
+        ForcePoint::Wheel(w) => write!(out, "wheel:{}", model.layout.wheel_names[w]),
         ForcePoint::Body { body, offset } => write!(
             out,
             "body:{}:{}:{}:{}",
@@ -68,7 +68,7 @@ pub fn parse_point(model: &Model, text: &str) -> Option<ForcePoint> {
     Some(match parts.next()? {
         "tool" => ForcePoint::ToolTip,
         "chassis" => ForcePoint::Chassis,
-        "wheel" => ForcePoint::Wheel(wheel_index(parts.next()?)?),
+        "wheel" => ForcePoint::Wheel(model.layout.wheel_index(parts.next()?)?),
         "body" => {
             let name = parts.next()?;
             let body = model.bodies.iter().position(|b| b.name == name)?;
@@ -123,7 +123,7 @@ pub fn write_fields(model: &Model, inputs: &Inputs, row: &mut String) {
             None => row.push_str(&COMMAS[..PER_SPRING]),
         }
     }
-    for x in inputs.generalized() {
+    for x in &inputs.generalized()[..model.tree.nv()] {
         let _ = write!(row, ",{x}");
     }
 }
@@ -144,7 +144,7 @@ pub enum ParseError {
 /// Rebuilds the inputs from the input fields `fields` (in [`header`] order).
 pub fn parse_fields(model: &Model, fields: &[&str], inputs: &mut Inputs) -> Result<(), ParseError> {
     let bad = |i: usize, reason| ParseError::Field {
-        column: header().swap_remove(i),
+        column: header(model).swap_remove(i),
         value: fields[i].to_string(),
         reason,
     };
@@ -179,10 +179,11 @@ pub fn parse_fields(model: &Model, fields: &[&str], inputs: &mut Inputs) -> Resu
         })?;
     }
     let g0 = MAX_APPLIED * PER_LOAD + MAX_SPRINGS * PER_SPRING;
-    for k in 0..NV {
+    let nv = model.tree.nv();
+    for k in 0..nv {
         let value = number(g0 + k)?;
         if value != 0.0 {
-            inputs.add_generalized(k, value)?;
+            inputs.add_generalized(k, value, nv)?;
         }
     }
     Ok(())

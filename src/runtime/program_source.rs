@@ -5,7 +5,8 @@
 use super::force_source::ForceSource;
 use crate::input::program::{Frame, LoadPoint, Program};
 use crate::math::{DQuat, DVec3};
-use crate::model::{ForcePoint, Model, body};
+use crate::model::layout::CHASSIS;
+use crate::model::{ForcePoint, Model};
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{ExternalLoad, Inputs, LoadError};
 
@@ -19,10 +20,10 @@ pub struct ProgramSource(pub Program);
 pub fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (ForcePoint, DQuat) {
     let rotation = |b: usize| last.body_poses[b].rotation;
     match point {
-        LoadPoint::ToolTip => (ForcePoint::ToolTip, rotation(body::TOOL)),
-        LoadPoint::Chassis => (ForcePoint::Chassis, rotation(body::CHASSIS)),
+        LoadPoint::ToolTip => (ForcePoint::ToolTip, rotation(model.layout.tool_body)),
+        LoadPoint::Chassis => (ForcePoint::Chassis, rotation(CHASSIS)),
         LoadPoint::Wheel(w) => {
-            let b = body::WHEEL_0 + w;
+            let b = model.layout.wheel_bodies[w];
             let pose = last.body_poses[b];
             let contact = &last.wheels[w];
             let world = if contact.in_contact {
@@ -48,10 +49,8 @@ pub fn point_at(model: &Model, last: &Snapshot, point: ForcePoint) -> DVec3 {
     match point {
         ForcePoint::ToolTip => last.tool_tip,
         // The chassis body's frame is its dynamic body's (no offset).
-        ForcePoint::Chassis => {
-            last.body_poses[body::CHASSIS].transform_point(model.tree.bodies[0].com)
-        }
-        ForcePoint::Wheel(w) => last.body_poses[body::WHEEL_0 + w].position,
+        ForcePoint::Chassis => last.body_poses[CHASSIS].transform_point(model.tree.bodies[0].com),
+        ForcePoint::Wheel(w) => last.body_poses[model.layout.wheel_bodies[w]].position,
         ForcePoint::Body { body, offset } => last.body_poses[body].transform_point(offset),
     }
 }

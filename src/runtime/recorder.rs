@@ -9,11 +9,14 @@ use crate::output::PartialFile;
 
 use super::load_columns;
 use crate::model::Model;
-use crate::model::layout::{ARM_JOINTS, JOINT_NAMES, WHEEL_NAMES, dof};
 use crate::sim::snapshot::Snapshot;
 
-/// The CSV header, column names with units.
-pub fn csv_header() -> String {
+/// The CSV header of `model`'s records, column names with units; wheel and joint columns are named by
+/// the model's wheel and joint names.
+pub fn csv_header(model: &Model) -> String {
+    let names = &model.layout;
+    let arm = names.arm;
+    let (wheels, joints) = (&names.wheel_names, &names.joint_names);
     let mut cols: Vec<String> = [
         "tick",
         "time_s",
@@ -28,9 +31,10 @@ pub fn csv_header() -> String {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    cols.extend((0..ARM_JOINTS).map(|j| format!("joint{}_rad", j + 1)));
-    cols.extend((0..ARM_JOINTS).map(|j| format!("joint{}_torque_nm", j + 1)));
-    for w in WHEEL_NAMES {
+    let arm_names = &joints[arm.first_dof..];
+    cols.extend(arm_names.iter().map(|j| format!("{j}_rad")));
+    cols.extend(arm_names.iter().map(|j| format!("{j}_torque_nm")));
+    for w in wheels {
         for c in [
             "fx_n",
             "fy_n",
@@ -71,10 +75,10 @@ pub fn csv_header() -> String {
     ] {
         cols.push(c.to_string());
     }
-    for j in &JOINT_NAMES[..dof::ARM_0] {
+    for j in &joints[..arm.first_dof] {
         cols.push(format!("{j}_rad"));
     }
-    for j in JOINT_NAMES {
+    for j in joints {
         cols.push(format!("{j}_radps"));
     }
     for c in [
@@ -87,7 +91,7 @@ pub fn csv_header() -> String {
     ] {
         cols.push(c.to_string());
     }
-    for w in WHEEL_NAMES {
+    for w in wheels {
         for c in ["vx_mps", "vy_mps", "vz_mps"] {
             cols.push(format!("{w}_{c}"));
         }
@@ -103,16 +107,16 @@ pub fn csv_header() -> String {
     ] {
         cols.push(c.to_string());
     }
-    for j in JOINT_NAMES {
+    for j in joints {
         cols.push(format!("{j}_at_stop"));
     }
-    for j in JOINT_NAMES {
+    for j in joints {
         cols.push(format!("{j}_rate_limited"));
     }
-    for j in &JOINT_NAMES[dof::ARM_0..] {
+    for j in arm_names {
         cols.push(format!("{j}_saturated"));
     }
-    cols.extend(load_columns::header());
+    cols.extend(load_columns::header(model));
     cols.join(",")
 }
 
@@ -129,7 +133,7 @@ impl CsvRecorder {
     /// Creates (or truncates) `PATH.partial` and writes the header; `model` names the bodies loads act on.
     pub fn create(path: &Path, model: Arc<Model>) -> std::io::Result<Self> {
         let mut out = PartialFile::create(path)?;
-        writeln!(out, "{}", csv_header())?;
+        writeln!(out, "{}", csv_header(&model))?;
         Ok(Self {
             out,
             model,

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use super::force_source::ForceSource;
-use super::load_columns::{self, INPUT_COLUMNS};
+use super::load_columns;
 use super::recorder::csv_header;
 use crate::model::Model;
 use crate::sim::snapshot::Snapshot;
@@ -47,7 +47,7 @@ impl Replay {
             source,
         })?;
         let mut lines = text.lines();
-        if lines.next() != Some(csv_header().as_str()) {
+        if lines.next() != Some(csv_header(model).as_str()) {
             return Err(ReplayError::Header { file });
         }
         let mut ticks = Vec::new();
@@ -59,7 +59,8 @@ impl Replay {
                 reason,
             };
             let fields: Vec<&str> = line.split(',').collect();
-            let Some(inputs_at) = fields.len().checked_sub(INPUT_COLUMNS) else {
+            let Some(inputs_at) = fields.len().checked_sub(load_columns::input_columns(model))
+            else {
                 return Err(row("too few columns".into()));
             };
             let tick: u64 = fields[0]

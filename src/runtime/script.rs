@@ -6,9 +6,9 @@ use super::force_source::ForceSource;
 use super::program_source::ProgramSource;
 use super::tool_source::ToolSource;
 use crate::corer::{ToolParamError, ToolSpec};
+use crate::input::program::LoadPoint;
 use crate::input::program::{PointNames, Program, body_names, compile_loads};
 use crate::math::DVec3;
-use crate::model::layout::WHEEL_NAMES;
 use crate::model::{Checker, ForcePoint, Model, force_point};
 use crate::scenario::{PushSpec, Scenario, ScenarioError};
 use crate::sim::MAX_APPLIED;
@@ -68,14 +68,16 @@ impl RunScript {
         }
         let mut program = Program::default();
         if let Some(p) = &s.push {
-            let p = compile_push(&c, p)?;
-            program = Program::from_push(p.point.into(), p.force_n, p.start_s, p.ramp_s);
+            let p = compile_push(&c, model, p)?;
+            program = Program::from_push(
+                LoadPoint::at(p.point, &model.layout.wheel_bodies),
+                p.force_n,
+                p.start_s,
+                p.ramp_s,
+            );
         }
         let bodies = body_names(model);
-        let names = PointNames {
-            wheels: &WHEEL_NAMES,
-            bodies: &bodies,
-        };
+        let names = PointNames::of(model, &bodies);
         program.loads.extend(compile_loads(
             &s.pushes, file, "pushes", &names, model.dt_s,
         )?);
@@ -121,12 +123,12 @@ impl RunScript {
     }
 }
 
-fn compile_push(c: &Checker, p: &PushSpec) -> Result<Push, ScenarioError> {
+fn compile_push(c: &Checker, model: &Model, p: &PushSpec) -> Result<Push, ScenarioError> {
     for (i, v) in p.force_n.iter().enumerate() {
         c.finite(&format!("push.force_n[{i}]"), *v)?;
     }
     Ok(Push {
-        point: force_point(c, "push.point", &p.point)?,
+        point: force_point(c, &model.layout, "push.point", &p.point)?,
         force_n: DVec3::from_array(p.force_n),
         start_s: c.non_negative("push.start_s", p.start_s)?,
         ramp_s: c.non_negative("push.ramp_s", p.ramp_s)?,

@@ -5,17 +5,16 @@ use serde::Serialize;
 use super::coring::{CoreQuality, CoringSummary};
 use crate::math::{DVec3, Pose};
 use crate::model::Model;
-use crate::model::layout::{JOINT_NAMES, WHEEL_COUNT, WHEEL_NAMES};
 use crate::sim::{Event, State};
 
 /// One event of the run (see `sim::Events` for the vocabulary).
-#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct EventSummary {
     /// s.
     pub time_s: f64,
     pub tick: u64,
     /// The wheel it happened at.
-    pub wheel: &'static str,
+    pub wheel: String,
     /// Sum of the applied external forces at that tick, N, world.
     pub applied_force_n: [f64; 3],
     /// Its magnitude, N.
@@ -23,11 +22,11 @@ pub struct EventSummary {
 }
 
 impl EventSummary {
-    fn new(e: &Event, dt_s: f64) -> Self {
+    fn new(e: &Event, model: &Model) -> Self {
         Self {
-            time_s: e.tick as f64 * dt_s,
+            time_s: e.tick as f64 * model.dt_s,
             tick: e.tick,
-            wheel: WHEEL_NAMES[e.wheel],
+            wheel: model.layout.wheel_names[e.wheel].clone(),
             applied_force_n: e.applied_force_n.to_array(),
             applied_force_magnitude_n: e.applied_force_n.length(),
         }
@@ -35,7 +34,7 @@ impl EventSummary {
 }
 
 /// The first break-away, slip and tip of a run (null when it did not happen).
-#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct Events {
     /// First tick a wheel contact left stick (partial slip; the rover may still hold).
     pub breakaway: Option<EventSummary>,
@@ -46,13 +45,13 @@ pub struct Events {
 }
 
 /// The first joint limit met (`sim::Events::limit`).
-#[derive(Clone, Copy, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct LimitSummary {
     /// s.
     pub time_s: f64,
     pub tick: u64,
-    /// The joint (`differential`, `bogie_l`, …, `joint1` … `joint5`).
-    pub joint: &'static str,
+    /// The joint (Rocky 8: `differential`, `bogie_l`, …, `joint1` … `joint5`).
+    pub joint: String,
     /// `stop`, `rate limit` or `torque limit`.
     pub limit: &'static str,
 }
@@ -68,8 +67,8 @@ pub struct Summary {
     /// m·g, N.
     pub weight_n: f64,
     /// Normal load per wheel at the end, N, in `wheels` order.
-    pub wheel_normal_n: [f64; WHEEL_COUNT],
-    pub wheels: [&'static str; WHEEL_COUNT],
+    pub wheel_normal_n: Vec<f64>,
+    pub wheels: Vec<String>,
     /// Sum of ground reaction forces (of the ground on the wheels) at the end, N, world.
     pub grf_sum_n: [f64; 3],
     /// Whether a wheel slid more than the slip threshold (`events.slip` is set).
@@ -80,7 +79,7 @@ pub struct Summary {
     pub slip_threshold_m: f64,
     pub events: Events,
     /// Distance each wheel slid, m.
-    pub wheel_slid_m: [f64; WHEEL_COUNT],
+    pub wheel_slid_m: Vec<f64>,
     /// Chassis displacement from its start, m, world.
     pub chassis_displacement_m: [f64; 3],
     /// Sum of applied external forces at the end, N, world.
@@ -130,14 +129,14 @@ impl Summary {
     ) -> Self {
         let s = &state.snapshot;
         let sim_time_s = state.time_s(model);
-        let event = |e: &Option<Event>| e.as_ref().map(|e| EventSummary::new(e, model.dt_s));
+        let event = |e: &Option<Event>| e.as_ref().map(|e| EventSummary::new(e, model));
         Self {
             scenario: model.name.clone(),
             mass_kg: model.mass_kg(),
             gravity_mps2: model.gravity.length(),
             weight_n: model.weight_n(),
-            wheel_normal_n: s.wheels.map(|w| w.normal_n),
-            wheels: WHEEL_NAMES,
+            wheel_normal_n: s.wheels.iter().map(|w| w.normal_n).collect(),
+            wheels: model.layout.wheel_names.clone(),
             grf_sum_n: s.grf_sum().to_array(),
             slipped: state.events.slip.is_some(),
             tipped: state.events.tip.is_some(),
@@ -147,7 +146,7 @@ impl Summary {
                 slip: event(&state.events.slip),
                 tip: event(&state.events.tip),
             },
-            wheel_slid_m: state.friction.map(|f| f.slid_m),
+            wheel_slid_m: state.friction.iter().map(|f| f.slid_m).collect(),
             chassis_displacement_m: (state.base.position - start.position).to_array(),
             applied_force_n: s.applied_force_sum().to_array(),
             tool_mount_force_n: s.tool_mount_wrench.force.to_array(),
@@ -165,7 +164,7 @@ impl Summary {
             limit: state.events.limit.map(|e| LimitSummary {
                 time_s: e.tick as f64 * model.dt_s,
                 tick: e.tick,
-                joint: JOINT_NAMES[e.joint],
+                joint: model.layout.joint_names[e.joint].clone(),
                 limit: e.kind.name(),
             }),
             coring: None,
@@ -204,7 +203,7 @@ impl std::fmt::Display for Summary {
         )?;
         writeln!(f, "    wheel   normal (N)   share    slid (mm)")?;
         let total: f64 = self.wheel_normal_n.iter().sum();
-        for i in 0..WHEEL_COUNT {
+        for i in 0..self.wheels.len() {
             writeln!(
                 f,
                 "    {:<5} {:>10.2}   {:>5.1} %  {:>9.3}",

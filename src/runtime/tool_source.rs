@@ -4,7 +4,7 @@
 use super::force_source::ForceSource;
 use crate::corer::{Corer, ToolParamError, ToolSpec};
 use crate::math::DVec3;
-use crate::model::{ForcePoint, Model, body};
+use crate::model::{ForcePoint, Model};
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{ExternalLoad, Inputs, LoadError};
 
@@ -68,7 +68,7 @@ impl ForceSource for ToolSource {
         if on_rock && !last.rock.in_contact {
             return Ok(());
         }
-        let pose = last.body_poses[body::TOOL];
+        let pose = last.body_poses[model.layout.tool_body];
         let r = pose.rotation;
         let (x, y, z) = (r * DVec3::X, r * DVec3::Y, r * DVec3::Z);
         let tip = pose.transform_point(model.tool.tip - model.tool.mount);

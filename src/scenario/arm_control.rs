@@ -143,9 +143,11 @@ pub struct LimitsSpec {
     pub bogie_deg: f64,
     /// Arm joint stops, (min, max) degrees per joint. Defaults: the yaw turret turns a little past half
     /// a turn each way (the arm stows back over the chassis at 180°); roll is free (±1000°).
-    pub arm_deg: [(f64, f64); 5],
+    #[serde(deserialize_with = "super::list::list")]
+    pub arm_deg: Vec<(f64, f64)>,
     /// Arm joint rate limits, rad/s per joint.
-    pub arm_rate_radps: [f64; 5],
+    #[serde(deserialize_with = "super::list::list")]
+    pub arm_rate_radps: Vec<f64>,
     /// Stiffness of every stop, N·m/rad.
     pub stiffness_nm_per_rad: f64,
     /// Damping of every stop while engaged, N·m·s/rad; also the brake above a rate limit.
@@ -157,14 +159,14 @@ impl Default for LimitsSpec {
         Self {
             rocker_deg: 25.0,
             bogie_deg: 35.0,
-            arm_deg: [
+            arm_deg: vec![
                 (-190.0, 190.0),
                 (-100.0, 100.0),
                 (-160.0, 160.0),
                 (-120.0, 120.0),
                 (-1000.0, 1000.0),
             ],
-            arm_rate_radps: [1.5, 1.5, 1.5, 2.0, 10.0],
+            arm_rate_radps: vec![1.5, 1.5, 1.5, 2.0, 10.0],
             stiffness_nm_per_rad: 2.0e4,
             damping_nms_per_rad: 200.0,
         }

@@ -6,6 +6,7 @@
 
 mod arm_control;
 mod error;
+mod list;
 mod spec;
 mod terrain_spec;
 mod tool_file;

@@ -82,10 +82,15 @@ impl Default for Scenario {
     }
 }
 
-/// Rocker-bogie rover. Rover frame: x forward, y left, z up, origin on the ground under the chassis centre.
+/// The parametric rocker-bogie family. Rover frame: x forward, y left, z up, origin on the ground under
+/// the chassis centre. Six wheels (Rocky 8): a rocker each side with the front wheel and a bogie with
+/// the middle and rear ones; four wheels: a rocker each side with the front and rear wheels (the same
+/// footprint, no bogies). Either way the two rockers are coupled by the differential.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RoverSpec {
+    /// Number of wheels: 6 (rocker-bogie) or 4 (rockers only).
+    pub wheels: u32,
     /// Total mass with arm, tool and mast, kg. The chassis takes what the other bodies leave.
     pub total_mass_kg: f64,
     /// Yaw of the rover about the terrain normal, degrees from world +x.
@@ -96,17 +101,18 @@ pub struct RoverSpec {
     pub wheel_width_m: f64,
     /// Mass of one wheel with its drive and steering motors, kg.
     pub wheel_mass_kg: f64,
-    /// Distance from the middle wheels to the front (and rear) wheels, m.
+    /// Distance from the rover's middle (the middle wheels, on six) to the front and to the rear
+    /// wheels, m.
     pub wheel_spacing_m: f64,
     /// Lateral distance from the rover centre line to each wheel's mid-plane, m.
     pub track_half_m: f64,
     /// Mass of one rocker, kg.
     pub rocker_mass_kg: f64,
-    /// Mass of one bogie, kg.
+    /// Mass of one bogie, kg (six wheels only).
     pub bogie_mass_kg: f64,
     /// Height of the rocker pivots (on the chassis sides) above ground, m.
     pub rocker_pivot_height_m: f64,
-    /// Height of the bogie pivots above ground, m.
+    /// Height of the bogie pivots above ground, m (six wheels only).
     pub bogie_pivot_height_m: f64,
     /// Chassis box size (length, width, height), m.
     pub chassis_size_m: [f64; 3],
@@ -117,6 +123,7 @@ pub struct RoverSpec {
 impl Default for RoverSpec {
     fn default() -> Self {
         Self {
+            wheels: 6,
             total_mass_kg: 62.0,
             heading_deg: 0.0,
             wheel_radius_m: 0.100,
@@ -146,25 +153,32 @@ pub struct LinkSpec {
     pub radius_m: f64,
 }
 
-/// 5-DOF arm (yaw, pitch, pitch, pitch, roll) with the coring tool on the roll link.
-/// Zero joint angles point the arm straight forward and horizontal; positive pitch tips it down.
+/// The arm: a chain of 3 to 7 joints, the first a yaw (its link vertical), the last a roll about the
+/// tool axis, the others pitches (Rocky 8: yaw, pitch, pitch, pitch, roll), with the coring tool on the
+/// roll link. Zero joint angles point the arm straight forward and horizontal; positive pitch tips it
+/// down. Every per-joint list has one value per link.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ArmSpec {
     /// Base of the yaw joint in the rover frame, m (front left of the chassis top).
     pub mount_m: [f64; 3],
-    /// Links after each joint: turret (vertical), upper arm, forearm, wrist, roll flange.
-    pub links: [LinkSpec; 5],
+    /// Links after each joint (Rocky 8: turret (vertical), upper arm, forearm, wrist, roll flange).
+    #[serde(deserialize_with = "super::list::list")]
+    pub links: Vec<LinkSpec>,
     /// The coring tool body, rigidly on the roll flange, along the tool axis.
     pub tool: LinkSpec,
     /// Joint set-points, degrees.
-    pub joint_targets_deg: [f64; 5],
+    #[serde(deserialize_with = "super::list::list")]
+    pub joint_targets_deg: Vec<f64>,
     /// Proportional gains, N·m/rad. Defaults keep a 155 N preload at full reach within ≈ 1 cm.
-    pub kp_nm_per_rad: [f64; 5],
+    #[serde(deserialize_with = "super::list::list")]
+    pub kp_nm_per_rad: Vec<f64>,
     /// Derivative gains, N·m·s/rad. Defaults damp each joint at a ratio of ≈ 0.6 for the arm's inertia.
-    pub kd_nms_per_rad: [f64; 5],
+    #[serde(deserialize_with = "super::list::list")]
+    pub kd_nms_per_rad: Vec<f64>,
     /// Actuator torque limits, N·m (symmetric). Defaults hold a 155 N preload at full reach.
-    pub torque_limit_nm: [f64; 5],
+    #[serde(deserialize_with = "super::list::list")]
+    pub torque_limit_nm: Vec<f64>,
     /// Add the gravity torque of the arm to each joint command.
     pub gravity_compensation: bool,
     /// The controller: `JointPd` (default) or `Osc((...))`.
@@ -182,7 +196,7 @@ impl Default for ArmSpec {
         };
         Self {
             mount_m: [0.26, 0.14, 0.395],
-            links: [
+            links: vec![
                 link(0.08, 0.8, 0.045),
                 link(0.30, 1.2, 0.030),
                 link(0.30, 1.0, 0.028),
@@ -190,10 +204,10 @@ impl Default for ArmSpec {
                 link(0.06, 0.4, 0.035),
             ],
             tool: link(0.25, 1.5, 0.040),
-            joint_targets_deg: [0.0; 5],
-            kp_nm_per_rad: [8000.0, 8000.0, 5000.0, 2000.0, 300.0],
-            kd_nms_per_rad: [160.0, 160.0, 80.0, 20.0, 1.0],
-            torque_limit_nm: [80.0, 160.0, 110.0, 60.0, 30.0],
+            joint_targets_deg: vec![0.0; 5],
+            kp_nm_per_rad: vec![8000.0, 8000.0, 5000.0, 2000.0, 300.0],
+            kd_nms_per_rad: vec![160.0, 160.0, 80.0, 20.0, 1.0],
+            torque_limit_nm: vec![80.0, 160.0, 110.0, 60.0, 30.0],
             gravity_compensation: true,
             controller: super::ControllerSpec::JointPd,
             tool_target: None,

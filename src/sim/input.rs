@@ -2,7 +2,7 @@
 //! and the coring tool all act through. A load is a force and torque at a point of a body; a
 //! generalised force acts on one coordinate directly (a joint torque, a force on the floating base).
 
-use crate::dynamics::{NV, Vector};
+use crate::dynamics::{MAX_NV, Vector};
 use crate::math::DVec3;
 use crate::model::ForcePoint;
 
@@ -76,7 +76,7 @@ impl Inputs {
         }; MAX_APPLIED],
         count: 0,
         springs: [None; MAX_SPRINGS],
-        generalized: [0.0; NV],
+        generalized: [0.0; MAX_NV],
     };
 }
 
@@ -111,11 +111,13 @@ pub struct BadSpring {
 /// Returned for a generalised force on a coordinate that does not exist or that is not finite.
 #[derive(Debug, thiserror::Error, PartialEq)]
 #[error(
-    "generalised force {value} on coordinate {index} refused: coordinates are 0..{NV}, values finite"
+    "generalised force {value} on coordinate {index} refused: coordinates are 0..{nv}, values finite"
 )]
 pub struct BadGeneralized {
     pub index: usize,
     pub value: f64,
+    /// The rover's generalised velocity length.
+    pub nv: usize,
 }
 
 /// Why a load was refused.
@@ -149,7 +151,7 @@ pub enum LoadError {
 impl Inputs {
     pub fn clear(&mut self) {
         self.count = 0;
-        self.generalized = [0.0; NV];
+        self.generalized = [0.0; MAX_NV];
         self.springs = [None; MAX_SPRINGS];
     }
 
@@ -186,10 +188,16 @@ impl Inputs {
         self.springs.iter().flatten().count()
     }
 
-    /// Adds `value` to the generalised force on coordinate `index` for this tick.
-    pub fn add_generalized(&mut self, index: usize, value: f64) -> Result<(), LoadError> {
-        if index >= NV || !value.is_finite() {
-            return Err(BadGeneralized { index, value }.into());
+    /// Adds `value` to the generalised force on coordinate `index` (of the `nv` of the rover, its
+    /// `Tree::nv()`) for this tick.
+    pub fn add_generalized(
+        &mut self,
+        index: usize,
+        value: f64,
+        nv: usize,
+    ) -> Result<(), LoadError> {
+        if index >= nv.min(MAX_NV) || !value.is_finite() {
+            return Err(BadGeneralized { index, value, nv }.into());
         }
         self.generalized[index] += value;
         Ok(())

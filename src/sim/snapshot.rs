@@ -7,8 +7,15 @@
 //! evaluated); forces are those acting over the tick.
 
 use super::input::{Inputs, MAX_APPLIED, MAX_SPRINGS};
+use crate::bounded::Bounded;
 use crate::math::{DVec3, Pose, Wrench};
-use crate::model::layout::{ARM_JOINTS, BODY_COUNT, DOF_COUNT, WHEEL_COUNT};
+use crate::model::Model;
+use crate::model::layout::{MAX_ARM_JOINTS, MAX_DOFS, MAX_VISUAL_BODIES, MAX_WHEELS};
+
+/// A value per arm joint (the model's arm joint count of them).
+pub type PerArmJoint<T> = Bounded<T, MAX_ARM_JOINTS>;
+/// A value per joint coordinate.
+pub type PerDof<T> = Bounded<T, MAX_DOFS>;
 
 /// Ground contact of one wheel.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -68,37 +75,40 @@ pub struct Snapshot {
     /// Simulated time, s.
     pub time_s: f64,
     /// World pose of every body, indexed like `Model::bodies` (chassis first).
-    pub body_poses: [Pose; BODY_COUNT],
+    pub body_poses: Bounded<Pose, MAX_VISUAL_BODIES>,
     /// Chassis centre-of-mass velocity, m/s, world.
     pub chassis_velocity: DVec3,
     /// Chassis angular velocity, rad/s, world.
     pub chassis_angular_velocity: DVec3,
-    /// Arm joint angles, rad.
-    pub joint_angles: [f64; ARM_JOINTS],
+    /// Arm joint angles, rad, base to tool.
+    pub joint_angles: PerArmJoint<f64>,
     /// Arm joint rates, rad/s.
-    pub joint_rates: [f64; ARM_JOINTS],
-    /// Suspension angles, rad: rocker differential (left rocker +, right −), left bogie, right bogie.
-    pub suspension_angles: [f64; 3],
+    pub joint_rates: PerArmJoint<f64>,
+    /// Suspension angles, rad: the coordinates before the arm's (Rocky 8: rocker differential, left
+    /// rocker +, right −; left bogie; right bogie).
+    pub suspension_angles: PerDof<f64>,
     /// Suspension rates, rad/s, in `suspension_angles` order.
-    pub suspension_rates: [f64; 3],
+    pub suspension_rates: PerDof<f64>,
     /// Arm joint actuator torques, N·m.
-    pub joint_torques: [f64; ARM_JOINTS],
+    pub joint_torques: PerArmJoint<f64>,
     /// Arm joints whose actuator is at its torque limit this tick.
-    pub joint_saturated: [bool; ARM_JOINTS],
-    /// Joint coordinates past a stop this tick (`layout::JOINT_NAMES` order).
-    pub at_stop: [bool; DOF_COUNT],
+    pub joint_saturated: PerArmJoint<bool>,
+    /// Joint coordinates past a stop this tick (`Model::layout.joint_names` order).
+    pub at_stop: PerDof<bool>,
     /// Joint coordinates braked at their rate limit this tick.
-    pub rate_limited: [bool; DOF_COUNT],
+    pub rate_limited: PerDof<bool>,
     /// The tool tip's contact with the rock (default when there is no rock or no contact).
     pub rock: RockContact,
     /// Deepest point of the arm in the ground this tick, m (0: clear).
     pub arm_in_ground_m: f64,
     /// Tool tip position, m, world.
     pub tool_tip: DVec3,
+    /// Tool axis (unit, from the mount toward the tip and the rock), world.
+    pub tool_axis: DVec3,
     /// Tool tip velocity, m/s, world.
     pub tool_tip_velocity: DVec3,
-    /// Ground contact per wheel, in `layout::WHEEL_NAMES` order.
-    pub wheels: [WheelContact; WHEEL_COUNT],
+    /// Ground contact per wheel, in `Model::layout.wheel_names` order.
+    pub wheels: Bounded<WheelContact, MAX_WHEELS>,
     /// Wrench the tool exerts on the arm at the tool mount (the 6-axis force–torque sensor), world frame,
     /// torque about the mount point. N, N·m.
     pub tool_mount_wrench: Wrench,
@@ -115,58 +125,45 @@ pub struct Snapshot {
 }
 
 impl Snapshot {
-    /// The snapshot before any tick: every field zero, bodies at the identity.
-    pub const EMPTY: Snapshot = Snapshot {
-        tick: 0,
-        time_s: 0.0,
-        body_poses: [Pose::IDENTITY; BODY_COUNT],
-        chassis_velocity: DVec3::ZERO,
-        chassis_angular_velocity: DVec3::ZERO,
-        joint_angles: [0.0; ARM_JOINTS],
-        joint_rates: [0.0; ARM_JOINTS],
-        suspension_angles: [0.0; 3],
-        suspension_rates: [0.0; 3],
-        joint_torques: [0.0; ARM_JOINTS],
-        joint_saturated: [false; ARM_JOINTS],
-        at_stop: [false; DOF_COUNT],
-        rate_limited: [false; DOF_COUNT],
-        rock: RockContact {
-            in_contact: false,
-            point: DVec3::ZERO,
-            normal: DVec3::ZERO,
-            force: DVec3::ZERO,
-            normal_n: 0.0,
-            slipping: false,
-        },
-        arm_in_ground_m: 0.0,
-        tool_tip: DVec3::ZERO,
-        tool_tip_velocity: DVec3::ZERO,
-        wheels: [WheelContact {
-            in_contact: false,
-            point: DVec3::ZERO,
-            normal: DVec3::ZERO,
-            force: DVec3::ZERO,
-            normal_n: 0.0,
-            velocity: DVec3::ZERO,
-            slip_velocity: DVec3::ZERO,
-            slipping: false,
-            traction_limit_n: 0.0,
-        }; WHEEL_COUNT],
-        tool_mount_wrench: Wrench {
+    /// The snapshot of `model` before any tick: every field zero, bodies at the identity, each list as
+    /// long as the model has wheels, bodies and joints.
+    pub fn sized(model: &Model) -> Snapshot {
+        let arm = model.layout.arm.count;
+        let dofs = model.tree.dofs;
+        let zero_wrench = Wrench {
             force: DVec3::ZERO,
             torque: DVec3::ZERO,
-        },
-        inputs: Inputs::EMPTY,
-        spring_forces: [DVec3::ZERO; MAX_SPRINGS],
-        applied: [AppliedForce {
-            point: DVec3::ZERO,
-            wrench: Wrench {
-                force: DVec3::ZERO,
-                torque: DVec3::ZERO,
-            },
-        }; MAX_APPLIED],
-        applied_count: 0,
-    };
+        };
+        Snapshot {
+            tick: 0,
+            time_s: 0.0,
+            body_poses: Bounded::filled(Pose::IDENTITY, model.bodies.len()),
+            chassis_velocity: DVec3::ZERO,
+            chassis_angular_velocity: DVec3::ZERO,
+            joint_angles: Bounded::filled(0.0, arm),
+            joint_rates: Bounded::filled(0.0, arm),
+            suspension_angles: Bounded::filled(0.0, dofs - arm),
+            suspension_rates: Bounded::filled(0.0, dofs - arm),
+            joint_torques: Bounded::filled(0.0, arm),
+            joint_saturated: Bounded::filled(false, arm),
+            at_stop: Bounded::filled(false, dofs),
+            rate_limited: Bounded::filled(false, dofs),
+            rock: RockContact::default(),
+            arm_in_ground_m: 0.0,
+            tool_tip: DVec3::ZERO,
+            tool_axis: DVec3::ZERO,
+            tool_tip_velocity: DVec3::ZERO,
+            wheels: Bounded::filled(WheelContact::default(), model.wheels.len()),
+            tool_mount_wrench: zero_wrench,
+            inputs: Inputs::EMPTY,
+            spring_forces: [DVec3::ZERO; MAX_SPRINGS],
+            applied: [AppliedForce {
+                point: DVec3::ZERO,
+                wrench: zero_wrench,
+            }; MAX_APPLIED],
+            applied_count: 0,
+        }
+    }
 
     /// Sum of the ground reaction forces, N, world.
     pub fn grf_sum(&self) -> DVec3 {

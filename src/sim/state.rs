@@ -4,21 +4,16 @@ use super::events::Events;
 use super::input::{Inputs, MAX_SPRINGS};
 use super::snapshot::Snapshot;
 use super::stage::ContactWork;
+use crate::bounded::Bounded;
 use crate::contact::FrictionState;
 use crate::control::Actuation;
-use crate::dynamics::{BodyJacobian, DOF_COUNT, Kinematics, Mat, NV, Vector};
+use crate::dynamics::{BodyJacobian, Configuration, Coords, Kinematics, MAX_NV, Mat, Vector};
 use crate::math::{DVec3, Pose, Wrench};
 use crate::model::Model;
-use crate::model::layout::WHEEL_COUNT;
+use crate::model::layout::MAX_WHEELS;
 
-/// A configuration of the rover: the chassis pose and the joint coordinates.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Configuration {
-    /// Chassis frame pose (origin at the chassis centre of mass), m, world.
-    pub base: Pose,
-    /// Joint coordinates, rad: differential, bogie left, bogie right, arm 1..5.
-    pub q: [f64; DOF_COUNT],
-}
+/// A value per wheel (the model's wheel count of them).
+pub type PerWheel<T> = Bounded<T, MAX_WHEELS>;
 
 /// A coupling spring as the step works on it: its point's Jacobian, the point, the force at `v⁺ = 0` and
 /// the implicit gain `c + h·k` (N·s/m).
@@ -45,7 +40,7 @@ pub(super) struct Scratch {
     /// The right-hand side, then (after the solve) `v⁺`.
     pub rhs: Vector,
     pub actuation: Actuation,
-    pub wheels: [Option<ContactWork>; WHEEL_COUNT],
+    pub wheels: PerWheel<Option<ContactWork>>,
     /// The tool tip in the rock.
     pub rock: Option<ContactWork>,
     pub springs: [Option<SpringWork>; MAX_SPRINGS],
@@ -62,13 +57,14 @@ pub struct State {
     pub tick: u64,
     /// Chassis frame pose (origin at the chassis centre of mass).
     pub base: Pose,
-    /// Joint coordinates, rad: differential, bogie left, bogie right, arm 1..5.
-    pub q: [f64; DOF_COUNT],
+    /// Joint coordinates, rad, in `Model::layout.joint_names` order (Rocky 8: differential, bogie
+    /// left, bogie right, arm 1..5); the first `Model::tree.dofs` are valid.
+    pub q: Coords,
     /// Generalised velocity: chassis linear (m/s) and angular (rad/s) velocity, world, then joint rates
     /// (rad/s).
     pub v: Vector,
     /// Friction state of each wheel contact.
-    pub friction: [FrictionState; WHEEL_COUNT],
+    pub friction: PerWheel<FrictionState>,
     /// Friction state of the tool tip in the rock.
     pub rock_friction: FrictionState,
     /// External loads for the next tick.
@@ -94,26 +90,27 @@ impl State {
 
     /// At rest in configuration `c`, wheels unloaded tangentially.
     pub fn at(model: &Model, c: &Configuration) -> Self {
+        let wheels = model.wheels.len();
         let mut state = Self {
             tick: 0,
             base: c.base,
             q: c.q,
-            v: [0.0; NV],
-            friction: [FrictionState::default(); WHEEL_COUNT],
+            v: [0.0; MAX_NV],
+            friction: PerWheel::filled(FrictionState::default(), wheels),
             rock_friction: FrictionState::default(),
             inputs: Inputs::default(),
             events: Events::default(),
-            snapshot: Snapshot::EMPTY,
+            snapshot: Snapshot::sized(model),
             scratch: Scratch {
                 kin: Kinematics::default(),
-                mass: [[0.0; NV]; NV],
-                system: [[0.0; NV]; NV],
-                bias: [0.0; NV],
-                gravity_force: [0.0; NV],
-                force: [0.0; NV],
-                rhs: [0.0; NV],
+                mass: [[0.0; MAX_NV]; MAX_NV],
+                system: [[0.0; MAX_NV]; MAX_NV],
+                bias: [0.0; MAX_NV],
+                gravity_force: [0.0; MAX_NV],
+                force: [0.0; MAX_NV],
+                rhs: [0.0; MAX_NV],
                 actuation: Actuation::default(),
-                wheels: [None; WHEEL_COUNT],
+                wheels: PerWheel::filled(None, wheels),
                 rock: None,
                 springs: [None; MAX_SPRINGS],
                 mount: DVec3::ZERO,

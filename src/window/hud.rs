@@ -7,7 +7,6 @@ use std::fmt::Write;
 
 use glam::Vec3;
 
-use crate::model::layout::WHEEL_NAMES;
 use crate::render::Image;
 use crate::render::camera::ViewCamera;
 use crate::render::overlay::{Overlay, fill};
@@ -31,6 +30,8 @@ pub struct HudInfo<'a> {
     /// The drag line, e.g. "drag chassis 62.3 N (view plane)".
     pub drag: &'a str,
     pub events: &'a Events,
+    /// The rover's wheel names, in wheel order.
+    pub wheels: &'a [String],
 }
 
 /// Traction use of a wheel: |tangential force| / traction limit (0 when unloaded).
@@ -57,14 +58,14 @@ impl Default for Hud {
     }
 }
 
-fn event_text(out: &mut String, name: &str, e: &Option<Event>, dt_s: f64) {
+fn event_text(out: &mut String, name: &str, e: &Option<Event>, dt_s: f64, wheels: &[String]) {
     match e {
         Some(e) => {
             let _ = write!(
                 out,
                 "{name}: t = {:.3} s, {}, |F| = {:.1} N",
                 e.tick as f64 * dt_s,
-                WHEEL_NAMES[e.wheel],
+                wheels[e.wheel],
                 e.applied_force_n.length()
             );
         }
@@ -87,7 +88,7 @@ impl Hud {
         if x0 < 0 || (image.height as i32) < 16 * LINE {
             return;
         }
-        let rows = 9 + WHEEL_NAMES.len() as i32 + info.pacing.is_some() as i32;
+        let rows = 9 + info.wheels.len() as i32 + info.pacing.is_some() as i32;
         fill(image, x0, MARGIN, PANEL_W, rows * LINE + 8, [0, 0, 0], 0.6);
         let (x, top) = (x0 + 6, MARGIN + 4);
         let mut row = 0;
@@ -110,7 +111,7 @@ impl Hud {
         self.line
             .push_str("wheel  load N   traction use |Ft|/limit");
         next(self, image, &mut row);
-        for (name, w) in WHEEL_NAMES.iter().zip(&snap.wheels) {
+        for (name, w) in info.wheels.iter().zip(&snap.wheels) {
             let used = traction_use(w);
             self.line.clear();
             let _ = write!(self.line, "{name:<4} {:>6.1}", w.normal_n);
@@ -148,7 +149,7 @@ impl Hud {
             ("tip", &info.events.tip),
         ] {
             self.line.clear();
-            event_text(&mut self.line, name, e, dt_s);
+            event_text(&mut self.line, name, e, dt_s, info.wheels);
             next(self, image, &mut row);
         }
         self.line.clear();
@@ -184,9 +185,10 @@ impl Hud {
         image: &mut Image,
         camera: &ViewCamera,
         snap: &Snapshot,
+        wheels: &[String],
         drag: Option<(&str, Vec3)>,
     ) {
-        for (name, w) in WHEEL_NAMES.iter().zip(&snap.wheels) {
+        for (name, w) in wheels.iter().zip(&snap.wheels) {
             if !w.in_contact {
                 continue;
             }

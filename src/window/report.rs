@@ -13,7 +13,7 @@ use crate::model::Model;
 #[derive(Clone, Debug, Serialize)]
 pub struct DragRecord {
     /// The body grabbed (`Model::bodies` name) and its index.
-    pub body: &'static str,
+    pub body: String,
     pub body_index: usize,
     /// The grabbed point in the body's frame, m.
     pub offset_m: [f64; 3],
@@ -33,7 +33,7 @@ pub struct DragRecord {
 impl DragRecord {
     pub fn new(model: &Model, pick: &Pick, tick: u64, constraint: Constraint) -> Self {
         Self {
-            body: model.bodies[pick.body].name,
+            body: model.bodies[pick.body].name.clone(),
             body_index: pick.body,
             offset_m: pick.offset.to_array(),
             grab_point_m: pick.point.to_array(),

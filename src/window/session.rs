@@ -367,6 +367,7 @@ impl Session {
                 pacing: pacing.as_deref(),
                 drag: &drag,
                 events: &events,
+                wheels: &self.p.model.layout.wheel_names,
             };
             self.hud.draw(image, &self.snap, self.p.model.dt_s, &info);
         }
@@ -378,8 +379,13 @@ impl Session {
             });
             let text = force.map(|f| format!("{:.1} N", f.length()));
             let drag_label = text.as_deref().zip(at);
-            self.hud
-                .draw_labels(image, &self.view, &self.snap, drag_label);
+            self.hud.draw_labels(
+                image,
+                &self.view,
+                &self.snap,
+                &self.p.model.layout.wheel_names,
+                drag_label,
+            );
         }
         if self.help {
             self.hud.draw_help(image);

@@ -323,11 +323,13 @@ fn the_implicit_split_advances_a_moving_anchor_over_the_tick() {
 
 fn from_file(text: &str) -> Result<(LoadPoint, VirtualCoupling), crate::scenario::ScenarioError> {
     let spec: CouplingSpec = ron::Options::default().from_str(text).expect("parses");
-    let wheels = ["lf", "lm", "lr", "rf", "rm", "rr"];
-    let bodies = ["chassis", "arm_elbow", "tool"];
+    let strings = |list: &[&str]| list.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    let wheels = strings(&["lf", "lm", "lr", "rf", "rm", "rr"]);
+    let bodies = strings(&["chassis", "arm_elbow", "tool"]);
     let names = crate::input::program::PointNames {
         wheels: &wheels,
         bodies: &bodies,
+        wheel_bodies: &[],
     };
     spec.compile("c.ron", "device.coupling", &names, LIMITS)
 }

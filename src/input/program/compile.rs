@@ -160,7 +160,7 @@ fn point(
     field: &str,
     names: &PointNames,
 ) -> Result<LoadPoint, ScenarioError> {
-    let find = |list: &[&str], name: &str, what: &str| {
+    let find = |list: &[String], name: &str, what: &str| {
         list.iter().position(|n| *n == name).ok_or_else(|| {
             ctx.invalid(
                 field,

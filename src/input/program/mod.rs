@@ -19,7 +19,7 @@ pub use compile::{MAX_FORCE_N, MAX_OFFSET_M, MAX_TORQUE_NM};
 pub use spec::{Frame, LoadPointSpec, LoadSpec, ProgramSpec, SegmentSpec};
 
 use crate::math::{DVec3, Wrench};
-use crate::model::{ForcePoint, Model, layout};
+use crate::model::{ForcePoint, Model};
 use crate::scenario::ScenarioError;
 use segment::{Segment, Shape, Timeline};
 use std::path::Path;
@@ -28,14 +28,27 @@ use std::path::Path;
 #[derive(Clone, Copy, Debug)]
 pub struct PointNames<'a> {
     /// Wheel names, e.g. `["lf", "lm", "lr", "rf", "rm", "rr"]`.
-    pub wheels: &'a [&'a str],
+    pub wheels: &'a [String],
     /// Body names, e.g. `["chassis", ..., "arm_elbow", ...]`.
-    pub bodies: &'a [&'a str],
+    pub bodies: &'a [String],
+    /// Index in `bodies` of each wheel's body, in wheel order.
+    pub wheel_bodies: &'a [usize],
+}
+
+impl<'a> PointNames<'a> {
+    /// The names of `model`'s wheels and bodies; `bodies` is [`body_names`] of the same model.
+    pub fn of(model: &'a Model, bodies: &'a [String]) -> Self {
+        Self {
+            wheels: &model.layout.wheel_names,
+            bodies,
+            wheel_bodies: &model.layout.wheel_bodies,
+        }
+    }
 }
 
 /// The body names of `model`, in `Model::bodies` order (for [`PointNames::bodies`]).
-pub fn body_names(model: &Model) -> [&'static str; layout::BODY_COUNT] {
-    std::array::from_fn(|i| model.bodies[i].name)
+pub fn body_names(model: &Model) -> Vec<String> {
+    model.bodies.iter().map(|b| b.name.clone()).collect()
 }
 
 /// Where a compiled load acts (indices into the [`PointNames`] lists it was compiled against).
@@ -53,15 +66,16 @@ pub enum LoadPoint {
     },
 }
 
-impl From<ForcePoint> for LoadPoint {
-    /// The same point: a `ForcePoint::Wheel` (the wheel's centre, the origin of its body) becomes
-    /// that wheel body's origin, not its contact patch.
-    fn from(p: ForcePoint) -> Self {
+impl LoadPoint {
+    /// The same point as `p`: a `ForcePoint::Wheel` (the wheel's centre, the origin of its body)
+    /// becomes that wheel body's origin (`wheel_bodies[w]`, the model's `layout.wheel_bodies`), not its
+    /// contact patch.
+    pub fn at(p: ForcePoint, wheel_bodies: &[usize]) -> Self {
         match p {
             ForcePoint::ToolTip => LoadPoint::ToolTip,
             ForcePoint::Chassis => LoadPoint::Chassis,
             ForcePoint::Wheel(w) => LoadPoint::Body {
-                body: layout::body::WHEEL_0 + w,
+                body: wheel_bodies[w],
                 offset_m: DVec3::ZERO,
             },
             ForcePoint::Body { body, offset } => LoadPoint::Body {
@@ -124,7 +138,7 @@ impl Program {
     /// The old single push (`runtime::Push`) as a one-load program: zero before `start_s`, a linear
     /// ramp from zero to `force_n` (N, world) over `ramp_s` (s), then held; `ramp_s ≤ 0` is a step.
     /// Gives exactly the values of `Push::force_at` (same arithmetic, same boundary tests); pass
-    /// `push.point.into()` for the point.
+    /// `LoadPoint::at(push.point, ..)` for the point.
     pub fn from_push(point: LoadPoint, force_n: DVec3, start_s: f64, ramp_s: f64) -> Self {
         let held = Shape::Constant(force_n);
         let segments = if ramp_s > 0.0 {

@@ -1,15 +1,22 @@
 use super::*;
 
-const WHEELS: [&str; 6] = ["lf", "lm", "lr", "rf", "rm", "rr"];
-const BODIES: [&str; 3] = ["chassis", "upper_arm", "tool"];
-const NAMES: PointNames = PointNames {
-    wheels: &WHEELS,
-    bodies: &BODIES,
-};
 const TICK: f64 = 0.001;
 
+/// A rover's names for tests: Rocky 8's wheels and three bodies.
+fn with_names<T>(f: impl FnOnce(&PointNames) -> T) -> T {
+    let strings = |list: &[&str]| list.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    let wheels = strings(&["lf", "lm", "lr", "rf", "rm", "rr"]);
+    let bodies = strings(&["chassis", "upper_arm", "tool"]);
+    f(&PointNames {
+        wheels: &wheels,
+        bodies: &bodies,
+        wheel_bodies: &[],
+    })
+}
+
 fn program(text: &str) -> Result<Program, ScenarioError> {
-    Program::compile(&parse(text, "p.ron")?, "p.ron", &NAMES, TICK)
+    let spec = parse(text, "p.ron")?;
+    with_names(|names| Program::compile(&spec, "p.ron", names, TICK))
 }
 
 fn one(text: &str) -> Load {
@@ -106,9 +113,8 @@ fn an_impulse_delivers_its_area_when_sampled_at_the_tick_rate() {
                 Impulse(start_s: {start_s}, width_s: {width_s}, area: (2.0, 0, -0.5))])])"
         );
         let spec = parse(&text, "p.ron").unwrap();
-        let load = &Program::compile(&spec, "p.ron", &NAMES, tick)
-            .unwrap()
-            .loads[0];
+        let program = with_names(|names| Program::compile(&spec, "p.ron", names, tick)).unwrap();
+        let load = &program.loads[0];
         let area = delivered(load, tick, (rate_hz as u64) * 2);
         assert!(
             (area - DVec3::new(2.0, 0.0, -0.5)).length() < 1e-12,
@@ -130,7 +136,8 @@ fn the_old_push_gives_exactly_the_values_it_gave() {
             start_s,
             ramp_s,
         };
-        let program = Program::from_push(push.point.into(), push.force_n, start_s, ramp_s);
+        let point = LoadPoint::at(push.point, &[]);
+        let program = Program::from_push(point, push.force_n, start_s, ramp_s);
         let load = &program.loads[0];
         let boundaries = [
             start_s,
@@ -249,18 +256,22 @@ fn unknown_names_and_fields_are_refused() {
 #[test]
 fn a_push_point_keeps_its_meaning() {
     use crate::model::ForcePoint;
-    assert_eq!(LoadPoint::from(ForcePoint::ToolTip), LoadPoint::ToolTip);
+    let wheel_bodies = [5, 6, 7, 8, 9, 10];
+    assert_eq!(
+        LoadPoint::at(ForcePoint::ToolTip, &wheel_bodies),
+        LoadPoint::ToolTip
+    );
     // A push at a wheel acted at its centre: the wheel body's origin, not the contact patch.
     assert_eq!(
-        LoadPoint::from(ForcePoint::Wheel(2)),
+        LoadPoint::at(ForcePoint::Wheel(2), &wheel_bodies),
         LoadPoint::Body {
-            body: crate::model::layout::body::WHEEL_0 + 2,
+            body: 7,
             offset_m: DVec3::ZERO
         }
     );
     let offset = DVec3::new(0.1, 0.0, 0.0);
     assert_eq!(
-        LoadPoint::from(ForcePoint::Body { body: 12, offset }),
+        LoadPoint::at(ForcePoint::Body { body: 12, offset }, &wheel_bodies),
         LoadPoint::Body {
             body: 12,
             offset_m: offset

@@ -10,7 +10,6 @@ use super::heightmap::{Grid, HeightMap};
 use super::rock::Rock;
 use super::{Surface, Terrain, downhill_of, plane_axes};
 use crate::math::{DMat3, DQuat, DVec2, DVec3, Pose};
-use crate::model::layout::WHEEL_NAMES;
 use crate::model::validate::Checker;
 use crate::scenario::{
     DemSource, GeneratedSpec, HeightFieldSpec, Scenario, ScenarioError, SurfaceSpec,
@@ -219,6 +218,7 @@ pub fn place_on(
     terrain: &mut Terrain,
     heading_rad: f64,
     wheels_xy: &[DVec2],
+    wheel_names: &[String],
     radius_m: f64,
     chassis_com: DVec3,
     sinkage_m: f64,
@@ -240,7 +240,7 @@ pub fn place_on(
         let Some(z) = z else {
             return Err(c.custom(
                 "terrain.surface.HeightField",
-                format!("wheel {} at ({:.3}, {:.3}) m", WHEEL_NAMES[k], xy.x, xy.y),
+                format!("wheel {} at ({:.3}, {:.3}) m", wheel_names[k], xy.x, xy.y),
                 "the rover stands outside the terrain (each wheel needs ground one radius inside \
                  its edge); move the grid (center_m) or enlarge it",
             ));

@@ -3,7 +3,6 @@
 
 use crate::control::{ControlInput, Controller};
 use crate::model::Model;
-use crate::model::layout::{ARM_JOINTS, dof};
 use crate::sim::State;
 
 /// Asks the model's controller for this tick's actuation and adds it to the system.
@@ -22,10 +21,11 @@ pub fn actuate(model: &Model, state: &mut State) {
         },
         &mut sc.actuation,
     );
-    let a0 = 6 + dof::ARM_0;
-    for j in 0..ARM_JOINTS {
+    let arm = model.layout.arm;
+    let a0 = arm.col(0);
+    for j in arm.joints() {
         sc.force[a0 + j] += sc.actuation.torque0_nm[j];
-        for k in 0..ARM_JOINTS {
+        for k in arm.joints() {
             sc.system[a0 + j][a0 + k] += model.dt_s * sc.actuation.damping[j][k];
         }
     }

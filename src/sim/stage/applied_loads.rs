@@ -1,8 +1,7 @@
 //! Applied loads: each external force and torque at its point of its body, and the generalised forces.
 
-use crate::dynamics::{BodyJacobian, Kinematics, NV};
+use crate::dynamics::{BodyJacobian, Kinematics};
 use crate::math::{DVec3, Wrench};
-use crate::model::body::TOOL;
 use crate::model::{ForcePoint, Model};
 use crate::sim::State;
 use crate::sim::snapshot::AppliedForce;
@@ -31,11 +30,12 @@ pub fn locate(model: &Model, kin: &Kinematics, point: ForcePoint) -> (usize, DVe
     }
 }
 
-fn on_tool(point: ForcePoint) -> bool {
-    matches!(
-        point,
-        ForcePoint::ToolTip | ForcePoint::Body { body: TOOL, .. }
-    )
+fn on_tool(model: &Model, point: ForcePoint) -> bool {
+    match point {
+        ForcePoint::ToolTip => true,
+        ForcePoint::Body { body, .. } => body == model.layout.tool_body,
+        _ => false,
+    }
 }
 
 /// Adds the inputs' loads to the right-hand side and records them in the snapshot; sums the loads on
@@ -53,7 +53,7 @@ pub fn applied_loads(model: &Model, state: &mut State) {
             load.torque,
             &mut sc.force,
         );
-        if on_tool(load.point) {
+        if on_tool(model, load.point) {
             sc.tool_external.force += load.force;
             sc.tool_external.torque += (point - sc.mount).cross(load.force) + load.torque;
         }
@@ -68,7 +68,7 @@ pub fn applied_loads(model: &Model, state: &mut State) {
     state.snapshot.applied_count = loads.len();
     state.snapshot.inputs = state.inputs;
     let g = state.inputs.generalized();
-    for k in 0..NV {
+    for k in 0..model.tree.nv() {
         sc.force[k] += g[k];
     }
     let dt = model.dt_s;
@@ -86,7 +86,7 @@ pub fn applied_loads(model: &Model, state: &mut State) {
             point,
             force0,
             gain,
-            on_tool: on_tool(s.point),
+            on_tool: on_tool(model, s.point),
         });
     }
 }

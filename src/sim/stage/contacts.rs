@@ -6,18 +6,7 @@ use crate::contact::{FrictionLimits, wheel_touch};
 use crate::dynamics::BodyJacobian;
 use crate::math::DVec3;
 use crate::model::Model;
-use crate::model::layout::WHEEL_COUNT;
 use crate::sim::{Divergence, State};
-
-/// What stops a run whose wheel reaches the terrain's edge, per wheel.
-const OFF_EDGE: [&str; WHEEL_COUNT] = [
-    "wheel lf reached the terrain's edge; its distance from the world origin (m)",
-    "wheel lm reached the terrain's edge; its distance from the world origin (m)",
-    "wheel lr reached the terrain's edge; its distance from the world origin (m)",
-    "wheel rf reached the terrain's edge; its distance from the world origin (m)",
-    "wheel rm reached the terrain's edge; its distance from the world origin (m)",
-    "wheel rr reached the terrain's edge; its distance from the world origin (m)",
-];
 
 /// The wheels' contact law from the model.
 pub(super) fn wheel_law(model: &Model) -> Compliant {
@@ -47,7 +36,11 @@ pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
             return Err(Divergence {
                 tick: state.tick,
                 time_s: state.tick as f64 * dt,
-                what: OFF_EDGE[w],
+                what: format!(
+                    "wheel {} reached the terrain's edge; its distance from the world origin (m)",
+                    model.layout.wheel_names[w]
+                )
+                .into(),
                 value: center.truncate().length(),
                 hint: "the rover was driven or pushed to the edge of the heightfield; the run stops \
                        here rather than let it fall off: enlarge the grid or start further inside",

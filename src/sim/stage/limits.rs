@@ -3,8 +3,6 @@
 //! left of the solve, the spring linearised as `q⁺ = q + h·q̇⁺`), so a stop does not chatter at 1 kHz.
 
 use crate::model::Model;
-use crate::model::layout::DOF_COUNT;
-use crate::model::layout::{ARM_JOINTS, dof};
 use crate::sim::State;
 use crate::sim::events::{LimitEvent, LimitKind};
 
@@ -18,7 +16,7 @@ pub fn limits(model: &Model, state: &mut State) {
         model.dt_s,
     );
     let sc = &mut state.scratch;
-    for j in 0..DOF_COUNT {
+    for j in 0..model.tree.dofs {
         let col = 6 + j;
         let (lo, hi) = lim.range_rad[j];
         let q = state.q[j];
@@ -55,10 +53,11 @@ pub fn limits(model: &Model, state: &mut State) {
             }));
         }
     }
-    if let Some(j) = (0..ARM_JOINTS).find(|&j| sc.actuation.saturated[j]) {
+    let arm = model.layout.arm;
+    if let Some(j) = arm.joints().find(|&j| sc.actuation.saturated[j]) {
         state.events.limit = state.events.limit.or(Some(LimitEvent {
             tick: state.tick,
-            joint: dof::ARM_0 + j,
+            joint: arm.dof(j),
             kind: LimitKind::Torque,
         }));
     }

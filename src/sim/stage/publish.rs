@@ -1,9 +1,8 @@
 //! Publish: everything observable about the tick into the state's snapshot (plain data).
 
-use crate::dynamics::{BodyJacobian, DOF_COUNT, Kinematics, NV, Vector, forward};
+use crate::dynamics::{BodyJacobian, Coords, Kinematics, Vector, forward};
 use crate::math::{DMat3, DVec3, Wrench};
 use crate::model::Model;
-use crate::model::layout::{ARM_JOINTS, dof};
 use crate::sim::State;
 use crate::sim::snapshot::Snapshot;
 
@@ -13,9 +12,12 @@ pub fn publish(model: &Model, state: &mut State) {
     let sc = &state.scratch;
     let v_new = &sc.rhs;
     let snap = &mut state.snapshot;
-    let a0 = 6 + dof::ARM_0;
-    snap.joint_torques = sc.actuation.torques_at(&v_new[a0..a0 + ARM_JOINTS]);
-    snap.joint_saturated = sc.actuation.saturated;
+    let arm = model.layout.arm;
+    let n = arm.count;
+    let torques = sc.actuation.torques_at(&v_new[arm.col(0)..arm.col(n)]);
+    snap.joint_torques.copy_from_slice(&torques[..n]);
+    snap.joint_saturated
+        .copy_from_slice(&sc.actuation.saturated[..n]);
     snap.tool_mount_wrench =
         tool_mount_wrench(model, &sc.kin, &state.v, v_new, sc.mount, sc.tool_external);
     snap.tick = state.tick;
@@ -33,21 +35,27 @@ pub fn publish_pose(model: &Model, state: &mut State) {
 }
 
 /// Body poses, joint and suspension angles, the tool tip.
-fn write_configuration(model: &Model, kin: &Kinematics, q: &[f64; DOF_COUNT], snap: &mut Snapshot) {
+fn write_configuration(model: &Model, kin: &Kinematics, q: &Coords, snap: &mut Snapshot) {
     for (pose, body) in snap.body_poses.iter_mut().zip(&model.bodies) {
         *pose = kin.pose[body.dyn_body].mul(&body.offset);
     }
-    snap.joint_angles.copy_from_slice(&q[dof::ARM_0..]);
-    snap.suspension_angles.copy_from_slice(&q[..dof::ARM_0]);
-    snap.tool_tip = kin.pose[model.tool_dyn_body].transform_point(model.tool.tip);
+    let arm = model.layout.arm;
+    snap.joint_angles
+        .copy_from_slice(&q[arm.first_dof..arm.dof(arm.count)]);
+    snap.suspension_angles.copy_from_slice(&q[..arm.first_dof]);
+    let tool = kin.pose[model.tool_dyn_body];
+    snap.tool_tip = tool.transform_point(model.tool.tip);
+    snap.tool_axis = tool.rotation * model.tool.axis;
 }
 
 /// Chassis, joint and tool-tip velocities at generalised velocity `v`.
 fn write_velocities(model: &Model, kin: &Kinematics, v: &Vector, snap: &mut Snapshot) {
     snap.chassis_velocity = DVec3::new(v[0], v[1], v[2]);
     snap.chassis_angular_velocity = DVec3::new(v[3], v[4], v[5]);
-    snap.suspension_rates.copy_from_slice(&v[6..6 + dof::ARM_0]);
-    snap.joint_rates.copy_from_slice(&v[6 + dof::ARM_0..NV]);
+    let arm = model.layout.arm;
+    snap.suspension_rates.copy_from_slice(&v[6..arm.col(0)]);
+    snap.joint_rates
+        .copy_from_slice(&v[arm.col(0)..arm.col(arm.count)]);
     snap.tool_tip_velocity =
         BodyJacobian::at(&model.tree, kin, model.tool_dyn_body, snap.tool_tip).velocity(v);
 }

@@ -1,6 +1,6 @@
 //! The solve: `(M + h·D + h²·K)·v⁺ = M·v + h·f₀` by Cholesky, and the check that `v⁺` is physical.
 
-use crate::dynamics::{Mat, NV, Vector, cholesky_solve};
+use crate::dynamics::{Mat, cholesky_solve};
 use crate::math::DVec3;
 use crate::model::Model;
 use crate::sim::{Divergence, State};
@@ -16,28 +16,30 @@ const MAX_KINETIC_J: f64 = 1.0e4;
 pub fn solve(model: &Model, state: &mut State) -> Result<(), Divergence> {
     let dt = model.dt_s;
     let sc = &mut state.scratch;
-    for r in 0..NV {
-        sc.rhs[r] = dt * sc.force[r] + (0..NV).map(|c| sc.mass[r][c] * state.v[c]).sum::<f64>();
+    let nv = model.tree.nv();
+    for r in 0..nv {
+        sc.rhs[r] = dt * sc.force[r] + (0..nv).map(|c| sc.mass[r][c] * state.v[c]).sum::<f64>();
     }
-    let diverged = |what, value, hint| Divergence {
+    let diverged = |what: &'static str, value, hint| Divergence {
         tick: state.tick,
         time_s: state.tick as f64 * dt,
-        what,
+        what: what.into(),
         value,
         hint,
     };
-    if !cholesky_solve(&mut sc.system, &mut sc.rhs) {
+    if !cholesky_solve(&mut sc.system, &mut sc.rhs, nv) {
         return Err(diverged(
             "system matrix pivot",
             f64::NAN,
             "the mass matrix lost positive definiteness (check masses and inertias)",
         ));
     }
-    check(&sc.rhs, &sc.mass).map_err(|(what, value, hint)| diverged(what, value, hint))
+    check(&sc.rhs[..nv], &sc.mass).map_err(|(what, value, hint)| diverged(what, value, hint))
 }
 
 /// Rejects a velocity that is not finite or not physical.
-fn check(v: &Vector, mass: &Mat) -> Result<(), (&'static str, f64, &'static str)> {
+fn check(v: &[f64], mass: &Mat) -> Result<(), (&'static str, f64, &'static str)> {
+    let nv = v.len();
     if let Some(x) = v.iter().find(|x| !x.is_finite()) {
         return Err((
             "generalised velocity",
@@ -61,8 +63,8 @@ fn check(v: &Vector, mass: &Mat) -> Result<(), (&'static str, f64, &'static str)
         ));
     }
     let kinetic = 0.5
-        * (0..NV)
-            .map(|r| v[r] * (0..NV).map(|c| mass[r][c] * v[c]).sum::<f64>())
+        * (0..nv)
+            .map(|r| v[r] * (0..nv).map(|c| mass[r][c] * v[c]).sum::<f64>())
             .sum::<f64>();
     if kinetic > MAX_KINETIC_J {
         return Err((

@@ -4,7 +4,6 @@
 use super::contacts::wheel_law;
 use crate::math::{DQuat, DVec3};
 use crate::model::Model;
-use crate::model::layout::WHEEL_COUNT;
 use crate::sim::State;
 use crate::sim::events::Event;
 use crate::sim::snapshot::WheelContact;
@@ -23,7 +22,7 @@ pub fn update(model: &Model, state: &mut State) {
         applied_force_n: applied,
     };
     let events = &mut state.events;
-    for w in 0..WHEEL_COUNT {
+    for w in 0..model.wheels.len() {
         let Some(work) = &sc.wheels[w] else {
             state.snapshot.wheels[w] = WheelContact::default();
             events.tip = events.tip.or(Some(event(w)));
@@ -59,7 +58,7 @@ pub fn integrate(model: &Model, state: &mut State) {
     state.base.position += DVec3::new(v[0], v[1], v[2]) * dt;
     let w = DVec3::new(v[3], v[4], v[5]);
     state.base.rotation = (DQuat::from_scaled_axis(w * dt) * state.base.rotation).normalize();
-    for (k, q) in state.q.iter_mut().enumerate() {
+    for (k, q) in state.q.iter_mut().enumerate().take(model.tree.dofs) {
         *q += dt * v[6 + k];
     }
     state.v = v;
