@@ -15,7 +15,8 @@ fn placed(point: [f64; 3], direction: [f64; 3]) -> Result<(DVec3, DVec3), String
     let model = coresim::model::compile(&s, "ik.ron").map_err(|e| e.to_string())?;
     let state = coresim::sim::State::new(&model);
     // Rover frame: the placement's chassis pose undone (flat ground, heading 0: a vertical shift).
-    let shift = model.placement.position - DVec3::new(0.0, 0.0, s.rover.chassis_height_m);
+    let shift =
+        model.placement.position - DVec3::new(0.0, 0.0, s.rover.family().unwrap().chassis_height_m);
     Ok((state.snapshot.tool_tip - shift, state.snapshot.tool_axis))
 }
 

@@ -83,11 +83,12 @@ pub struct ScenarioOverrides {
 }
 
 /// A `--push-at` or "@POINT" name as a scenario point.
-fn push_point(flag: &str, name: &str, wheels: &[String]) -> anyhow::Result<PointSpec> {
+fn push_point(flag: &str, name: &str, wheels: Option<&[String]>) -> anyhow::Result<PointSpec> {
     Ok(match name {
         "tool" => PointSpec::ToolTip,
         "chassis" => PointSpec::Chassis,
         w => {
+            let wheels = wheels.unwrap_or_default();
             anyhow::ensure!(
                 wheels.iter().any(|n| n == w),
                 "{flag} {w:?}: expected tool, chassis or one of the rover's wheels, {}",
@@ -172,12 +173,13 @@ impl ScenarioOverrides {
         );
         let mut pushes = Vec::with_capacity(self.push.len());
         let wheels = crate::model::wheel_names(&s.rover);
+        let wheels = wheels.as_deref();
         for text in &self.push {
             let (vector, point) = match text.split_once('@') {
-                Some((v, at)) => (v, push_point("--push", at, &wheels)?),
+                Some((v, at)) => (v, push_point("--push", at, wheels)?),
                 None => (
                     text.as_str(),
-                    push_point("--push-at", &self.push_at, &wheels)?,
+                    push_point("--push-at", &self.push_at, wheels)?,
                 ),
             };
             pushes.push(PushSpec {

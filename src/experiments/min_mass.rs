@@ -55,7 +55,7 @@ pub fn prepared_at(
     mass_kg: f64,
 ) -> Result<Prepared, ScenarioError> {
     let mut s = scenario.clone();
-    s.rover.total_mass_kg = mass_kg;
+    s.rover.set_total_mass_kg(mass_kg);
     prepare(&s, file)
 }
 
@@ -69,7 +69,7 @@ pub fn outcome_at(scenario: &Scenario, file: &str, mass_kg: f64) -> Result<Outco
 /// The lightest total mass that can be built from the scenario: the parts other than the chassis plus a
 /// kilogram of chassis, kg.
 pub fn lightest_kg(scenario: &Scenario) -> f64 {
-    crate::model::non_chassis_mass_kg(&scenario.rover, &scenario.arm) + 1.0
+    crate::model::non_chassis_mass_kg(scenario).unwrap_or(0.0) + 1.0
 }
 
 /// Bisects the total mass between [`lightest_kg`] and `max_kg` (kg) to `resolution_kg`. Both ends are

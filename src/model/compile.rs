@@ -3,17 +3,18 @@
 use std::time::Duration;
 
 use super::arm::{ArmContext, compile_arm};
-use super::arm_ground::{arm_points, check_placement};
+use super::arm_ground::check_placement;
+use super::description::compile_description;
+use super::family::compile_family;
 use super::ik::{self, IkArm};
-use super::layout::{Layout, MAX_ARM_JOINTS, MIN_ARM_JOINTS};
-use super::rover::{layout, non_chassis_mass_kg};
+use super::layout::{Layout, MAX_ARM_JOINTS};
 use super::terrain::{build_terrain, place_on};
 use super::validate::Checker;
 use super::{Contact, ForcePoint, Friction, Model, SoilMap, SoilRegion, TractionLaw};
 use crate::control::ArmArray;
 use crate::dynamics::Configuration;
 use crate::math::{DVec2, DVec3};
-use crate::scenario::{PointSpec, Scenario, ScenarioError};
+use crate::scenario::{PointSpec, Rover, Scenario, ScenarioError, UrdfSource};
 use crate::soil::WheelSoil;
 
 /// Compiles the plant of a parsed scenario: validates every field it reads and lays out and places the
@@ -31,61 +32,27 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     c.non_negative("gravity_mps2", s.gravity_mps2)?;
     c.positive("slip_threshold_m", s.slip_threshold_m)?;
 
-    let r = &s.rover;
-    if r.wheels != 4 && r.wheels != 6 {
-        return Err(c.custom(
-            "rover.wheels",
-            r.wheels,
-            "the rocker-bogie family has 6 wheels (rocker and bogie each side) or 4 (a rocker each side)",
-        ));
-    }
-    c.positive("rover.total_mass_kg", r.total_mass_kg)?;
-    c.finite("rover.heading_deg", r.heading_deg)?;
-    c.positive("rover.wheel_radius_m", r.wheel_radius_m)?;
-    c.positive("rover.wheel_width_m", r.wheel_width_m)?;
-    c.positive("rover.wheel_mass_kg", r.wheel_mass_kg)?;
-    c.positive("rover.wheel_spacing_m", r.wheel_spacing_m)?;
-    c.positive("rover.track_half_m", r.track_half_m)?;
-    c.positive("rover.rocker_mass_kg", r.rocker_mass_kg)?;
-    c.positive("rover.bogie_mass_kg", r.bogie_mass_kg)?;
-    c.positive("rover.rocker_pivot_height_m", r.rocker_pivot_height_m)?;
-    c.positive("rover.bogie_pivot_height_m", r.bogie_pivot_height_m)?;
-    c.positive("rover.chassis_height_m", r.chassis_height_m)?;
-    for (i, v) in r.chassis_size_m.iter().enumerate() {
-        c.positive(&format!("rover.chassis_size_m[{i}]"), *v)?;
-    }
-    if r.track_half_m <= 0.5 * r.wheel_width_m + 0.025 {
-        return Err(c.custom(
-            "rover.track_half_m",
-            r.track_half_m,
-            "leaves no room for the rocker inside the wheel",
-        ));
-    }
-
+    let rover = match &s.rover {
+        Rover::Family(r) => compile_family(&c, r, &s.arm)?,
+        Rover::Tree {
+            description,
+            file: from,
+        } => {
+            let dc = Checker {
+                file: from.as_deref().unwrap_or(file),
+            };
+            compile_description(&dc, description)?
+        }
+        Rover::File(path) | Rover::Urdf(UrdfSource { path, .. }) => {
+            return Err(c.custom(
+                "rover",
+                path.display(),
+                "was not read: load the scenario with `scenario::load`, which reads the rover's file",
+            ));
+        }
+    };
     let a = &s.arm;
-    for (i, v) in a.mount_m.iter().enumerate() {
-        c.finite(&format!("arm.mount_m[{i}]"), *v)?;
-    }
-    let joints = a.links.len();
-    if !(MIN_ARM_JOINTS..=MAX_ARM_JOINTS).contains(&joints) {
-        return Err(c.custom(
-            "arm.links",
-            format!("{joints} links"),
-            &format!(
-                "an arm has {MIN_ARM_JOINTS} to {MAX_ARM_JOINTS} joints, one link after each (yaw,                  pitches, roll)"
-            ),
-        ));
-    }
-    for (i, l) in a.links.iter().chain(std::iter::once(&a.tool)).enumerate() {
-        let name = if i < joints {
-            format!("arm.links[{i}]")
-        } else {
-            "arm.tool".to_string()
-        };
-        c.positive(&format!("{name}.length_m"), l.length_m)?;
-        c.positive(&format!("{name}.mass_kg"), l.mass_kg)?;
-        c.positive(&format!("{name}.radius_m"), l.radius_m)?;
-    }
+    let joints = rover.layout.arm.count;
     per_joint(
         &c,
         "arm.joint_targets_deg",
@@ -114,24 +81,13 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     c.positive("contact.stiffness_n_per_m", s.contact.stiffness_n_per_m)?;
     c.non_negative("contact.damping_ns_per_m", s.contact.damping_ns_per_m)?;
 
-    let chassis_mass = r.total_mass_kg - non_chassis_mass_kg(r, a);
-    if chassis_mass <= 0.0 {
-        return Err(c.custom(
-            "rover.total_mass_kg",
-            r.total_mass_kg,
-            &format!(
-                "is not more than the wheels, rockers, bogies, arm and tool ({:.2} kg)",
-                non_chassis_mass_kg(r, a)
-            ),
-        ));
-    }
     let soil_law = |field: &str, spec: &crate::soil::SoilSpec| {
         let soil = spec
             .compile()
             .map_err(|e| c.custom(field, format!("{spec:?}"), &e.to_string()))?;
         let wheel = WheelSoil {
-            radius_m: r.wheel_radius_m,
-            width_m: r.wheel_width_m,
+            radius_m: rover.wheel_radius_m,
+            width_m: rover.wheel_width_m,
             contact_angle: s.soil_contact_angle,
         };
         wheel.validate(&soil).map_err(|e| {
@@ -166,22 +122,22 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             law: soil_law(&format!("{field}.soil"), &region.soil)?,
         });
     }
-    super::plausibility::check(s, &c)?;
+    super::plausibility::check(s, &c, &rover)?;
 
-    let layout = layout(r, a, chassis_mass);
+    let layout = rover;
     let mut terrain = build_terrain(s, &c)?;
     let gravity = DVec3::new(0.0, 0.0, -s.gravity_mps2);
     // Rest the rover on the ground with each wheel sunk by its share of the normal load.
     let wheel_count = layout.wheels.len() as f64;
     let level_sinkage =
-        r.total_mass_kg * s.gravity_mps2 / wheel_count / s.contact.stiffness_n_per_m;
+        layout.total_mass_kg * s.gravity_mps2 / wheel_count / s.contact.stiffness_n_per_m;
     let wheels_xy: Vec<DVec2> = layout.wheel_centers.iter().map(|w| w.truncate()).collect();
     let placement = place_on(
         &mut terrain,
-        r.heading_deg.to_radians(),
+        layout.heading_deg.to_radians(),
         &wheels_xy,
         &layout.layout.wheel_names,
-        r.wheel_radius_m,
+        layout.wheel_radius_m,
         layout.chassis_com,
         level_sinkage,
         &c,
@@ -212,7 +168,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     };
     let mut placement_q = [0.0; crate::dynamics::MAX_DOFS];
     placement_q[arm_joints.dof(0)..arm_joints.dof(joints)].copy_from_slice(&targets_rad[..joints]);
-    let arm_points = arm_points(a, &layout.tool, &layout.arm_bodies);
+    let arm_points = layout.arm_points.clone();
     check_placement(
         &c,
         a,
@@ -235,7 +191,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             tip: layout.tool.tip,
             tool_axis: layout.tool.axis,
             arm: arm_joints,
-            bogies: if r.wheels == 6 { 2 } else { 0 },
+            bogies: layout.layout.arm.first_dof - 1,
             placement,
             placement_q,
             targets_rad,

@@ -3,12 +3,13 @@
 mod arm;
 pub mod arm_ground;
 mod compile;
+mod description;
+mod family;
 mod ik;
 pub mod layout;
 mod limits;
 pub mod plausibility;
 mod rock;
-mod rover;
 mod soil_map;
 pub mod terrain;
 mod validate;
@@ -17,9 +18,9 @@ pub use arm::{PRESS_ON_S, anchor_to_start};
 pub use compile::{compile, force_point};
 pub use layout::Layout;
 
+pub use family::wheel_names as family_wheel_names;
 pub use limits::Limits;
 pub use rock::{Rock, RockShape, RockTouch};
-pub use rover::{non_chassis_mass_kg, wheel_names};
 pub use soil_map::{SoilMap, SoilRegion};
 pub use terrain::{Surface, Terrain};
 pub use validate::Checker;
@@ -228,5 +229,28 @@ impl Model {
     #[inline]
     pub fn traction_at(&self, p: DVec3) -> &TractionLaw {
         self.soil_map.at(p).unwrap_or(&self.traction)
+    }
+}
+
+/// Mass of everything but the chassis of the scenario's rover, kg: the lightest rover that can be built
+/// from it has this plus a chassis. `None` for a rover file not read yet.
+pub fn non_chassis_mass_kg(s: &crate::scenario::Scenario) -> Option<f64> {
+    match &s.rover {
+        crate::scenario::Rover::Family(r) => Some(family::family_non_chassis_mass_kg(r, &s.arm)),
+        crate::scenario::Rover::Tree { description, .. } => {
+            Some(description::non_chassis_mass_kg(description))
+        }
+        _ => None,
+    }
+}
+
+/// The wheel names of the scenario's rover; `None` for a rover file not read yet.
+pub fn wheel_names(rover: &crate::scenario::Rover) -> Option<Vec<String>> {
+    match rover {
+        crate::scenario::Rover::Family(r) => Some(family::wheel_names(r)),
+        crate::scenario::Rover::Tree { description, .. } => {
+            Some(description.wheels.iter().map(|w| w.name.clone()).collect())
+        }
+        _ => None,
     }
 }

@@ -16,6 +16,7 @@
 //!
 //! The coring tool's own bounds (rpm, sub-steps, mount stability) are in `corer::validate`.
 
+use super::family::RoverLayout;
 use super::validate::Checker;
 use crate::number::shown;
 use crate::scenario::{Scenario, ScenarioError};
@@ -70,9 +71,9 @@ pub fn run_ticks(duration_s: f64, tick_rate_hz: u32) -> Result<u64, String> {
     Ok(ticks as u64)
 }
 
-/// Checks the plant's bounds in the table above (the duration belongs to the run script). `c` names
-/// the file.
-pub fn check(s: &Scenario, c: &Checker) -> Result<(), ScenarioError> {
+/// Checks the plant's bounds in the table above (the duration belongs to the run script) for the
+/// scenario `s` and its laid-out rover. `c` names the file.
+pub fn check(s: &Scenario, c: &Checker, rover: &RoverLayout) -> Result<(), ScenarioError> {
     if s.tick_rate_hz > MAX_TICK_RATE_HZ {
         return Err(c.custom(
             "tick_rate_hz",
@@ -87,28 +88,28 @@ pub fn check(s: &Scenario, c: &Checker) -> Result<(), ScenarioError> {
             &format!("must be at most {MAX_GRAVITY_MPS2} m/s² (Jupiter's is 24.8)"),
         ));
     }
-    let r = &s.rover;
-    if r.total_mass_kg > MAX_TOTAL_MASS_KG {
+    if rover.total_mass_kg > MAX_TOTAL_MASS_KG {
         return Err(c.custom(
             "rover.total_mass_kg",
-            shown(r.total_mass_kg),
+            shown(rover.total_mass_kg),
             &format!("must be at most {MAX_TOTAL_MASS_KG} kg (Curiosity is 899 kg)"),
         ));
     }
-    if !(MIN_WHEEL_RADIUS_M..=MAX_WHEEL_RADIUS_M).contains(&r.wheel_radius_m) {
+    if !(MIN_WHEEL_RADIUS_M..=MAX_WHEEL_RADIUS_M).contains(&rover.wheel_radius_m) {
         return Err(c.custom(
-            "rover.wheel_radius_m",
-            shown(r.wheel_radius_m),
+            rover.wheel_radius_field,
+            shown(rover.wheel_radius_m),
             &format!(
                 "must be in [{MIN_WHEEL_RADIUS_M}, {MAX_WHEEL_RADIUS_M}] m (planetary rover wheels)"
             ),
         ));
     }
-    // Each wheel carries a sixth of the weight normal to the ground at rest.
+    // Each wheel carries its share of the weight normal to the ground at rest.
+    let wheels = rover.wheels.len() as f64;
     let wheel_load_n =
-        r.total_mass_kg * s.gravity_mps2 * s.terrain.slope_deg.to_radians().cos() / 6.0;
+        rover.total_mass_kg * s.gravity_mps2 * s.terrain.slope_deg.to_radians().cos() / wheels;
     let sinkage_m = wheel_load_n / s.contact.stiffness_n_per_m;
-    if sinkage_m > MAX_SINKAGE_FRACTION * r.wheel_radius_m {
+    if sinkage_m > MAX_SINKAGE_FRACTION * rover.wheel_radius_m {
         return Err(c.custom(
             "contact.stiffness_n_per_m",
             shown(s.contact.stiffness_n_per_m),
@@ -116,11 +117,11 @@ pub fn check(s: &Scenario, c: &Checker) -> Result<(), ScenarioError> {
                 "sinks each wheel {sinkage_m:.3e} m under its {} N share of the weight, more than \
                  {MAX_SINKAGE_FRACTION} of the {} m wheel radius; stiffen the contact",
                 shown(wheel_load_n),
-                shown(r.wheel_radius_m)
+                shown(rover.wheel_radius_m)
             ),
         ));
     }
-    let share_kg = r.total_mass_kg / 6.0;
+    let share_kg = rover.total_mass_kg / wheels;
     let (spring, k) = if s.friction.grip_n_per_m > s.contact.stiffness_n_per_m {
         ("friction.grip_n_per_m", s.friction.grip_n_per_m)
     } else {

@@ -44,7 +44,7 @@ pub fn likely_cause(model: &Model, state: &State) -> String {
             shown(applied / weight)
         );
     }
-    let share_kg = model.mass_kg() / 6.0;
+    let share_kg = model.mass_kg() / model.wheels.len() as f64;
     let (name, k) = if model.friction.grip_n_per_m > model.contact.stiffness_n_per_m {
         ("friction.grip_n_per_m", model.friction.grip_n_per_m)
     } else {

@@ -7,18 +7,26 @@
 mod arm_control;
 mod error;
 mod list;
+mod rover_description;
+mod rover_source;
 mod spec;
 mod terrain_spec;
 mod tool_file;
+mod urdf;
+mod urdf_source;
 
 pub use arm_control::*;
 pub use error::ScenarioError;
+pub use rover_description::*;
+pub use rover_source::Rover;
 pub use spec::*;
 pub use terrain_spec::{
     CraterSpec, DemSource, GeneratedSpec, HeightFieldSpec, SoilRegionSpec, SurfaceSpec,
     TerrainRockShape, TerrainRockSpec,
 };
 pub use tool_file::{load_tool, parse_tool};
+pub use urdf::read as read_urdf;
+pub use urdf_source::UrdfSource;
 
 use std::path::Path;
 
@@ -58,11 +66,50 @@ pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
     })
 }
 
-/// Reads and parses a scenario file. Syntax errors and unknown fields carry the file, line and column.
+/// Reads and parses a scenario file, and the rover file it names (`rover: File(..)` or `Urdf(..)`,
+/// relative to the scenario's folder). Syntax errors and unknown fields carry the file, line and
+/// column.
 pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-    let mut s = parse(&read_text(path)?, &path.display().to_string())?;
+    let file = path.display().to_string();
+    let mut s = parse(&read_text(path)?, &file)?;
     s.base_dir = path.parent().map(Path::to_path_buf);
+    read_rover(&mut s, &file)?;
     Ok(s)
+}
+
+/// Reads the rover file `s` names, if it names one, into an in-memory description (relative to
+/// `s.base_dir`); `file` is the scenario's name for messages.
+pub fn read_rover(s: &mut Scenario, file: &str) -> Result<(), ScenarioError> {
+    let at = |p: &Path| match &s.base_dir {
+        Some(dir) if p.is_relative() => dir.join(p),
+        _ => p.to_path_buf(),
+    };
+    let unread = |field: &str, e: ScenarioError| ScenarioError::Invalid {
+        file: file.to_string(),
+        field: field.to_string(),
+        value: format!("{:?}", s.rover),
+        reason: e.to_string(),
+    };
+    let (description, from) = match &s.rover {
+        Rover::File(p) => {
+            let path = at(p);
+            let from = path.display().to_string();
+            let text = read_text(&path).map_err(|e| unread("rover", e))?;
+            (from_ron::<RoverDescription>(&text, &from)?, from)
+        }
+        Rover::Urdf(source) => {
+            let path = at(&source.path);
+            let from = path.display().to_string();
+            let text = read_text(&path).map_err(|e| unread("rover.path", e))?;
+            (urdf::read(&text, &from, source)?, from)
+        }
+        Rover::Family(_) | Rover::Tree { .. } => return Ok(()),
+    };
+    s.rover = Rover::Tree {
+        description: Box::new(description),
+        file: Some(from),
+    };
+    Ok(())
 }
 
 /// Parses scenario text; `file` names it in errors.

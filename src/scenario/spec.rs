@@ -22,7 +22,10 @@ pub struct Scenario {
     /// A wheel counts as slipped once its accumulated sliding (beyond elastic stick) exceeds this, m.
     pub slip_threshold_m: f64,
     pub terrain: TerrainSpec,
-    pub rover: RoverSpec,
+    /// The rover: the rocker-bogie family's parameters (Rocky 8 by default; every field of
+    /// [`RoverSpec`]), a tree description inline or `File("..")`, or `Urdf(..)` (see
+    /// `scenario::Rover`).
+    pub rover: super::Rover,
     pub arm: ArmSpec,
     pub friction: FrictionSpec,
     pub contact: ContactSpec,
@@ -65,7 +68,7 @@ impl Default for Scenario {
             duration_s: 3.0,
             slip_threshold_m: 5.0e-3,
             terrain: TerrainSpec::default(),
-            rover: RoverSpec::default(),
+            rover: super::Rover::default(),
             arm: ArmSpec::default(),
             friction: FrictionSpec::default(),
             contact: ContactSpec::default(),
@@ -86,7 +89,7 @@ impl Default for Scenario {
 /// the chassis centre. Six wheels (Rocky 8): a rocker each side with the front wheel and a bogie with
 /// the middle and rear ones; four wheels: a rocker each side with the front and rear wheels (the same
 /// footprint, no bogies). Either way the two rockers are coupled by the differential.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, serde::Serialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct RoverSpec {
     /// Number of wheels: 6 (rocker-bogie) or 4 (rockers only).

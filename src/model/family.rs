@@ -8,22 +8,23 @@
 //! middle and rear wheels. Four wheels: each rocker carries the front and the rear wheel, no bogies.
 //! Either way the rockers are coupled by the differential (`rocker_r = −rocker_l`), one coordinate.
 
-use super::layout::{ArmJoints, Layout};
+use super::layout::{ArmJoints, Layout, MAX_ARM_JOINTS, MIN_ARM_JOINTS};
+use super::validate::Checker;
 use super::{Body, BodyRole, ToolBody, VisualShape, Wheel};
 use crate::dynamics::{DynBody, Tree};
 use crate::math::{DMat3, DVec3, Pose};
-use crate::scenario::{ArmSpec, LinkSpec, RoverSpec};
+use crate::scenario::{ArmSpec, LinkSpec, RoverSpec, ScenarioError};
 
 /// Mass, centre of mass and inertia about that centre.
 #[derive(Clone, Copy)]
-struct MassProps {
-    mass: f64,
-    com: DVec3,
-    inertia: DMat3,
+pub(super) struct MassProps {
+    pub(super) mass: f64,
+    pub(super) com: DVec3,
+    pub(super) inertia: DMat3,
 }
 
 impl MassProps {
-    fn point_masses(mass: f64, points: &[DVec3]) -> Self {
+    pub(super) fn point_masses(mass: f64, points: &[DVec3]) -> Self {
         let each = mass / points.len() as f64;
         let parts: Vec<MassProps> = points
             .iter()
@@ -36,7 +37,7 @@ impl MassProps {
         Self::combine(&parts)
     }
 
-    fn cylinder(mass: f64, com: DVec3, axis: DVec3, radius: f64, length: f64) -> Self {
+    pub(super) fn cylinder(mass: f64, com: DVec3, axis: DVec3, radius: f64, length: f64) -> Self {
         let axial = 0.5 * mass * radius * radius;
         let perp = mass * (3.0 * radius * radius + length * length) / 12.0;
         let a = axis.normalize();
@@ -45,7 +46,7 @@ impl MassProps {
         Self { mass, com, inertia }
     }
 
-    fn boxed(mass: f64, com: DVec3, size: [f64; 3]) -> Self {
+    pub(super) fn boxed(mass: f64, com: DVec3, size: [f64; 3]) -> Self {
         let [x, y, z] = size.map(|s| s * s);
         let d = DVec3::new(y + z, x + z, x + y) * (mass / 12.0);
         Self {
@@ -56,7 +57,7 @@ impl MassProps {
     }
 
     /// Parallel-axis sum.
-    fn combine(parts: &[MassProps]) -> Self {
+    pub(super) fn combine(parts: &[MassProps]) -> Self {
         let mass: f64 = parts.iter().map(|p| p.mass).sum();
         let com = parts.iter().map(|p| p.com * p.mass).sum::<DVec3>() / mass;
         let mut inertia = DMat3::ZERO;
@@ -69,9 +70,18 @@ impl MassProps {
     }
 }
 
-/// Everything `compile` needs from the geometry.
+/// Everything `compile` needs from the geometry, whichever way the rover was described.
 pub struct RoverLayout {
     pub tree: Tree,
+    /// Total mass, kg (as the scenario states it: the family's `rover.total_mass_kg`).
+    pub total_mass_kg: f64,
+    /// Yaw about the terrain normal where the scenario stands the rover, degrees.
+    pub heading_deg: f64,
+    /// Radius and width of the wheels (one size for all), m.
+    pub wheel_radius_m: f64,
+    pub wheel_width_m: f64,
+    /// The field that states the wheel radius (for messages).
+    pub wheel_radius_field: &'static str,
     pub bodies: Vec<Body>,
     pub wheels: Vec<Wheel>,
     pub tool: ToolBody,
@@ -84,10 +94,85 @@ pub struct RoverLayout {
     pub tool_dyn_body: usize,
     /// Dynamic body of each arm link, base to tool.
     pub arm_bodies: Vec<usize>,
+    /// The arm's points kept out of the ground, the tool tip last.
+    pub arm_points: Vec<super::arm_ground::ArmPoint>,
+}
+
+/// Validates the family's fields in `r` and the arm's in `a` and lays the member out.
+pub fn compile_family(
+    c: &Checker,
+    r: &RoverSpec,
+    a: &ArmSpec,
+) -> Result<RoverLayout, ScenarioError> {
+    if r.wheels != 4 && r.wheels != 6 {
+        return Err(c.custom(
+            "rover.wheels",
+            r.wheels,
+            "the rocker-bogie family has 6 wheels (rocker and bogie each side) or 4 (a rocker each side)",
+        ));
+    }
+    c.positive("rover.total_mass_kg", r.total_mass_kg)?;
+    c.finite("rover.heading_deg", r.heading_deg)?;
+    c.positive("rover.wheel_radius_m", r.wheel_radius_m)?;
+    c.positive("rover.wheel_width_m", r.wheel_width_m)?;
+    c.positive("rover.wheel_mass_kg", r.wheel_mass_kg)?;
+    c.positive("rover.wheel_spacing_m", r.wheel_spacing_m)?;
+    c.positive("rover.track_half_m", r.track_half_m)?;
+    c.positive("rover.rocker_mass_kg", r.rocker_mass_kg)?;
+    c.positive("rover.bogie_mass_kg", r.bogie_mass_kg)?;
+    c.positive("rover.rocker_pivot_height_m", r.rocker_pivot_height_m)?;
+    c.positive("rover.bogie_pivot_height_m", r.bogie_pivot_height_m)?;
+    c.positive("rover.chassis_height_m", r.chassis_height_m)?;
+    for (i, v) in r.chassis_size_m.iter().enumerate() {
+        c.positive(&format!("rover.chassis_size_m[{i}]"), *v)?;
+    }
+    if r.track_half_m <= 0.5 * r.wheel_width_m + 0.025 {
+        return Err(c.custom(
+            "rover.track_half_m",
+            r.track_half_m,
+            "leaves no room for the rocker inside the wheel",
+        ));
+    }
+    for (i, v) in a.mount_m.iter().enumerate() {
+        c.finite(&format!("arm.mount_m[{i}]"), *v)?;
+    }
+    let joints = a.links.len();
+    if !(MIN_ARM_JOINTS..=MAX_ARM_JOINTS).contains(&joints) {
+        return Err(c.custom(
+            "arm.links",
+            format!("{joints} links"),
+            &format!(
+                "an arm has {MIN_ARM_JOINTS} to {MAX_ARM_JOINTS} joints, one link after each (a yaw, \
+                 pitches, a roll)"
+            ),
+        ));
+    }
+    for (i, l) in a.links.iter().chain(std::iter::once(&a.tool)).enumerate() {
+        let name = if i < joints {
+            format!("arm.links[{i}]")
+        } else {
+            "arm.tool".to_string()
+        };
+        c.positive(&format!("{name}.length_m"), l.length_m)?;
+        c.positive(&format!("{name}.mass_kg"), l.mass_kg)?;
+        c.positive(&format!("{name}.radius_m"), l.radius_m)?;
+    }
+    let chassis_mass = r.total_mass_kg - family_non_chassis_mass_kg(r, a);
+    if chassis_mass <= 0.0 {
+        return Err(c.custom(
+            "rover.total_mass_kg",
+            r.total_mass_kg,
+            &format!(
+                "is not more than the wheels, rockers, bogies, arm and tool ({:.2} kg)",
+                family_non_chassis_mass_kg(r, a)
+            ),
+        ));
+    }
+    Ok(layout(r, a, chassis_mass))
 }
 
 /// Masses of everything but the chassis, kg.
-pub fn non_chassis_mass_kg(rover: &RoverSpec, arm: &ArmSpec) -> f64 {
+pub fn family_non_chassis_mass_kg(rover: &RoverSpec, arm: &ArmSpec) -> f64 {
     let sides = 2.0;
     let bogies = if rover.wheels == 6 {
         sides * rover.bogie_mass_kg
@@ -114,7 +199,7 @@ fn arm_joint_frame(k: usize, n: usize) -> (DVec3, DVec3) {
 /// Lays out a member of the family. `chassis_mass_kg` is what the total leaves for the chassis (with
 /// mast), kg. The rover and arm sections are validated by `compile` first (wheel count 4 or 6, arm
 /// links within the supported count).
-pub fn layout(rover: &RoverSpec, arm: &ArmSpec, chassis_mass_kg: f64) -> RoverLayout {
+fn layout(rover: &RoverSpec, arm: &ArmSpec, chassis_mass_kg: f64) -> RoverLayout {
     let six = rover.wheels == 6;
     let r = rover.wheel_radius_m;
     let s = rover.wheel_spacing_m;
@@ -376,6 +461,7 @@ pub fn layout(rover: &RoverSpec, arm: &ArmSpec, chassis_mass_kg: f64) -> RoverLa
         joint_names.extend(["bogie_l".to_string(), "bogie_r".to_string()]);
     }
     joint_names.extend((0..n).map(|k| format!("joint{}", k + 1)));
+    let arm_bodies: Vec<usize> = (arm0..arm0 + n).collect();
     let tool = ToolBody {
         mass_kg: tool_props.mass,
         com: tool_props.com,
@@ -384,8 +470,14 @@ pub fn layout(rover: &RoverSpec, arm: &ArmSpec, chassis_mass_kg: f64) -> RoverLa
         tip: tip - joint[last],
         axis: DVec3::X,
     };
+    let arm_points = super::arm_ground::arm_points(arm, &tool, &arm_bodies);
     RoverLayout {
         tree: Tree::new(dyn_bodies).expect("the family builds a valid tree"),
+        total_mass_kg: rover.total_mass_kg,
+        heading_deg: rover.heading_deg,
+        wheel_radius_m: r,
+        wheel_width_m: rover.wheel_width_m,
+        wheel_radius_field: "rover.wheel_radius_m",
         bodies,
         wheels,
         tool,
@@ -402,7 +494,8 @@ pub fn layout(rover: &RoverSpec, arm: &ArmSpec, chassis_mass_kg: f64) -> RoverLa
         chassis_com,
         wheel_centers,
         tool_dyn_body,
-        arm_bodies: (arm0..arm0 + n).collect(),
+        arm_points,
+        arm_bodies,
     }
 }
 
