@@ -1,0 +1,1 @@
+//! URDF rovers (written by the URDF work).
