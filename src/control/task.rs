@@ -140,17 +140,21 @@ impl TaskSpace {
 
     /// The inertia a secondary task with joint rows `rows` (its Jacobian's columns per joint) presents
     /// in the null space of the tip task: `Λ₂ = (J₂·N·M⁻¹·J₂ᵀ)⁺` (Khatib 1987, §6; `N·M⁻¹` is
-    /// symmetric), directions it cannot move dropped.
+    /// symmetric), directions it cannot move dropped — measured against the task's mobility without
+    /// the projection, so an arm with no joints left over for it (three task joints, all the tip's)
+    /// gets no secondary task rather than the inverse of rounding noise.
     pub fn secondary_lambda(&self, rows: &ArmArray<DVec3>, n: &ArmMat) -> DMat3 {
         let count = self.arm.count;
         let mut inv = DMat3::ZERO;
+        let mut free_trace = 0.0;
         for j in 0..count {
             for k in 0..count {
                 let nm: f64 = (0..count).map(|i| n[j][i] * self.minv[i][k]).sum();
                 inv += outer(rows[j], rows[k]) * nm;
+                free_trace += rows[j].dot(rows[k]) * self.minv[j][k];
             }
         }
-        pseudo_inverse_sym(inv)
+        pseudo_inverse_sym_above(inv, 1e-9 * free_trace)
     }
 }
 
@@ -179,6 +183,11 @@ fn inverse_spd(a: &ArmMat, n: usize) -> ArmMat {
 /// Pseudo-inverse of a symmetric positive semi-definite 3×3 matrix: eigenvalues below 1e-9 of the
 /// largest (directions the joints cannot move the tip in) are dropped. Cyclic Jacobi rotations.
 pub fn pseudo_inverse_sym(a: DMat3) -> DMat3 {
+    pseudo_inverse_sym_above(a, 0.0)
+}
+
+/// [`pseudo_inverse_sym`], also dropping eigenvalues at or below `floor`.
+fn pseudo_inverse_sym_above(a: DMat3, floor: f64) -> DMat3 {
     let mut m = a.to_cols_array_2d();
     let mut v = DMat3::IDENTITY.to_cols_array_2d();
     for _ in 0..12 {
@@ -214,7 +223,7 @@ pub fn pseudo_inverse_sym(a: DMat3) -> DMat3 {
     let largest = m[0][0].max(m[1][1]).max(m[2][2]);
     let mut out = DMat3::ZERO;
     for i in 0..3 {
-        if m[i][i] > 1e-9 * largest && m[i][i] > 0.0 {
+        if m[i][i] > 1e-9 * largest && m[i][i] > 0.0 && m[i][i] > floor {
             // Columns of glam's column-major array are the eigenvectors' components by row index.
             let e = DVec3::new(v[0][i], v[1][i], v[2][i]);
             out += outer(e, e) / m[i][i];
