@@ -5,4 +5,8 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod arm4;
+mod errors;
+mod four_wheels;
+mod reference;
 mod urdf;
