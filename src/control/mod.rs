@@ -70,9 +70,9 @@ pub trait Controller {
 #[derive(Clone, Debug)]
 pub enum ArmController {
     /// Joint-space PD about fixed set-points with gravity compensation.
-    JointPd(JointPd),
-    /// Operational-space control of the tool tip and axis, force control of the preload (boxed: it is
-    /// larger than the joint PD; the tick only reads it).
+    JointPd(Box<JointPd>),
+    /// Operational-space control of the tool tip and axis, force control of the preload. (Both boxed:
+    /// their per-joint arrays are sized for the largest arm; the tick only reads them.)
     Osc(Box<Osc>),
 }
 

@@ -99,14 +99,14 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
         None => None,
     };
     let controller = match &a.controller {
-        ControllerSpec::JointPd => ArmController::JointPd(JointPd {
+        ControllerSpec::JointPd => ArmController::JointPd(Box::new(JointPd {
             arm: ctx.arm,
             targets_rad: ctx.targets_rad,
             kp,
             kd,
             torque_limit_nm,
             gravity_compensation: a.gravity_compensation,
-        }),
+        })),
         ControllerSpec::Osc(o) => {
             let preload = match (o.preload_n, &s.tool) {
                 (Some(p), _) => c.non_negative("arm.controller.preload_n", p)?,

@@ -8,7 +8,7 @@ use super::description::compile_description;
 use super::family::compile_family;
 use super::ik::{self, IkArm};
 use super::layout::{Layout, MAX_ARM_JOINTS};
-use super::terrain::{build_terrain, place_on};
+use super::terrain::{Footprint, build_terrain, place_on};
 use super::validate::Checker;
 use super::{Contact, ForcePoint, Friction, Model, SoilMap, SoilRegion, TractionLaw};
 use crate::control::ArmArray;
@@ -135,9 +135,11 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     let placement = place_on(
         &mut terrain,
         layout.heading_deg.to_radians(),
-        &wheels_xy,
-        &layout.layout.wheel_names,
-        layout.wheel_radius_m,
+        &Footprint {
+            wheels_xy: &wheels_xy,
+            names: &layout.layout.wheel_names,
+            radius_m: layout.wheel_radius_m,
+        },
         layout.chassis_com,
         level_sinkage,
         &c,

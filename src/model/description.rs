@@ -28,6 +28,19 @@ struct Placed {
     rover: DVec3,
 }
 
+/// A rigid group: the description body on its moving joint (or the chassis) and what hangs fixed on
+/// it.
+#[derive(Clone, Copy)]
+struct Group {
+    body: usize,
+    /// Coordinate and ratio (`None` for the chassis).
+    dof: Option<(usize, f64)>,
+    /// Joint point in the parent group's frame, m.
+    origin: DVec3,
+    /// Unit joint axis.
+    axis: DVec3,
+}
+
 /// Compiles `d`; `c` names its file.
 pub fn compile_description(
     c: &Checker,
@@ -50,14 +63,14 @@ pub fn compile_description(
     // Revolute joints: names and which coordinate each gets (suspension first, then the arm's).
     let mut revolute: HashMap<&str, usize> = HashMap::new();
     for (i, b) in d.bodies.iter().enumerate() {
-        if let JointDescription::Revolute { name, .. } = &b.joint {
-            if revolute.insert(name.as_str(), i).is_some() {
-                return Err(c.custom(
-                    &format!("rover.bodies[{i}].joint.name"),
-                    name,
-                    "names a joint already named: joint names must be unique",
-                ));
-            }
+        if let JointDescription::Revolute { name, .. } = &b.joint
+            && revolute.insert(name.as_str(), i).is_some()
+        {
+            return Err(c.custom(
+                &format!("rover.bodies[{i}].joint.name"),
+                name,
+                "names a joint already named: joint names must be unique",
+            ));
         }
     }
     let arm = &d.arm;
@@ -85,11 +98,11 @@ pub fn compile_description(
     let mut dof_of: HashMap<usize, usize> = HashMap::new();
     let mut joint_names = Vec::new();
     for (i, b) in d.bodies.iter().enumerate() {
-        if let JointDescription::Revolute { name, .. } = &b.joint {
-            if !arm_bodies_desc.contains(&i) {
-                dof_of.insert(i, joint_names.len());
-                joint_names.push(name.clone());
-            }
+        if let JointDescription::Revolute { name, .. } = &b.joint
+            && !arm_bodies_desc.contains(&i)
+        {
+            dof_of.insert(i, joint_names.len());
+            joint_names.push(name.clone());
         }
     }
     let first_arm_dof = joint_names.len();
@@ -107,7 +120,7 @@ pub fn compile_description(
 
     // Rigid groups, in body order: the chassis, then every body on a moving joint.
     let mut placed: Vec<Placed> = Vec::with_capacity(d.bodies.len());
-    let mut groups: Vec<(usize, Option<(usize, f64)>, DVec3, DVec3)> = Vec::new(); // body, dof, origin, axis
+    let mut groups: Vec<Group> = Vec::new();
     for (i, b) in d.bodies.iter().enumerate() {
         let f = format!("rover.bodies[{i}].joint");
         if i == 0 {
@@ -116,7 +129,12 @@ pub fn compile_description(
                 offset: DVec3::ZERO,
                 rover: chassis_origin,
             });
-            groups.push((0, None, DVec3::ZERO, DVec3::ZERO));
+            groups.push(Group {
+                body: 0,
+                dof: None,
+                origin: DVec3::ZERO,
+                axis: DVec3::ZERO,
+            });
             continue;
         }
         let parent = placed[names.parent[i]];
@@ -178,7 +196,12 @@ pub fn compile_description(
                     offset: DVec3::ZERO,
                     rover,
                 });
-                groups.push((i, Some((dof, ratio)), parent.offset + origin, axis));
+                groups.push(Group {
+                    body: i,
+                    dof: Some((dof, ratio)),
+                    origin: parent.offset + origin,
+                    axis,
+                });
             }
         }
     }
@@ -229,7 +252,16 @@ pub fn compile_description(
         }
     }
     let mut dyn_bodies = Vec::with_capacity(groups.len());
-    for (g, &(body, dof, origin, axis)) in groups.iter().enumerate() {
+    for (
+        g,
+        &Group {
+            body,
+            dof,
+            origin,
+            axis,
+        },
+    ) in groups.iter().enumerate()
+    {
         let m = match parts[g].as_slice() {
             [] => MassProps {
                 mass: 0.0,
@@ -239,7 +271,7 @@ pub fn compile_description(
             [one] => *one,
             many => MassProps::combine(many),
         };
-        if !(m.mass > 0.0) {
+        if m.mass <= 0.0 {
             return Err(c.custom(
                 &format!("rover.bodies[{body}].mass"),
                 m.mass,

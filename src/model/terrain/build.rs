@@ -209,21 +209,30 @@ fn top_z(terrain: &Terrain, xy: DVec2) -> Option<f64> {
     )
 }
 
-/// Places the rover (heading `heading_rad`, wheels at rover-frame `wheels_xy` m, radius `radius_m` m,
-/// chassis centre of mass at rover-frame `chassis_com` m) with each wheel's rim down to the ground or
-/// a rock and the highest one sunk by `sinkage_m` (m, on level ground); sets the terrain's reference
-/// plane to the least-squares plane through the ground under the wheels. Refused when a wheel is off
-/// the terrain.
+/// Where the rover's wheels stand, in the rover frame.
+pub struct Footprint<'a> {
+    /// Wheel centres' horizontal positions, m.
+    pub wheels_xy: &'a [DVec2],
+    /// Their names, for messages.
+    pub names: &'a [String],
+    /// Wheel radius, m.
+    pub radius_m: f64,
+}
+
+/// Places the rover (heading `heading_rad`, its wheels at `footprint`, chassis centre of mass at
+/// rover-frame `chassis_com` m) with each wheel's rim down to the ground or a rock and the highest one
+/// sunk by `sinkage_m` (m, on level ground); sets the terrain's reference plane to the least-squares
+/// plane through the ground under the wheels. Refused when a wheel is off the terrain.
 pub fn place_on(
     terrain: &mut Terrain,
     heading_rad: f64,
-    wheels_xy: &[DVec2],
-    wheel_names: &[String],
-    radius_m: f64,
+    footprint: &Footprint,
     chassis_com: DVec3,
     sinkage_m: f64,
     c: &Checker,
 ) -> Result<Pose, ScenarioError> {
+    let (wheels_xy, wheel_names, radius_m) =
+        (footprint.wheels_xy, footprint.names, footprint.radius_m);
     let yaw = DQuat::from_rotation_z(heading_rad);
     if terrain.is_bare_plane() {
         let sinkage = sinkage_m * terrain.slope_rad.cos();
