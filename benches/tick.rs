@@ -1,6 +1,6 @@
 //! Cost of one 1 ms physics tick of the default scenario (target ≤ 30 µs on one core), at rest and
-//! while a push slides the rover; with the tool in the loop; and under the operational-space
-//! controller on the rock face (target ≤ 10 µs).
+//! while a push slides the rover; the four-wheel rover at rest; with the tool in the loop; and under the
+//! operational-space controller on the rock face (target ≤ 10 µs).
 
 mod common;
 
@@ -19,6 +19,17 @@ fn bench(c: &mut Criterion) {
     let mut none: Vec<Box<dyn ForceSource>> = Vec::new();
     c.bench_function("tick/rest", |b| {
         b.iter(|| tick_once(black_box(&model), &mut state, &mut none).expect("tick"))
+    });
+
+    // The four-wheel member of the family at rest: a 12-coordinate tree with four wheel contacts.
+    let Prepared {
+        model: four,
+        start: four_start,
+        ..
+    } = bundled("rocky8_4wheel_flat.ron");
+    let mut four_state = four_start;
+    c.bench_function("tick/rest_4wheel", |b| {
+        b.iter(|| tick_once(black_box(&four), &mut four_state, &mut none).expect("tick"))
     });
 
     let push = Push {
