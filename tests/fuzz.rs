@@ -1,5 +1,6 @@
 //! Fuzz test (issue 12): seeded and bounded. `proptest` generates cases that mutate the bundled
-//! scenarios (`assets/scenarios/*.ron` and the all-defaults `()`) — numbers replaced by extreme values,
+//! scenarios (`assets/scenarios/*.ron`, the all-defaults `()` and the rover descriptions of
+//! `assets/rovers/` given inline) — numbers replaced by extreme values,
 //! fields injected, bytes deleted or inserted — and the command-line arguments of `run`, `render`,
 //! `tool` and `traction`; each case runs the real `coresim` binary under a per-case time limit.
 //!
@@ -729,6 +730,15 @@ fn mutated_scenarios_and_arguments_never_panic_hang_lie_or_lose_files() {
     bases.sort();
     assert!(bases.len() >= 8, "the bundled scenarios are found");
     bases.push(("(defaults)".into(), "()".into()));
+    // Rover descriptions, inline, so their numbers are mutated too (the scenarios that name a rover
+    // file are copied away from it and exercise the refusal of a file that is not there).
+    for rover in ["rocky8.ron"] {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("assets/rovers")
+            .join(rover);
+        let text = std::fs::read_to_string(&path).unwrap();
+        bases.push((format!("rover {rover}"), format!("Scenario(rover: {text})")));
+    }
 
     let root = common::scratch("fuzz");
     let mut seed_bytes = [0u8; 32];

@@ -89,14 +89,7 @@ fn rover_frame_com(p: &Prepared) -> DVec3 {
         &[0.0; coresim::dynamics::MAX_NV],
         &mut kin,
     );
-    let com: DVec3 = model
-        .tree
-        .bodies
-        .iter()
-        .zip(kin.com)
-        .map(|(b, c)| c * b.mass_kg)
-        .sum::<DVec3>()
-        / model.mass_kg();
+    let com = coresim::dynamics::center_of_mass(&model.tree, &kin);
     p.start.base.rotation.inverse() * com
 }
 

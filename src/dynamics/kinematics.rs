@@ -41,6 +41,16 @@ impl Default for Kinematics {
     }
 }
 
+/// The centre of mass of the whole tree at the kinematics `kin`, m, world.
+pub fn center_of_mass(tree: &Tree, kin: &Kinematics) -> DVec3 {
+    tree.bodies
+        .iter()
+        .zip(&kin.com)
+        .map(|(b, c)| *c * b.mass_kg)
+        .sum::<DVec3>()
+        / tree.mass_kg()
+}
+
 /// Computes `out` from the chassis pose, the joint angles `q` (rad) and the generalised velocity `v`.
 pub fn forward(tree: &Tree, base: &Pose, q: &Coords, v: &Vector, out: &mut Kinematics) {
     let v_lin = DVec3::new(v[0], v[1], v[2]);

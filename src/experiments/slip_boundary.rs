@@ -8,7 +8,7 @@
 use glam::DVec2;
 
 use super::outcome::{ExperimentError, Outcome, run_for};
-use crate::dynamics::{Kinematics, forward};
+use crate::dynamics::{Kinematics, center_of_mass, forward};
 use crate::math::DVec3;
 use crate::model::ForcePoint;
 use crate::runtime::{ForceSource, Prepared, Push, ScriptedPush, prepare};
@@ -136,14 +136,7 @@ pub fn quasi_static_limit(
         .collect();
     let mut kin = Kinematics::default();
     forward(&model.tree, &state.base, &state.q, &state.v, &mut kin);
-    let com = model
-        .tree
-        .bodies
-        .iter()
-        .zip(&kin.com)
-        .map(|(b, c)| *c * b.mass_kg)
-        .sum::<DVec3>()
-        / model.mass_kg();
+    let com = center_of_mass(&model.tree, &kin);
     let weight = model.gravity * model.mass_kg();
     let dead = DeadLoad {
         point: plane(com),

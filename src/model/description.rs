@@ -41,23 +41,29 @@ struct Group {
     axis: DVec3,
 }
 
+/// A vector field, each component finite.
+fn vec3(c: &Checker, field: &str, v: [f64; 3]) -> Result<DVec3, ScenarioError> {
+    for (i, x) in v.iter().enumerate() {
+        c.finite(&format!("{field}[{i}]"), *x)?;
+    }
+    Ok(DVec3::from_array(v))
+}
+
+/// A direction field: finite and not zero, normalised.
+fn unit(c: &Checker, field: &str, v: [f64; 3]) -> Result<DVec3, ScenarioError> {
+    vec3(c, field, v)?
+        .try_normalize()
+        .ok_or_else(|| c.custom(field, format!("{v:?}"), "must not be zero"))
+}
+
 /// Compiles `d`; `c` names its file.
 pub fn compile_description(
     c: &Checker,
     d: &RoverDescription,
 ) -> Result<RoverLayout, ScenarioError> {
     let names = body_index(c, d)?;
-    let v3 = |field: &str, v: [f64; 3]| -> Result<DVec3, ScenarioError> {
-        for (i, x) in v.iter().enumerate() {
-            c.finite(&format!("{field}[{i}]"), *x)?;
-        }
-        Ok(DVec3::from_array(v))
-    };
-    let unit = |field: &str, v: [f64; 3]| -> Result<DVec3, ScenarioError> {
-        v3(field, v)?
-            .try_normalize()
-            .ok_or_else(|| c.custom(field, format!("{v:?}"), "must not be zero"))
-    };
+    let v3 = |field: &str, v: [f64; 3]| vec3(c, field, v);
+    let unit = |field: &str, v: [f64; 3]| unit(c, field, v);
     let chassis_origin = v3("rover.chassis_origin_m", d.chassis_origin_m)?;
 
     // Revolute joints: names and which coordinate each gets (suspension first, then the arm's).
@@ -577,12 +583,7 @@ fn body_index<'a>(c: &Checker, d: &'a RoverDescription) -> Result<Names<'a>, Sce
 /// A mass part's mass, centre of mass and inertia about it, in its body's frame.
 fn mass_part(c: &Checker, field: &str, part: &MassPart) -> Result<MassProps, ScenarioError> {
     let mass = c.positive(&format!("{field}.mass_kg"), part.mass_kg())?;
-    let v3 = |name: &str, v: [f64; 3]| -> Result<DVec3, ScenarioError> {
-        for (i, x) in v.iter().enumerate() {
-            c.finite(&format!("{field}.{name}[{i}]"), *x)?;
-        }
-        Ok(DVec3::from_array(v))
-    };
+    let v3 = |name: &str, v: [f64; 3]| vec3(c, &format!("{field}.{name}"), v);
     Ok(match part {
         MassPart::Inertial {
             com_m,
@@ -634,14 +635,7 @@ fn mass_part(c: &Checker, field: &str, part: &MassPart) -> Result<MassProps, Sce
             length_m,
             ..
         } => {
-            let a = v3("axis", *axis)?;
-            if a.length() == 0.0 {
-                return Err(c.custom(
-                    &format!("{field}.axis"),
-                    format!("{axis:?}"),
-                    "must not be zero",
-                ));
-            }
+            let a = unit(c, &format!("{field}.axis"), *axis)?;
             MassProps::cylinder(
                 mass,
                 v3("center_m", *center_m)?,
@@ -669,12 +663,7 @@ fn mass_part(c: &Checker, field: &str, part: &MassPart) -> Result<MassProps, Sce
 }
 
 fn visual(c: &Checker, field: &str, v: &VisualDescription) -> Result<VisualShape, ScenarioError> {
-    let v3 = |name: &str, x: [f64; 3]| -> Result<DVec3, ScenarioError> {
-        for (i, e) in x.iter().enumerate() {
-            c.finite(&format!("{field}.{name}[{i}]"), *e)?;
-        }
-        Ok(DVec3::from_array(x))
-    };
+    let v3 = |name: &str, x: [f64; 3]| vec3(c, &format!("{field}.{name}"), x);
     Ok(match v {
         VisualDescription::Box {
             center_m,
@@ -690,13 +679,7 @@ fn visual(c: &Checker, field: &str, v: &VisualDescription) -> Result<VisualShape
             half_length_m,
         } => VisualShape::Cylinder {
             center: v3("center_m", *center_m)?,
-            axis: v3("axis", *axis)?.try_normalize().ok_or_else(|| {
-                c.custom(
-                    &format!("{field}.axis"),
-                    format!("{axis:?}"),
-                    "must not be zero",
-                )
-            })?,
+            axis: unit(c, &format!("{field}.axis"), *axis)?,
             radius: c.positive(&format!("{field}.radius_m"), *radius_m)?,
             half_length: c.positive(&format!("{field}.half_length_m"), *half_length_m)?,
         },

@@ -4,7 +4,7 @@
 //! must equal that closed form; its slip force must equal the quasi-static limit analysis; and it
 //! can take the bundled coring scenarios' min-mass searches.
 
-use coresim::dynamics::{Kinematics, MAX_NV, forward};
+use coresim::dynamics::{Kinematics, MAX_NV, center_of_mass, forward};
 use coresim::experiments::Outcome;
 use coresim::experiments::min_mass::min_mass;
 use coresim::experiments::slip_boundary::sweep;
@@ -60,14 +60,7 @@ fn rest_loads_equal_the_closed_form_statics_of_a_rocker_with_a_differential() {
         &[0.0; MAX_NV],
         &mut kin,
     );
-    let com = model
-        .tree
-        .bodies
-        .iter()
-        .zip(&kin.com)
-        .map(|(b, c)| *c * b.mass_kg)
-        .sum::<DVec3>()
-        / model.mass_kg();
+    let com = center_of_mass(&model.tree, &kin);
     let wheels = &state.snapshot.wheels;
     let x = |w: usize| wheels[w].point;
     // Rows: ΣN = W; ΣN·x = W·x_c; ΣN·y = W·y_c; the differential: τ_left = τ_right about +y, each
