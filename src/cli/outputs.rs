@@ -1,11 +1,27 @@
 //! Each subcommand's inputs and outputs as an [`OutputPlan`], checked before any work starts.
 
+use std::path::Path;
+
 use crate::output::OutputPlan;
 
-/// `coresim run`: the scenario (and a replayed record) in; record, summary, frames and video out.
+/// The scenario at `path` and the files it reads (its rover's description, its DEM) as inputs. A
+/// scenario that does not load adds only itself: loading it later reports why, before anything is
+/// written.
+fn scenario_inputs(plan: OutputPlan, path: &Path) -> OutputPlan {
+    let plan = plan.input("the scenario", Some(path));
+    match crate::scenario::load(path) {
+        Ok(s) => s
+            .input_files()
+            .iter()
+            .fold(plan, |plan, (what, file)| plan.input(what, Some(file))),
+        Err(_) => plan,
+    }
+}
+
+/// `coresim run`: the scenario and what it reads (and a replayed record) in; record, summary, frames
+/// and video out.
 pub fn run_plan(args: &super::run::Args) -> OutputPlan {
-    OutputPlan::new()
-        .input("the scenario", Some(&args.scenario))
+    scenario_inputs(OutputPlan::new(), &args.scenario)
         .input("--replay", args.replay.as_deref())
         .file("--record", args.record.as_deref())
         .file("--summary", args.summary.as_deref())
@@ -13,16 +29,12 @@ pub fn run_plan(args: &super::run::Args) -> OutputPlan {
         .frames("--frames", args.frames.as_deref(), args.overwrite)
 }
 
-/// `coresim render`: the scenario in, one still out.
+/// `coresim render`: the scenario and what it reads in, one still out.
 pub fn render_plan(args: &super::render::Args) -> OutputPlan {
-    OutputPlan::new()
-        .input("the scenario", Some(&args.scenario))
-        .file("--out", Some(&args.out))
+    scenario_inputs(OutputPlan::new(), &args.scenario).file("--out", Some(&args.out))
 }
 
-/// `coresim min-mass`: the scenario in, the JSON report out.
+/// `coresim min-mass`: the scenario and what it reads in, the JSON report out.
 pub fn min_mass_plan(args: &super::min_mass::Args) -> OutputPlan {
-    OutputPlan::new()
-        .input("the scenario", Some(&args.scenario))
-        .file("--json", args.json.as_deref())
+    scenario_inputs(OutputPlan::new(), &args.scenario).file("--json", args.json.as_deref())
 }

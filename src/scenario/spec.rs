@@ -85,6 +85,35 @@ impl Default for Scenario {
     }
 }
 
+impl Scenario {
+    /// The files the scenario reads besides itself, with what they are for messages: its rover's
+    /// description or URDF and its heightfield's DEM, relative to its folder.
+    pub fn input_files(&self) -> Vec<(&'static str, std::path::PathBuf)> {
+        let at = |p: &std::path::Path| match &self.base_dir {
+            Some(dir) if p.is_relative() => dir.join(p),
+            _ => p.to_path_buf(),
+        };
+        let mut files = Vec::new();
+        match &self.rover {
+            super::Rover::File(p) => files.push(("the rover description", at(p))),
+            super::Rover::Urdf(u) => files.push(("the rover's URDF", at(&u.path))),
+            super::Rover::Tree { file: Some(f), .. } => {
+                files.push(("the rover description", std::path::PathBuf::from(f)))
+            }
+            _ => {}
+        }
+        if let super::SurfaceSpec::HeightField(h) = &self.terrain.surface {
+            match &h.source {
+                super::DemSource::Png { path, .. } | super::DemSource::Csv { path, .. } => {
+                    files.push(("the DEM", at(std::path::Path::new(path))))
+                }
+                super::DemSource::Generated(_) => {}
+            }
+        }
+        files
+    }
+}
+
 /// The parametric rocker-bogie family. Rover frame: x forward, y left, z up, origin on the ground under
 /// the chassis centre. Six wheels (Rocky 8): a rocker each side with the front wheel and a bogie with
 /// the middle and rear ones; four wheels: a rocker each side with the front and rear wheels (the same
