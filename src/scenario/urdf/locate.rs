@@ -3,11 +3,16 @@
 //! number that does not read, an unknown joint type or shape) name no place, so the text is scanned
 //! here for the element or attribute the message points at.
 
-/// The (line, column) of the problem `message` (urdf-rs's) reports in `text`, both from 1; the
-/// `<robot>` element's place when the message points at nothing that is found.
-pub fn problem(text: &str, message: &str) -> (usize, usize) {
-    if let Some(at) = stated(message) {
-        return at;
+/// The line and column (both from 1) of the problem `message` (urdf-rs's) reports in `text`, and
+/// the message without the place or the XML reader's prefix; the first element's place when the
+/// message points at nothing that is found.
+pub fn problem(text: &str, message: &str) -> (usize, usize, String) {
+    let reason = match message.split_once("Reason: ") {
+        Some((_, reason)) => reason,
+        None => message.strip_prefix("custom: ").unwrap_or(message),
+    };
+    if let Some((line, column)) = stated(message) {
+        return (line, column, reason.to_string());
     }
     let scan = Scan::of(text);
     let offset = scan
@@ -15,7 +20,8 @@ pub fn problem(text: &str, message: &str) -> (usize, usize) {
         .or_else(|| scan.pointed_at(message))
         .or_else(|| scan.elements.first().map(|e| e.offset))
         .unwrap_or(0);
-    line_column(text, offset)
+    let (line, column) = line_column(text, offset);
+    (line, column, reason.to_string())
 }
 
 /// The place the message states (`Line: 3, Column: 7`, from the XML parser), if it states one.
