@@ -8,8 +8,9 @@
 //! `<collision>` cylinder gives its radius, width and axle, and the wheels stand the rover on the
 //! ground: the rover frame's origin is on the ground under the root link's origin. The arm is the
 //! revolute joints from `arm_base` out to `tool_link`, which hangs on a fixed joint from the last arm
-//! link; the tool's `<collision>` cylinder runs from the mount to the tip.
+//! link; the tool's `<collision>` cylinder runs from the mount to the tip (see [`arm`]).
 
+mod arm;
 mod frames;
 mod locate;
 
@@ -18,8 +19,7 @@ use std::collections::HashMap;
 use urdf_rs::{Joint, JointType, Robot};
 
 use super::rover_description::{
-    ArmDescription, ArmGroundPoint, BodyDescription, JointDescription, MassPart,
-    RoverDescription, WheelDescription,
+    BodyDescription, JointDescription, MassPart, RoverDescription, WheelDescription,
 };
 use super::{ScenarioError, UrdfSource};
 use crate::math::{DMat3, DVec3};
@@ -122,7 +122,12 @@ impl<'a> Tree<'a> {
             }
             let link = |end: &str, name: &str| {
                 by_name.get(name).copied().ok_or_else(|| {
-                    invalid(file, &format!("{field}.{end}"), name, "names no link of the URDF")
+                    invalid(
+                        file,
+                        &format!("{field}.{end}"),
+                        name,
+                        "names no link of the URDF",
+                    )
                 })
             };
             link("parent", &joint.parent.link)?;
@@ -142,7 +147,12 @@ impl<'a> Tree<'a> {
         }
         let mut roots = (0..robot.links.len()).filter(|&l| joint_of[l].is_none());
         let root = roots.next().ok_or_else(|| {
-            invalid(file, "robot", &robot.name, "has no root link: its joints make a loop")
+            invalid(
+                file,
+                "robot",
+                &robot.name,
+                "has no root link: its joints make a loop",
+            )
         })?;
         if let Some(second) = roots.next() {
             return Err(invalid(
@@ -200,8 +210,8 @@ impl<'a> Tree<'a> {
             let parent = self.parent_link(joint);
             let turn = frames::rotation(joint.origin.rpy.0);
             self.rotation[l] = self.rotation[parent] * turn;
-            self.position[l] =
-                self.position[parent] + self.rotation[parent] * DVec3::from_array(joint.origin.xyz.0);
+            self.position[l] = self.position[parent]
+                + self.rotation[parent] * DVec3::from_array(joint.origin.xyz.0);
         }
         self.order.push(l);
     }
@@ -246,8 +256,9 @@ impl<'a> Tree<'a> {
         };
         let joint = &self.robot.joints[j];
         let field = format!("joint {}", joint.name);
-        let origin_m =
-            (self.rotation[self.parent_link(joint)] * DVec3::from_array(joint.origin.xyz.0)).to_array();
+        let origin_m = (self.rotation[self.parent_link(joint)]
+            * DVec3::from_array(joint.origin.xyz.0))
+        .to_array();
         let moving = match joint.joint_type {
             JointType::Fixed => false,
             JointType::Revolute | JointType::Continuous => true,
@@ -272,7 +283,7 @@ impl<'a> Tree<'a> {
             return Ok(JointDescription::Fixed { origin_m });
         }
         let axis = self.rotation[l] * DVec3::from_array(joint.axis.xyz.0);
-        if !(axis.length() > 0.0) {
+        if axis.length() == 0.0 {
             return Err(invalid(
                 self.file,
                 &format!("{field}.axis"),
@@ -344,9 +355,10 @@ impl<'a> Tree<'a> {
         let mut wheels = Vec::with_capacity(source.wheels.len());
         for (k, name) in source.wheels.iter().enumerate() {
             let field = format!("rover.wheels[{k}]");
-            let l = *self.by_name.get(name.as_str()).ok_or_else(|| {
-                invalid(self.file, &field, name, "names no link of the URDF")
-            })?;
+            let l = *self
+                .by_name
+                .get(name.as_str())
+                .ok_or_else(|| invalid(self.file, &field, name, "names no link of the URDF"))?;
             if self.joint_of[l].is_none() {
                 return Err(invalid(
                     self.file,
@@ -390,123 +402,6 @@ impl<'a> Tree<'a> {
             ));
         }
         Ok(wheels)
-    }
-
-    /// The arm: the revolute joints from `source.arm_base` out to `source.tool_link`.
-    fn arm(&self, source: &UrdfSource) -> Result<ArmDescription, ScenarioError> {
-        let link = |field: &str, name: &str| {
-            self.by_name
-                .get(name)
-                .copied()
-                .ok_or_else(|| invalid(self.file, field, name, "names no link of the URDF"))
-        };
-        let tool = link("rover.tool_link", &source.tool_link)?;
-        let base = link("rover.arm_base", &source.arm_base)?;
-        let not_at_tool = |why: String| invalid(self.file, "rover.tool_link", &source.tool_link, &why);
-        let Some(tool_joint) = self.joint_of[tool].map(|j| &self.robot.joints[j]) else {
-            return Err(not_at_tool("is the root link: the tool hangs on a fixed joint".into()));
-        };
-        // The joints from the base out to the tool's parent.
-        let mut path = Vec::new();
-        let mut at = self.parent_link(tool_joint);
-        while at != base {
-            let Some(j) = self.joint_of[at] else {
-                return Err(invalid(
-                    self.file,
-                    "rover.arm_base",
-                    &source.arm_base,
-                    &format!("is not on the way from the root to the tool link `{}`", source.tool_link),
-                ));
-            };
-            path.push(&self.robot.joints[j]);
-            at = self.parent_link(&self.robot.joints[j]);
-        }
-        path.reverse();
-        let mut joints: Vec<&Joint> = Vec::with_capacity(path.len());
-        for joint in path {
-            match (&joint.joint_type, &joint.mimic) {
-                (JointType::Fixed, _) => {}
-                (_, Some(m)) => {
-                    return Err(invalid(
-                        self.file,
-                        &format!("joint {}", joint.name),
-                        &m.joint,
-                        "is on the arm and mimics another joint: each arm joint has its own angle",
-                    ));
-                }
-                _ => joints.push(joint),
-            }
-        }
-        let Some(&last_joint) = joints.last() else {
-            return Err(invalid(
-                self.file,
-                "rover.arm_base",
-                &source.arm_base,
-                &format!("has no revolute joint between it and the tool link `{}`", source.tool_link),
-            ));
-        };
-        let last = self.child_link(last_joint);
-        if tool_joint.joint_type != JointType::Fixed || self.parent_link(tool_joint) != last {
-            return Err(not_at_tool(format!(
-                "hangs on the {} joint `{}` from link `{}`: the arm chain does not end at the tool \
-                 (it hangs on a fixed joint from `{}`, the link of the arm's last joint `{}`)",
-                kind(&tool_joint.joint_type),
-                tool_joint.name,
-                tool_joint.parent.link,
-                self.name(last),
-                last_joint.name
-            )));
-        }
-        let cylinder = frames::collision_cylinder(&self.robot.links[tool], self.rotation[tool])
-            .ok_or_else(|| {
-                not_at_tool(
-                    "the tool's link needs a <collision> cylinder: it runs from the mount to the tip"
-                        .into(),
-                )
-            })?;
-        let flange = self.rotation[last] * DVec3::from_array(tool_joint.origin.xyz.0);
-        let (near, far) = cylinder.ends();
-        let (mount, tip) = (flange + near, flange + far);
-        let n = joints.len();
-        let mut ground_points: Vec<ArmGroundPoint> = (2..n)
-            .map(|k| {
-                let child = self.child_link(joints[k]);
-                let before = self.parent_link(joints[k]);
-                ArmGroundPoint {
-                    name: joint_point_name(k, n),
-                    body: self.name(child).to_string(),
-                    point_m: [0.0; 3],
-                    radius_m: frames::link_radius_m(&self.robot.links[before])
-                        .max(frames::link_radius_m(&self.robot.links[child])),
-                }
-            })
-            .collect();
-        for (name, point) in [("tool mount", mount), ("tool middle", (mount + tip) * 0.5)] {
-            ground_points.push(ArmGroundPoint {
-                name: name.into(),
-                body: self.name(last).to_string(),
-                point_m: point.to_array(),
-                radius_m: cylinder.radius_m,
-            });
-        }
-        Ok(ArmDescription {
-            joints: joints.iter().map(|j| j.name.clone()).collect(),
-            tool: source.tool_link.clone(),
-            tool_mount_m: mount.to_array(),
-            tool_tip_m: tip.to_array(),
-            ground_points,
-        })
-    }
-}
-
-/// The ground point at arm joint `k` of `n` (from the third, `k` = 2, out), named as the family's:
-/// the elbow, then numbered joints, the wrist and the roll joint last.
-fn joint_point_name(k: usize, n: usize) -> String {
-    match k {
-        2 => "elbow".into(),
-        k if k + 1 == n => "roll joint".into(),
-        k if k + 2 == n => "wrist".into(),
-        k => format!("joint {}", k + 1),
     }
 }
 
@@ -565,7 +460,10 @@ mod tests {
 
     /// The line (from 1) of `text`'s first line holding `marker`.
     fn line_of(text: &str, marker: &str) -> usize {
-        1 + text.lines().position(|l| l.contains(marker)).expect("marker in the text")
+        1 + text
+            .lines()
+            .position(|l| l.contains(marker))
+            .expect("marker in the text")
     }
 
     /// The field, value and reason of a refusal.
@@ -586,7 +484,12 @@ mod tests {
 
     fn syntax_line(text: &str) -> usize {
         match read(text, "tester.urdf", &source()) {
-            Err(ScenarioError::Syntax { file, line, message, .. }) => {
+            Err(ScenarioError::Syntax {
+                file,
+                line,
+                message,
+                ..
+            }) => {
                 assert_eq!(file, "tester.urdf");
                 assert!(!message.is_empty());
                 line
@@ -601,13 +504,21 @@ mod tests {
         // Roll a quarter turn about x takes y to z, then pitch a quarter about y takes z to x; the
         // other order (pitch first) would leave y where it is and roll it onto z.
         let r = frames::rotation([FRAC_PI_2, FRAC_PI_2, 0.0]);
-        assert!((r * DVec3::Y - DVec3::X).length() < 1e-15, "{:?}", r * DVec3::Y);
+        assert!(
+            (r * DVec3::Y - DVec3::X).length() < 1e-15,
+            "{:?}",
+            r * DVec3::Y
+        );
         // Any angles: R = Rz(yaw)·Ry(pitch)·Rx(roll).
         let (roll, pitch, yaw) = (0.3, -0.7, 1.1);
-        let expected =
-            DMat3::from_rotation_z(yaw) * DMat3::from_rotation_y(pitch) * DMat3::from_rotation_x(roll);
+        let expected = DMat3::from_rotation_z(yaw)
+            * DMat3::from_rotation_y(pitch)
+            * DMat3::from_rotation_x(roll);
         let d = frames::rotation([roll, pitch, yaw]) - expected;
-        let largest = d.to_cols_array().iter().fold(0.0_f64, |a, b| a.max(b.abs()));
+        let largest = d
+            .to_cols_array()
+            .iter()
+            .fold(0.0_f64, |a, b| a.max(b.abs()));
         assert!(largest < 1e-15, "differs from Rz·Ry·Rx by {largest:e}");
     }
 
@@ -645,9 +556,15 @@ mod tests {
     fn a_missing_attribute_or_a_bad_number_or_joint_type_is_a_syntax_error_at_its_line() {
         let missing = edited(r#"<mass value="0.3"/>"#, "<mass/>");
         assert_eq!(syntax_line(&missing), line_of(&missing, "<mass/>"));
-        let number = edited(r#"<origin xyz="0.2 0 0"/>"#, r#"<origin xyz="0.2 0 zero"/>"#);
+        let number = edited(
+            r#"<origin xyz="0.2 0 0"/>"#,
+            r#"<origin xyz="0.2 0 zero"/>"#,
+        );
         assert_eq!(syntax_line(&number), line_of(&number, "zero"));
-        let kind = edited(r#"name="pitch" type="revolute""#, r#"name="pitch" type="sliding""#);
+        let kind = edited(
+            r#"name="pitch" type="revolute""#,
+            r#"name="pitch" type="sliding""#,
+        );
         assert_eq!(syntax_line(&kind), line_of(&kind, "sliding"));
     }
 
@@ -660,7 +577,10 @@ mod tests {
   <link name="wheel_b">"#,
         );
         let (field, value, reason) = refusal(&text, &source());
-        assert_eq!((field.as_str(), value.as_str()), ("rover.wheels[0]", "wheel_a"));
+        assert_eq!(
+            (field.as_str(), value.as_str()),
+            ("rover.wheels[0]", "wheel_a")
+        );
         assert!(reason.contains("<collision> cylinder"), "{reason}");
     }
 
@@ -669,15 +589,24 @@ mod tests {
         let mut s = source();
         s.wheels[1] = "wheel_x".into();
         let (field, value, reason) = refusal(ROVER, &s);
-        assert_eq!((field.as_str(), value.as_str()), ("rover.wheels[1]", "wheel_x"));
+        assert_eq!(
+            (field.as_str(), value.as_str()),
+            ("rover.wheels[1]", "wheel_x")
+        );
         assert!(reason.contains("no link"), "{reason}");
     }
 
     #[test]
     fn a_prismatic_joint_is_refused_by_name() {
-        let text = edited(r#"name="pitch" type="revolute""#, r#"name="pitch" type="prismatic""#);
+        let text = edited(
+            r#"name="pitch" type="revolute""#,
+            r#"name="pitch" type="prismatic""#,
+        );
         let (field, value, _) = refusal(&text, &source());
-        assert_eq!((field.as_str(), value.as_str()), ("joint pitch.type", "prismatic"));
+        assert_eq!(
+            (field.as_str(), value.as_str()),
+            ("joint pitch.type", "prismatic")
+        );
     }
 
     #[test]
@@ -687,7 +616,10 @@ mod tests {
             r#"<axis xyz="1 0 0"/><mimic joint="pitch" multiplier="2" offset="0.1"/>"#,
         );
         let (field, value, _) = refusal(&text, &source());
-        assert_eq!((field.as_str(), value.as_str()), ("joint roll.mimic.offset", "0.1"));
+        assert_eq!(
+            (field.as_str(), value.as_str()),
+            ("joint roll.mimic.offset", "0.1")
+        );
     }
 
     #[test]
@@ -698,12 +630,18 @@ mod tests {
             r#"<joint name="flange" type="revolute"><parent link="arm_roll"/><child link="tool"/><origin xyz="0.02 0 0"/><limit effort="1" velocity="1"/></joint>"#,
         );
         let (field, value, reason) = refusal(&text, &source());
-        assert_eq!((field.as_str(), value.as_str()), ("rover.tool_link", "tool"));
+        assert_eq!(
+            (field.as_str(), value.as_str()),
+            ("rover.tool_link", "tool")
+        );
         assert!(reason.contains("does not end at the tool"), "{reason}");
         // An arm base that is not on the way to the tool.
         let mut s = source();
         s.arm_base = "wheel_a".into();
         let (field, value, _) = refusal(ROVER, &s);
-        assert_eq!((field.as_str(), value.as_str()), ("rover.arm_base", "wheel_a"));
+        assert_eq!(
+            (field.as_str(), value.as_str()),
+            ("rover.arm_base", "wheel_a")
+        );
     }
 }

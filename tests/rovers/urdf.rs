@@ -18,7 +18,11 @@ fn rel_vec(a: DVec3, b: DVec3) -> f64 {
 
 /// Largest entry difference over the largest entry of `b`.
 fn rel_mat(a: DMat3, b: DMat3) -> f64 {
-    let largest = |m: DMat3| m.to_cols_array().iter().fold(0.0_f64, |x, y| x.max(y.abs()));
+    let largest = |m: DMat3| {
+        m.to_cols_array()
+            .iter()
+            .fold(0.0_f64, |x, y| x.max(y.abs()))
+    };
     let d = largest(a - b);
     if d == 0.0 { 0.0 } else { d / largest(b) }
 }
@@ -64,8 +68,16 @@ fn rocky8_from_urdf_is_the_family_rocky8() {
     for (w, (a, b)) in u.wheels.iter().zip(&f.wheels).enumerate() {
         assert_eq!(a.dyn_body, b.dyn_body, "wheel {w}'s body");
         assert!((a.center - b.center).length() <= M, "wheel {w} centre");
-        assert!((a.axle - b.axle).length() <= M, "wheel {w} axle {:?}", a.axle);
-        assert_eq!((a.radius_m, a.width_m), (b.radius_m, b.width_m), "wheel {w} size");
+        assert!(
+            (a.axle - b.axle).length() <= M,
+            "wheel {w} axle {:?}",
+            a.axle
+        );
+        assert_eq!(
+            (a.radius_m, a.width_m),
+            (b.radius_m, b.width_m),
+            "wheel {w} size"
+        );
     }
     let (a, b) = (&u.tool, &f.tool);
     assert!((a.mass_kg - b.mass_kg).abs() <= M, "tool mass");
@@ -80,8 +92,17 @@ fn rocky8_from_urdf_is_the_family_rocky8() {
     assert!(rel_mat(a.inertia, b.inertia) <= M, "tool inertia");
     assert_eq!(u.arm_points.len(), f.arm_points.len(), "arm ground points");
     for (a, b) in u.arm_points.iter().zip(&f.arm_points) {
-        assert_eq!((&a.name, a.dyn_body, a.tool_tip), (&b.name, b.dyn_body, b.tool_tip));
-        assert!((a.local - b.local).length() <= M, "{}: {:?} vs {:?}", a.name, a.local, b.local);
+        assert_eq!(
+            (&a.name, a.dyn_body, a.tool_tip),
+            (&b.name, b.dyn_body, b.tool_tip)
+        );
+        assert!(
+            (a.local - b.local).length() <= M,
+            "{}: {:?} vs {:?}",
+            a.name,
+            a.local,
+            b.local
+        );
         assert!((a.radius_m - b.radius_m).abs() <= M, "{} radius", a.name);
     }
 
@@ -97,9 +118,16 @@ fn rocky8_from_urdf_is_the_family_rocky8() {
         loads = loads.max((a - b).abs() / b);
     }
     eprintln!("rest wheel loads: largest relative difference {loads:e}");
-    assert!(loads <= 1e-9, "rest wheel loads differ by {loads:e} (relative)");
+    assert!(
+        loads <= 1e-9,
+        "rest wheel loads differ by {loads:e} (relative)"
+    );
 
-    assert!(fs.tool_tip.x > 0.5, "the family's tool tip {:?} m is ahead", fs.tool_tip);
+    assert!(
+        fs.tool_tip.x > 0.5,
+        "the family's tool tip {:?} m is ahead",
+        fs.tool_tip
+    );
     let tip = (us.tool_tip - fs.tool_tip).length();
     eprintln!("tool tip: {tip:e} m apart");
     assert!(tip <= 1e-9, "tool tips {tip:e} m apart");
@@ -242,26 +270,62 @@ fn a_urdf_with_turned_frames_compiles_parallel_and_stands_on_its_wheels() {
         JointDescription::Fixed { origin_m } => (*origin_m, [0.0; 3]),
         JointDescription::Root => panic!("{name} is the root"),
     };
-    assert!(matches!(body("rocker_r").joint, JointDescription::Mimic { ratio: -1.0, .. }));
-    assert!(near(joint("rocker_l").1, [0.0, 1.0, 0.0]), "differential axis");
-    assert!(near(joint("wheel_lf").0, [0.3, 0.06, -0.1]), "front left wheel");
-    assert!(near(joint("wheel_lr").0, [-0.3, 0.06, -0.1]), "rear left wheel");
-    assert!(near(joint("arm_shoulder").1, [0.0, 1.0, 0.0]), "shoulder pitch axis");
+    assert!(matches!(
+        body("rocker_r").joint,
+        JointDescription::Mimic { ratio: -1.0, .. }
+    ));
+    assert!(
+        near(joint("rocker_l").1, [0.0, 1.0, 0.0]),
+        "differential axis"
+    );
+    assert!(
+        near(joint("wheel_lf").0, [0.3, 0.06, -0.1]),
+        "front left wheel"
+    );
+    assert!(
+        near(joint("wheel_lr").0, [-0.3, 0.06, -0.1]),
+        "rear left wheel"
+    );
+    assert!(
+        near(joint("arm_shoulder").1, [0.0, 1.0, 0.0]),
+        "shoulder pitch axis"
+    );
     assert!(near(joint("arm_elbow").0, [0.25, 0.0, 0.0]), "elbow joint");
-    assert!(near(joint("arm_elbow").1, [0.0, 1.0, 0.0]), "elbow pitch axis");
+    assert!(
+        near(joint("arm_elbow").1, [0.0, 1.0, 0.0]),
+        "elbow pitch axis"
+    );
     assert!(near(joint("arm_roll").1, [1.0, 0.0, 0.0]), "roll axis");
-    let [MassPart::Inertial { com_m, inertia_kgm2, .. }] = body("arm_shoulder").mass.as_slice()
+    let [
+        MassPart::Inertial {
+            com_m,
+            inertia_kgm2,
+            ..
+        },
+    ] = body("arm_shoulder").mass.as_slice()
     else {
         panic!("the shoulder has one inertial")
     };
     assert!(near(*com_m, [0.125, 0.0, 0.0]), "shoulder com {com_m:?}");
-    let expected = [[0.00054, 0.0, 0.0], [0.0, 0.00652, 0.0], [0.0, 0.0, 0.00652]];
+    let expected = [
+        [0.00054, 0.0, 0.0],
+        [0.0, 0.00652, 0.0],
+        [0.0, 0.0, 0.00652],
+    ];
     for (row, want) in inertia_kgm2.iter().zip(&expected) {
         assert!(near(*row, *want), "shoulder inertia {inertia_kgm2:?}");
     }
     assert_eq!(d.chassis_origin_m, [0.0, 0.0, 0.25]);
-    assert!(near(d.arm.tool_mount_m, [0.05, 0.0, 0.0]), "{:?}", d.arm.tool_mount_m);
-    assert!(near(d.arm.tool_tip_m, [0.25, 0.0, 0.0]), "{:?}", d.arm.tool_tip_m);
+    assert!(
+        near(d.arm.tool_mount_m, [0.05, 0.0, 0.0]),
+        "{:?}",
+        d.arm.tool_mount_m
+    );
+    assert!(
+        near(d.arm.tool_tip_m, [0.25, 0.0, 0.0]),
+        "{:?}",
+        d.arm.tool_tip_m
+    );
     let points: Vec<(&str, &str, f64)> = d
         .arm
         .ground_points
@@ -281,7 +345,10 @@ fn a_urdf_with_turned_frames_compiles_parallel_and_stands_on_its_wheels() {
     // Compiled and settled: the wheels carry the whole weight.
     let p = prepared_from(&s, "four_wheeler.ron");
     assert_eq!(p.model.layout.wheel_names, ["lf", "lr", "rf", "rr"]);
-    assert_eq!(p.model.layout.joint_names, ["differential", "joint1", "joint2", "joint3", "joint4"]);
+    assert_eq!(
+        p.model.layout.joint_names,
+        ["differential", "joint1", "joint2", "joint3", "joint4"]
+    );
     let mass = p.model.mass_kg();
     assert!((mass - 41.7).abs() < 1e-12, "{mass} kg");
     let state = run(&p, None, 0.1, |_| {});
@@ -289,7 +356,11 @@ fn a_urdf_with_turned_frames_compiles_parallel_and_stands_on_its_wheels() {
     let weight = p.model.weight_n();
     let err = (loads - weight).abs() / weight;
     eprintln!("four-wheeler: wheel loads {loads} N vs m·g {weight} N ({err:e} relative)");
-    assert!(err <= 1e-4, "wheel loads {loads} N vs m·g {weight} N ({:.4} %)", 100.0 * err);
+    assert!(
+        err <= 1e-4,
+        "wheel loads {loads} N vs m·g {weight} N ({:.4} %)",
+        100.0 * err
+    );
     assert!(
         state.snapshot.wheels.iter().all(|w| w.normal_n > 0.0),
         "every wheel on the ground"

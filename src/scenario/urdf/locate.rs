@@ -131,9 +131,14 @@ impl<'a> Scan<'a> {
         let mut at = 0;
         while let Some(lt) = text[at..].find('<').map(|i| at + i) {
             let rest = &text[lt..];
-            let skip = [("<!--", "-->"), ("<![CDATA[", "]]>"), ("<?", "?>"), ("<!", ">")]
-                .iter()
-                .find(|(start, _)| rest.starts_with(start));
+            let skip = [
+                ("<!--", "-->"),
+                ("<![CDATA[", "]]>"),
+                ("<?", "?>"),
+                ("<!", ">"),
+            ]
+            .iter()
+            .find(|(start, _)| rest.starts_with(start));
             if let Some((_, end)) = skip {
                 match rest.find(end) {
                     Some(i) => at = lt + i + end.len(),
@@ -206,19 +211,24 @@ impl<'a> Scan<'a> {
             .and_then(|r| r.split(']').next())
         {
             let named = |e: &&Element<'_>| {
-                e.name == "joint" && e.attributes.iter().any(|a| a.name == "name" && a.value == joint)
+                e.name == "joint"
+                    && e.attributes
+                        .iter()
+                        .any(|a| a.name == "name" && a.value == joint)
             };
             return self.elements.iter().find(named).map(|e| e.offset);
         }
-        if let Some(value) = between(message, '[', ']') {
-            if let Some(found) = attribute(&|a| a.value == value) {
-                return Some(found);
-            }
+        if let Some(found) =
+            between(message, '[', ']').and_then(|value| attribute(&|a| a.value == value))
+        {
+            return Some(found);
         }
         if message.contains("float") {
             return attribute(&|a| {
                 NUMERIC.contains(&a.name)
-                    && a.value.split_whitespace().any(|x| x.parse::<f64>().is_err())
+                    && a.value
+                        .split_whitespace()
+                        .any(|x| x.parse::<f64>().is_err())
             });
         }
         if message.contains("rpy and quat_xyzw") {
