@@ -76,7 +76,7 @@ impl Tree<'_> {
         if tool_joint.joint_type != JointType::Fixed || self.parent_link(tool_joint) != last {
             return Err(not_at_tool(format!(
                 "hangs on the {} joint `{}` from link `{}`: the arm chain does not end at the tool \
-                 (it hangs on a fixed joint from `{}`, the link of the arm's last joint `{}`)",
+                 (it must hang on a fixed joint from `{}`, the link of the arm's last joint `{}`)",
                 kind(&tool_joint.joint_type),
                 tool_joint.name,
                 tool_joint.parent.link,
