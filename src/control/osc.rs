@@ -19,7 +19,7 @@
 //! - torque limits: a joint whose command exceeds its limit applies the limit and drops its implicit
 //!   row and column; `Actuation::saturated` says so (the snapshot reports it).
 
-use super::task::{ArmArray, ArmJoints, TaskSpace, outer};
+use super::task::{ArmArray, ArmJoints, MAX_ARM_JOINTS, TaskSpace, outer};
 use super::{Actuation, ControlInput, Controller};
 use crate::math::{DMat3, DVec3, Pose};
 
@@ -174,10 +174,15 @@ impl Controller for Osc {
         let across = DMat3::IDENTITY - outer(a, a);
         let n = ts.null_space();
         let count = self.arm.count;
-        let rows: ArmArray<DVec3> = std::array::from_fn(|j| across * ts.jw[j]);
+        let mut rows: ArmArray<DVec3> = [DVec3::ZERO; MAX_ARM_JOINTS];
+        for (row, jw) in rows.iter_mut().zip(&ts.jw).take(count) {
+            *row = across * *jw;
+        }
         // Columns of J₂·N, per joint.
-        let w: ArmArray<DVec3> =
-            std::array::from_fn(|k| (0..count).map(|i| rows[i] * n[i][k]).sum());
+        let mut w: ArmArray<DVec3> = [DVec3::ZERO; MAX_ARM_JOINTS];
+        for (k, wk) in w.iter_mut().enumerate().take(count) {
+            *wk = (0..count).map(|i| rows[i] * n[i][k]).sum();
+        }
         let lambda2 = ts.secondary_lambda(&rows, &n);
         let (k2, d2) = (
             self.axis_omega_radps * self.axis_omega_radps,

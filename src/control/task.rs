@@ -86,8 +86,8 @@ impl TaskSpace {
         let mut sub = [[0.0; MAX_ARM_JOINTS]; MAX_ARM_JOINTS];
         for j in 0..n {
             if active[j] {
-                jp[j] = jac.linear[arm.col(j)];
-                jw[j] = jac.angular[arm.col(j)];
+                jp[j] = jac.linear_col(arm.col(j));
+                jw[j] = jac.angular_col(arm.col(j));
             }
             for k in 0..n {
                 sub[j][k] = if active[j] && active[k] {

@@ -14,7 +14,7 @@ pub fn effective_mass(a: &Mat, nv: usize, jac: &BodyJacobian) -> Option<DMat3> {
     // Rows of J (one per world axis) and A⁻¹·Jᵀ column by column.
     let rows: [[f64; MAX_NV]; 3] = std::array::from_fn(|k| {
         let axis = DVec3::AXES[k];
-        std::array::from_fn(|c| jac.linear[c].dot(axis))
+        std::array::from_fn(|c| jac.linear_col(c).dot(axis))
     });
     let mut factor = *a;
     if !cholesky_factor(&mut factor, nv) {

@@ -2,18 +2,20 @@
 
 use super::kinematics::Kinematics;
 use super::linalg::{Mat, Vector};
-use super::tree::{MAX_NV, Tree};
+use super::tree::{MAX_CHAIN_COLS, Tree};
 use crate::math::DVec3;
 
-/// Linear-velocity Jacobian of a point fixed to a body, by column, with the list of non-zero columns.
+/// Linear- and angular-velocity Jacobian of a point fixed to a body, stored sparsely: only the
+/// columns that can be non-zero (the chassis' six and the joints on the body's path from the root), in
+/// slots, `cols[k]` being the generalised-velocity index of slot `k`.
 #[derive(Clone, Copy, Debug)]
 pub struct BodyJacobian {
-    /// `∂ẋ/∂v_k` for each generalised velocity component, m/s per unit.
-    pub linear: [DVec3; MAX_NV],
-    /// `∂ω/∂v_k`, rad/s per unit.
-    pub angular: [DVec3; MAX_NV],
-    /// Indices of the columns that can be non-zero.
-    pub cols: [usize; MAX_NV],
+    /// `∂ẋ/∂v_c` of each slot's column, m/s per unit.
+    pub linear: [DVec3; MAX_CHAIN_COLS],
+    /// `∂ω/∂v_c`, rad/s per unit.
+    pub angular: [DVec3; MAX_CHAIN_COLS],
+    /// Each slot's column; the chassis' six come first, as slots 0..6.
+    pub cols: [usize; MAX_CHAIN_COLS],
     pub n_cols: usize,
 }
 
@@ -21,9 +23,9 @@ impl BodyJacobian {
     /// The Jacobian of world point `x` on `body`.
     pub fn at(tree: &Tree, kin: &Kinematics, body: usize, x: DVec3) -> Self {
         let mut j = BodyJacobian {
-            linear: [DVec3::ZERO; MAX_NV],
-            angular: [DVec3::ZERO; MAX_NV],
-            cols: [0; MAX_NV],
+            linear: [DVec3::ZERO; MAX_CHAIN_COLS],
+            angular: [DVec3::ZERO; MAX_CHAIN_COLS],
+            cols: [0; MAX_CHAIN_COLS],
             n_cols: 6,
         };
         let r0 = x - kin.pose[0].position;
@@ -40,29 +42,49 @@ impl BodyJacobian {
                 let c = 6 + dof;
                 let s = kin.axis[b];
                 // Coupled joints (the differential) add to the same column.
-                j.linear[c] += s.cross(x - kin.pose[b].position);
-                j.angular[c] += s;
-                if !j.cols[..j.n_cols].contains(&c) {
-                    j.cols[j.n_cols] = c;
-                    j.n_cols += 1;
-                }
+                let slot = match j.cols[6..j.n_cols].iter().position(|&x| x == c) {
+                    Some(k) => 6 + k,
+                    None => {
+                        j.cols[j.n_cols] = c;
+                        j.n_cols += 1;
+                        j.n_cols - 1
+                    }
+                };
+                j.linear[slot] += s.cross(x - kin.pose[b].position);
+                j.angular[slot] += s;
             }
         }
         j
     }
 
+    /// The columns and their linear and angular parts, slot by slot.
+    #[inline]
+    fn slots(&self) -> impl Iterator<Item = (usize, DVec3, DVec3)> + '_ {
+        (0..self.n_cols).map(|k| (self.cols[k], self.linear[k], self.angular[k]))
+    }
+
+    /// `∂ẋ/∂v_c` of column `c` (zero for a column the point does not depend on), m/s per unit.
+    pub fn linear_col(&self, c: usize) -> DVec3 {
+        self.slots().find(|s| s.0 == c).map_or(DVec3::ZERO, |s| s.1)
+    }
+
+    /// `∂ω/∂v_c` of column `c`, rad/s per unit.
+    pub fn angular_col(&self, c: usize) -> DVec3 {
+        self.slots().find(|s| s.0 == c).map_or(DVec3::ZERO, |s| s.2)
+    }
+
     /// Generalised force of a world force `f` (N) at the point and a torque `t` (N·m) on the body.
     pub fn add_wrench(&self, f: DVec3, t: DVec3, out: &mut Vector) {
-        for &c in &self.cols[..self.n_cols] {
-            out[c] += self.linear[c].dot(f) + self.angular[c].dot(t);
+        for (c, lin, ang) in self.slots() {
+            out[c] += lin.dot(f) + ang.dot(t);
         }
     }
 
     /// Velocity of the point, m/s.
     pub fn velocity(&self, v: &Vector) -> DVec3 {
         let mut out = DVec3::ZERO;
-        for &c in &self.cols[..self.n_cols] {
-            out += self.linear[c] * v[c];
+        for (c, lin, _) in self.slots() {
+            out += lin * v[c];
         }
         out
     }
@@ -70,23 +92,24 @@ impl BodyJacobian {
     /// Angular velocity of the body, rad/s.
     pub fn angular_velocity(&self, v: &Vector) -> DVec3 {
         let mut out = DVec3::ZERO;
-        for &c in &self.cols[..self.n_cols] {
-            out += self.angular[c] * v[c];
+        for (c, _, ang) in self.slots() {
+            out += ang * v[c];
         }
         out
     }
 
     /// Adds `k·(dᵀJ)ᵀ(dᵀJ)` to `a`: a stiffness or damping `k` acting along world direction `d`.
     pub fn add_directional(&self, d: DVec3, k: f64, a: &mut Mat) {
-        let cols = &self.cols[..self.n_cols];
-        let mut row = [0.0; MAX_NV];
-        for &c in cols {
-            row[c] = self.linear[c].dot(d);
+        let n = self.n_cols;
+        let mut row = [0.0; MAX_CHAIN_COLS];
+        for s in 0..n {
+            row[s] = self.linear[s].dot(d);
         }
-        for &r in cols {
+        for r in 0..n {
             let kr = k * row[r];
-            for &c in cols {
-                a[r][c] += kr * row[c];
+            let out = &mut a[self.cols[r]];
+            for c in 0..n {
+                out[self.cols[c]] += kr * row[c];
             }
         }
     }
@@ -121,17 +144,19 @@ pub fn assemble(
         let f_bias = a_com * b.mass_kg;
         let t_bias = inertia * alpha + w.cross(inertia * w);
         let f_g = gravity * b.mass_kg;
-        let cols = &j.cols[..j.n_cols];
-        let mut i_ang = [DVec3::ZERO; MAX_NV];
-        for &col in cols {
-            i_ang[col] = inertia * j.angular[col];
-            bias[col] += j.linear[col].dot(f_bias - f_g) + j.angular[col].dot(t_bias);
-            gravity_force[col] += j.linear[col].dot(f_g);
+        let n = j.n_cols;
+        let mut i_ang = [DVec3::ZERO; MAX_CHAIN_COLS];
+        for s in 0..n {
+            let col = j.cols[s];
+            i_ang[s] = inertia * j.angular[s];
+            bias[col] += j.linear[s].dot(f_bias - f_g) + j.angular[s].dot(t_bias);
+            gravity_force[col] += j.linear[s].dot(f_g);
         }
-        for &r in cols {
-            for &col in cols {
-                m[r][col] +=
-                    b.mass_kg * j.linear[r].dot(j.linear[col]) + j.angular[r].dot(i_ang[col]);
+        for r in 0..n {
+            let row = &mut m[j.cols[r]];
+            for c in 0..n {
+                row[j.cols[c]] +=
+                    b.mass_kg * j.linear[r].dot(j.linear[c]) + j.angular[r].dot(i_ang[c]);
             }
         }
     }

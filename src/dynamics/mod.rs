@@ -22,4 +22,6 @@ pub use effective_mass::effective_mass;
 pub use kinematics::{Kinematics, center_of_mass, forward};
 pub use linalg::{Mat, Vector, cholesky_factor, cholesky_solve, cholesky_substitute};
 pub use mass::{BodyJacobian, assemble};
-pub use tree::{Configuration, Coords, DynBody, MAX_BODIES, MAX_DOFS, MAX_NV, Tree, TreeError};
+pub use tree::{
+    Configuration, Coords, DynBody, MAX_BODIES, MAX_CHAIN_COLS, MAX_DOFS, MAX_NV, Tree, TreeError,
+};

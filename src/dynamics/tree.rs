@@ -11,6 +11,10 @@ pub const MAX_BODIES: usize = 16;
 pub const MAX_DOFS: usize = 14;
 /// Capacity of a generalised velocity: 6 for the floating chassis plus [`MAX_DOFS`] joint rates.
 pub const MAX_NV: usize = 6 + MAX_DOFS;
+/// Most joints on one body's path from the root (a 7-joint arm on a mount with one more).
+pub const MAX_CHAIN_JOINTS: usize = 8;
+/// Most non-zero columns of a point's Jacobian: the chassis' six and the joints on its path.
+pub const MAX_CHAIN_COLS: usize = 6 + MAX_CHAIN_JOINTS;
 
 /// Joint coordinates, rad; the first `Tree::dofs` are valid, the rest zero.
 pub type Coords = [f64; MAX_DOFS];
@@ -70,6 +74,10 @@ pub enum TreeError {
     SecondRoot(usize),
     #[error("joint coordinate {0} moves no body")]
     UnusedDof(usize),
+    #[error(
+        "body {0} hangs from the root through {1} joints; at most {MAX_CHAIN_JOINTS} are supported"
+    )]
+    TooDeep(usize, usize),
 }
 
 impl Tree {
@@ -107,6 +115,14 @@ impl Tree {
                 at = bodies[b].parent;
             }
             path.reverse();
+            let joints = path
+                .iter()
+                .filter_map(|&b| bodies[b].dof.map(|d| d.0))
+                .collect::<std::collections::BTreeSet<_>>()
+                .len();
+            if joints > MAX_CHAIN_JOINTS {
+                return Err(TreeError::TooDeep(i, joints));
+            }
             chain.push(path);
         }
         Ok(Self {

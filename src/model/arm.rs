@@ -152,7 +152,7 @@ fn check_axial_reach(
         .arm
         .joints()
         .filter(|&j| active[j])
-        .map(|j| jac.linear[ctx.arm.col(j)].dot(placed.axis).abs())
+        .map(|j| jac.linear_col(ctx.arm.col(j)).dot(placed.axis).abs())
         .fold(0.0, f64::max);
     if reach >= MIN_AXIAL_REACH_M_PER_RAD {
         return Ok(());

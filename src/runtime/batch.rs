@@ -26,9 +26,8 @@ pub fn tick_once(
 ) -> Result<(), TickError> {
     let time_s = state.time_s(model);
     state.inputs.clear();
-    let last = state.snapshot;
     for s in sources.iter_mut() {
-        s.apply(model, time_s, &last, &mut state.inputs)
+        s.apply(model, time_s, &state.snapshot, &mut state.inputs)
             .map_err(|source| TickError::Input {
                 tick: state.tick,
                 source,

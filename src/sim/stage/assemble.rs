@@ -17,6 +17,11 @@ pub fn assemble(model: &Model, state: &mut State) {
         &mut sc.bias,
         &mut sc.gravity_force,
     );
-    sc.system = sc.mass;
-    sc.force = sc.bias.map(|b| -b);
+    let nv = model.tree.nv();
+    for (system, mass) in sc.system.iter_mut().zip(&sc.mass).take(nv) {
+        system[..nv].copy_from_slice(&mass[..nv]);
+    }
+    for (f, b) in sc.force.iter_mut().zip(&sc.bias).take(nv) {
+        *f = -b;
+    }
 }
