@@ -9,6 +9,7 @@ mod error;
 mod list;
 mod rover_description;
 mod rover_source;
+pub mod set;
 mod spec;
 mod terrain_spec;
 mod tool_file;
