@@ -19,6 +19,11 @@ pub struct Args {
     /// Also write the answer as JSON here.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Set a field of the scenario as if its file said so (a RON value; repeatable, applied in order):
+    /// `friction.static_mu=0.3`, `arm.mount_m=(0.1,0.0,0.35)`, `arm.joint_targets_deg[1]=-10`,
+    /// `tool=Some(RotaryFriction((preload_n: 100.0)))`.
+    #[arg(long = "set", value_name = "PATH=VALUE", allow_hyphen_values = true)]
+    pub set: Vec<String>,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
@@ -29,7 +34,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     );
     super::outputs::min_mass_plan(&args).prepare()?;
     let file = args.scenario.display().to_string();
-    let s = scenario::load(&args.scenario)?;
+    let s = scenario::set::load_with(&args.scenario, &args.set)?;
     let steps = ((args.max / args.resolution).log2().ceil() as u64).max(1) + 2;
     let bar = progress_bar(steps, "bisecting the rover mass");
     let answer = min_mass(&s, &file, args.max, args.resolution, || bar.inc(1))?;

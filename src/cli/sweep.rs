@@ -33,11 +33,16 @@ pub struct Args {
     /// Output folder.
     #[arg(long, default_value = "out/sweep")]
     pub out: PathBuf,
+    /// Set a field of the scenario as if its file said so (a RON value; repeatable, applied in order):
+    /// `friction.static_mu=0.3`, `arm.mount_m=(0.1,0.0,0.35)`, `arm.joint_targets_deg[1]=-10`,
+    /// `tool=Some(RotaryFriction((preload_n: 100.0)))`.
+    #[arg(long = "set", value_name = "PATH=VALUE", allow_hyphen_values = true)]
+    pub set: Vec<String>,
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     let file = args.scenario.display().to_string();
-    let scenario = scenario::load(&args.scenario)?;
+    let scenario = scenario::set::load_with(&args.scenario, &args.set)?;
     let mus = args
         .mu
         .split(',')
