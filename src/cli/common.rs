@@ -9,9 +9,14 @@ use crate::math::DVec3;
 use crate::runtime::{Prepared, prepare};
 use crate::scenario::{self, PointSpec, PushSpec, Scenario};
 
-/// Loads a scenario file with its `--set` flags, applies the other overrides to it, and prepares it.
-pub fn load_prepared(path: &Path, overrides: &ScenarioOverrides) -> anyhow::Result<Prepared> {
-    let mut s = scenario::set::load_with(path, &overrides.set)?;
+/// Loads a scenario file with the command line's `--set` flags `sets`, applies its other overrides to
+/// it, and prepares it.
+pub fn load_prepared(
+    path: &Path,
+    sets: &[String],
+    overrides: &ScenarioOverrides,
+) -> anyhow::Result<Prepared> {
+    let mut s = scenario::set::load_with(path, sets)?;
     overrides.apply(&mut s)?;
     Ok(prepare(&s, &path.display().to_string())?)
 }
@@ -54,15 +59,10 @@ pub fn write_json(path: &Path, value: &impl serde::Serialize) -> anyhow::Result<
         .with_context(|| format!("writing {}", path.display()))
 }
 
-/// What `run` and `render` may change in a scenario: any field (`--set`), the ground (`--soil`) and the
-/// pushes (`--push` and friends).
+/// What `run` and `render` may change in a scenario: the ground (`--soil`) and the pushes (`--push` and
+/// friends).
 #[derive(Debug, clap::Args)]
 pub struct ScenarioOverrides {
-    /// Set a field of the scenario as if its file said so (a RON value; repeatable, applied in order):
-    /// `friction.static_mu=0.3`, `arm.mount_m=(0.1,0.0,0.35)`, `arm.joint_targets_deg[1]=-10`,
-    /// `tool=Some(RotaryFriction((preload_n: 100.0)))`.
-    #[arg(long = "set", value_name = "PATH=VALUE", allow_hyphen_values = true)]
-    pub set: Vec<String>,
     /// Replace the scenario's ground by this soil preset (VK1, VK2, PF, MER, SandyLoam).
     #[arg(long)]
     pub soil: Option<String>,

@@ -36,7 +36,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--replay re-applies a record's loads: use `coresim run --replay`, not inject"
     );
     let file = args.run.scenario.display().to_string();
-    let mut s = scenario::set::load_with(&args.run.scenario, &args.run.overrides.set)?;
+    let mut s = scenario::set::load_with(&args.run.scenario, &args.run.set)?;
     args.run.overrides.apply(&mut s)?;
     let spec = program::load(&args.script)?;
     s.push = None;

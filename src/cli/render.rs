@@ -23,6 +23,11 @@ pub struct Args {
     /// Image size, pixels.
     #[arg(long, default_value = "640x480")]
     pub size: String,
+    /// Set a field of the scenario as if its file said so (a RON value; repeatable, applied in order):
+    /// `friction.static_mu=0.3`, `arm.mount_m=(0.1,0.0,0.35)`, `arm.joint_targets_deg[1]=-10`,
+    /// `tool=Some(RotaryFriction((preload_n: 100.0)))`.
+    #[arg(long = "set", value_name = "PATH=VALUE", allow_hyphen_values = true)]
+    pub set: Vec<String>,
     #[command(flatten)]
     pub overrides: ScenarioOverrides,
 }
@@ -32,7 +37,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         model,
         script,
         start,
-    } = load_prepared(&args.scenario, &args.overrides)?;
+    } = load_prepared(&args.scenario, &args.set, &args.overrides)?;
     let max = crate::model::plausibility::MAX_DURATION_S;
     anyhow::ensure!(
         args.at.is_finite() && (0.0..=max).contains(&args.at),

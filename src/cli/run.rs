@@ -27,6 +27,11 @@ pub struct Args {
     /// Write the summary as JSON to this file.
     #[arg(long)]
     pub summary: Option<PathBuf>,
+    /// Set a field of the scenario as if its file said so (a RON value; repeatable, applied in order):
+    /// `friction.static_mu=0.3`, `arm.mount_m=(0.1,0.0,0.35)`, `arm.joint_targets_deg[1]=-10`,
+    /// `tool=Some(RotaryFriction((preload_n: 100.0)))`.
+    #[arg(long = "set", value_name = "PATH=VALUE", allow_hyphen_values = true)]
+    pub set: Vec<String>,
     #[command(flatten)]
     pub overrides: ScenarioOverrides,
     /// Render the run to PNG frames in this folder.
@@ -81,7 +86,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let prepared = load_prepared(&args.scenario, &args.overrides)?;
+    let prepared = load_prepared(&args.scenario, &args.set, &args.overrides)?;
     execute(&args, prepared, |summary| serde_json::json!(summary))
 }
 
