@@ -174,7 +174,15 @@ impl Edited {
 
     fn syntax_reason(&self, flag: &Flag, message: &str) -> String {
         let Some((found, expected)) = unknown_field(message) else {
-            return format!("field `{}`: {message}", show(&flag.path));
+            let mut reason = format!("field `{}`: {message}", show(&flag.path));
+            if flag.created_from + 1 < flag.path.len() {
+                let created = show(&flag.path[..=flag.created_from]);
+                reason.push_str(&format!(
+                    " (`{created}` is not in the file, so it was written as a struct: if it is an \
+                     option or an enum, set it whole, e.g. `--set {created}=Some(..)`)"
+                ));
+            }
+            return reason;
         };
         let created = flag.path.iter().enumerate().skip(flag.created_from);
         let at = created

@@ -145,7 +145,8 @@ pub fn plan(text: &str, path: &[Segment], value: &str) -> Result<Edit, String> {
             None => {
                 let here = show(&path[..=k]);
                 return Err(format!(
-                    "`{here}` is `{}` in the file, not a struct or a list: set it whole, e.g. `--set {here}=...`",
+                    "`{here}` is `{}` in the file, not a struct or a list: set it whole, \
+                     e.g. `--set {here}=...`",
                     &text[item.value.clone()]
                 ));
             }

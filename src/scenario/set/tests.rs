@@ -220,3 +220,17 @@ fn the_files_own_errors_are_its_own() {
         "{e}"
     );
 }
+
+#[test]
+fn a_struct_created_where_an_option_belongs_says_so() {
+    let e = load_refused(
+        "created",
+        "Scenario(duration_s: 1.0)",
+        &["tool.preload_n=5"],
+    );
+    assert!(
+        e.contains("`tool` is not in the file, so it was written as a struct")
+            && e.contains("--set tool=Some(..)"),
+        "{e}"
+    );
+}
