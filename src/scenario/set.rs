@@ -64,14 +64,14 @@ pub fn load_with(path: &Path, sets: &[String]) -> Result<Scenario, SetError> {
     let text = super::read_text(path)?;
     super::parse(&text, &file)?;
     let edited = edit(&text, sets)?;
-    let mut s = super::parse(&edited.text, &file).map_err(|e| edited.blame(e))?;
+    let mut s = super::parse(&edited.text, &file).map_err(|e| edited.blame(e, &file))?;
     s.base_dir = path.parent().map(Path::to_path_buf);
-    super::read_rover(&mut s, &file).map_err(|e| edited.blame(e))?;
+    super::read_rover(&mut s, &file).map_err(|e| edited.blame(e, &file))?;
     // Validate now, so a value the model refuses names its flag; errors no flag caused are left to
     // the command, which reports them as it would without `--set`.
     let validated = crate::model::compile(&s, &file)
         .and_then(|model| crate::runtime::RunScript::compile(&s, &model, &file));
-    match validated.map_err(|e| edited.blame(e)) {
+    match validated.map_err(|e| edited.blame(e, &file)) {
         Err(e @ SetError::Flag { .. }) => Err(e),
         _ => Ok(s),
     }
@@ -93,7 +93,8 @@ fn edit(text: &str, sets: &[String]) -> Result<Edited, SetError> {
         })?;
         let path = edit::parse_path(path.trim()).map_err(&refuse)?;
         let value = value.trim();
-        scan::single_value(value).map_err(|e| refuse(format!("the value: {}", e.reason)))?;
+        scan::single_value(value)
+            .map_err(|e| refuse(format!("the value is not one RON value: {}", e.reason)))?;
         let change = edit::plan(&edited.text, &path, value).map_err(&refuse)?;
         let Range { start, end } = change.range.clone();
         let delta = change.text.len() as isize - (end - start) as isize;
@@ -125,24 +126,25 @@ fn edit(text: &str, sets: &[String]) -> Result<Edited, SetError> {
 }
 
 impl Edited {
-    /// `e` naming the flag that caused it: a syntax error inside a flag's bytes, or an invalid field
-    /// on (or inside, or around) a flag's path; any other error as it is.
-    fn blame(&self, e: ScenarioError) -> SetError {
+    /// `e` naming the flag that caused it: in the scenario `file` (not a rover file it names), a syntax
+    /// error inside a flag's bytes or an invalid field on (or inside, or around) a flag's path; any
+    /// other error as it is.
+    fn blame(&self, e: ScenarioError, file: &str) -> SetError {
         let flagged = match &e {
             ScenarioError::Syntax {
+                file: from,
                 line,
                 column,
                 message,
-                ..
-            } => self
+            } if from == file => self
                 .owner(offset(&self.text, *line, *column))
                 .map(|flag| (flag, self.syntax_reason(flag, message))),
             ScenarioError::Invalid {
+                file: from,
                 field,
                 value,
                 reason,
-                ..
-            } => self
+            } if from == file => self
                 .flags
                 .iter()
                 .rev()

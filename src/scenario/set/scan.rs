@@ -190,7 +190,7 @@ fn group_at(text: &str, open: usize, depth: usize) -> Result<Group, ScanError> {
                     trailing_comma,
                 });
             }
-            Some(b')' | b']' | b'}' | b',') => return err(i, "unexpected bracket or comma"),
+            Some(b')' | b']' | b'}' | b',') => return err(i, "a bracket does not match"),
             Some(_) => {}
         }
         let (key, start) = field_key(text, i)?.map_or((None, i), |(k, v)| (Some(k), v));
@@ -281,14 +281,11 @@ pub fn top_value(text: &str) -> Result<Range<usize>, ScanError> {
 pub fn single_value(value: &str) -> Result<(), ScanError> {
     let start = skip_trivia(value, 0)?;
     if start == value.len() {
-        return err(0, "empty value");
+        return err(0, "it is empty");
     }
     let end = value_end(value, start)?;
     if skip_trivia(value, end)? != value.len() {
-        return err(
-            end,
-            "not one RON value (a comma or closing bracket outside brackets)",
-        );
+        return err(end, "a comma or closing bracket is outside brackets");
     }
     Ok(())
 }

@@ -121,9 +121,15 @@ fn refuses_malformed_flags_naming_them() {
     let e = refused("(x: 1)", &["=1"]);
     assert!(e.starts_with("--set =1: empty path"), "{e}");
     let e = refused("(x: 1)", &["x="]);
-    assert!(e.starts_with("--set x=: the value: empty value"), "{e}");
+    assert!(
+        e.starts_with("--set x=: the value is not one RON value: it is empty"),
+        "{e}"
+    );
     let e = refused("(x: 1)", &["x=1), y: (2"]);
-    assert!(e.contains("not one RON value"), "{e}");
+    assert!(
+        e.contains("not one RON value: a comma or closing bracket"),
+        "{e}"
+    );
     let e = refused("(x: 1)", &["x..y=1"]);
     assert!(e.contains("is not a field name"), "{e}");
     let e = refused("(x: 1)", &["x[a]=1"]);
@@ -231,6 +237,20 @@ fn a_struct_created_where_an_option_belongs_says_so() {
     assert!(
         e.contains("`tool` is not in the file, so it was written as a struct")
             && e.contains("--set tool=Some(..)"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_rover_files_errors_are_its_own() {
+    let path = scenario_file("rover", "Scenario(rover: File(\"r.ron\"))");
+    let rover = path.with_file_name("r.ron");
+    // Its error is on line 1, at a column where the scenario's edited text has the flag's bytes.
+    std::fs::write(&rover, format!("({}zz: 1)", " ".repeat(33))).expect("write");
+    let e = load_with(&path, &owned(&["duration_s=1.0"])).expect_err("refused");
+    assert!(matches!(e, SetError::Scenario(_)), "{e}");
+    assert!(
+        e.to_string().starts_with(&format!("{}:", rover.display())),
         "{e}"
     );
 }
