@@ -9,9 +9,14 @@ use crate::math::DVec3;
 use crate::runtime::{Prepared, prepare};
 use crate::scenario::{self, PointSpec, PushSpec, Scenario};
 
-/// Loads a scenario file, applies the command line's overrides to it, and prepares it.
-pub fn load_prepared(path: &Path, overrides: &ScenarioOverrides) -> anyhow::Result<Prepared> {
-    let mut s = scenario::load(path)?;
+/// Loads a scenario file with the command line's `--set` flags `sets`, applies its other overrides to
+/// it, and prepares it.
+pub fn load_prepared(
+    path: &Path,
+    sets: &[String],
+    overrides: &ScenarioOverrides,
+) -> anyhow::Result<Prepared> {
+    let mut s = scenario::set::load_with(path, sets)?;
     overrides.apply(&mut s)?;
     Ok(prepare(&s, &path.display().to_string())?)
 }
