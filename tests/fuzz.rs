@@ -732,12 +732,18 @@ fn mutated_scenarios_and_arguments_never_panic_hang_lie_or_lose_files() {
     bases.push(("(defaults)".into(), "()".into()));
     // Rover descriptions, inline, so their numbers are mutated too (the scenarios that name a rover
     // file are copied away from it and exercise the refusal of a file that is not there).
-    for rover in ["rocky8.ron"] {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("assets/rovers")
-            .join(rover);
+    let rovers = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/rovers");
+    let mut descriptions: Vec<PathBuf> = std::fs::read_dir(rovers)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+        .collect();
+    descriptions.sort();
+    for path in descriptions {
         let text = std::fs::read_to_string(&path).unwrap();
-        bases.push((format!("rover {rover}"), format!("Scenario(rover: {text})")));
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        bases.push((format!("rover {name}"), format!("Scenario(rover: {text})")));
     }
 
     let root = common::scratch("fuzz");
