@@ -9,66 +9,12 @@
 //! Either way the rockers are coupled by the differential (`rocker_r = −rocker_l`), one coordinate.
 
 use super::layout::{ArmJoints, Layout, MAX_ARM_JOINTS, MIN_ARM_JOINTS};
+use super::mass_props::MassProps;
 use super::validate::Checker;
 use super::{Body, BodyRole, ToolBody, VisualShape, Wheel};
 use crate::dynamics::{DynBody, Tree};
-use crate::math::{DMat3, DVec3, Pose};
+use crate::math::{DVec3, Pose};
 use crate::scenario::{ArmSpec, LinkSpec, RoverSpec, ScenarioError};
-
-/// Mass, centre of mass and inertia about that centre.
-#[derive(Clone, Copy)]
-pub(super) struct MassProps {
-    pub(super) mass: f64,
-    pub(super) com: DVec3,
-    pub(super) inertia: DMat3,
-}
-
-impl MassProps {
-    pub(super) fn point_masses(mass: f64, points: &[DVec3]) -> Self {
-        let each = mass / points.len() as f64;
-        let parts: Vec<MassProps> = points
-            .iter()
-            .map(|&p| MassProps {
-                mass: each,
-                com: p,
-                inertia: DMat3::ZERO,
-            })
-            .collect();
-        Self::combine(&parts)
-    }
-
-    pub(super) fn cylinder(mass: f64, com: DVec3, axis: DVec3, radius: f64, length: f64) -> Self {
-        let axial = 0.5 * mass * radius * radius;
-        let perp = mass * (3.0 * radius * radius + length * length) / 12.0;
-        let a = axis.normalize();
-        let outer = DMat3::from_cols(a * a.x, a * a.y, a * a.z);
-        let inertia = DMat3::IDENTITY * perp + outer * (axial - perp);
-        Self { mass, com, inertia }
-    }
-
-    pub(super) fn boxed(mass: f64, com: DVec3, size: [f64; 3]) -> Self {
-        let [x, y, z] = size.map(|s| s * s);
-        let d = DVec3::new(y + z, x + z, x + y) * (mass / 12.0);
-        Self {
-            mass,
-            com,
-            inertia: DMat3::from_diagonal(d),
-        }
-    }
-
-    /// Parallel-axis sum.
-    pub(super) fn combine(parts: &[MassProps]) -> Self {
-        let mass: f64 = parts.iter().map(|p| p.mass).sum();
-        let com = parts.iter().map(|p| p.com * p.mass).sum::<DVec3>() / mass;
-        let mut inertia = DMat3::ZERO;
-        for p in parts {
-            let d = p.com - com;
-            let outer = DMat3::from_cols(d * d.x, d * d.y, d * d.z);
-            inertia += p.inertia + (DMat3::IDENTITY * d.length_squared() - outer) * p.mass;
-        }
-        Self { mass, com, inertia }
-    }
-}
 
 /// Everything `compile` needs from the geometry, whichever way the rover was described.
 pub struct RoverLayout {

@@ -8,6 +8,7 @@ mod family;
 mod ik;
 pub mod layout;
 mod limits;
+mod mass_props;
 pub mod plausibility;
 mod rock;
 mod soil_map;

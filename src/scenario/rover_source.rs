@@ -160,3 +160,43 @@ impl<'de, A: MapAccess<'de>> MapAccess<'de> for FirstKey<A> {
         self.map.next_value_seed(seed)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rover(text: &str) -> Result<Rover, crate::scenario::ScenarioError> {
+        crate::scenario::parse(&format!("Scenario(rover: {text})"), "s.ron").map(|s| s.rover)
+    }
+
+    #[test]
+    fn each_form_is_read_by_its_shape() {
+        let Rover::Family(f) = rover("(wheels: 4, total_mass_kg: 70.0)").unwrap() else {
+            panic!("the family")
+        };
+        assert_eq!((f.wheels, f.total_mass_kg), (4, 70.0));
+        let Rover::Family(f) = rover("RockerBogie((wheels: 4))").unwrap() else {
+            panic!("the family, named")
+        };
+        assert_eq!(f.wheels, 4);
+        assert_eq!(
+            rover(r#"File("../rovers/rocky8.ron")"#).unwrap(),
+            Rover::File("../rovers/rocky8.ron".into())
+        );
+        let Rover::Urdf(u) =
+            rover(r#"Urdf(path: "r.urdf", wheels: ["w"], arm_base: "b", tool_link: "t")"#).unwrap()
+        else {
+            panic!("a URDF")
+        };
+        assert_eq!((u.arm_base.as_str(), u.wheels.len()), ("b", 1));
+    }
+
+    #[test]
+    fn a_misspelt_family_field_keeps_its_line_and_name() {
+        let e = rover("(\n  wheel_radus_m: 0.1)").unwrap_err().to_string();
+        assert!(
+            e.starts_with("s.ron:2:") && e.contains("wheel_radus_m"),
+            "{e}"
+        );
+    }
+}

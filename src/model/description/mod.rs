@@ -4,20 +4,24 @@
 //! chain order — and a mimic joint turns with the coordinate it follows, times its ratio. Every
 //! mistake is refused with the description's file and the field path.
 
+mod names;
+mod parts;
+
 use std::collections::HashMap;
 
 use super::arm_ground::ArmPoint;
-use super::family::{MassProps, RoverLayout};
+use super::family::RoverLayout;
 use super::layout::{
     ArmJoints, Layout, MAX_ARM_JOINTS, MAX_VISUAL_BODIES, MAX_WHEELS, MIN_ARM_JOINTS,
 };
+use super::mass_props::MassProps;
 use super::validate::Checker;
-use super::{Body, BodyRole, ToolBody, VisualShape, Wheel};
+use super::{Body, BodyRole, ToolBody, Wheel};
 use crate::dynamics::{DynBody, MAX_BODIES, MAX_DOFS, Tree};
 use crate::math::{DMat3, DQuat, DVec3, Pose};
-use crate::scenario::{
-    JointDescription, MassPart, RoverDescription, ScenarioError, VisualDescription,
-};
+use crate::scenario::{JointDescription, MassPart, RoverDescription, ScenarioError};
+use names::body_index;
+use parts::{mass_part, unit, vec3, visual};
 
 /// Where a description body ends up: its rigid group (dynamic body) and its frame's offset in it.
 #[derive(Clone, Copy)]
@@ -39,21 +43,6 @@ struct Group {
     origin: DVec3,
     /// Unit joint axis.
     axis: DVec3,
-}
-
-/// A vector field, each component finite.
-fn vec3(c: &Checker, field: &str, v: [f64; 3]) -> Result<DVec3, ScenarioError> {
-    for (i, x) in v.iter().enumerate() {
-        c.finite(&format!("{field}[{i}]"), *x)?;
-    }
-    Ok(DVec3::from_array(v))
-}
-
-/// A direction field: finite and not zero, normalised.
-fn unit(c: &Checker, field: &str, v: [f64; 3]) -> Result<DVec3, ScenarioError> {
-    vec3(c, field, v)?
-        .try_normalize()
-        .ok_or_else(|| c.custom(field, format!("{v:?}"), "must not be zero"))
 }
 
 /// Compiles `d`; `c` names its file.
@@ -507,190 +496,4 @@ pub fn non_chassis_mass_kg(d: &RoverDescription) -> f64 {
         .flat_map(|b| &b.mass)
         .map(MassPart::mass_kg)
         .sum()
-}
-
-/// Body names and each body's parent index, checked: unique names, parents that exist and come
-/// first (so the bodies form a tree from the chassis, without loops).
-struct Names<'a> {
-    by_name: HashMap<&'a str, usize>,
-    parent: Vec<usize>,
-}
-
-fn body_index<'a>(c: &Checker, d: &'a RoverDescription) -> Result<Names<'a>, ScenarioError> {
-    if d.bodies.is_empty() {
-        return Err(c.custom("rover.bodies", "[]", "a rover needs at least its chassis"));
-    }
-    let mut by_name = HashMap::new();
-    for (i, b) in d.bodies.iter().enumerate() {
-        if by_name.insert(b.name.as_str(), i).is_some() {
-            return Err(c.custom(
-                &format!("rover.bodies[{i}].name"),
-                &b.name,
-                "names a body already named: body names must be unique",
-            ));
-        }
-    }
-    let mut parent = vec![0; d.bodies.len()];
-    for (i, b) in d.bodies.iter().enumerate() {
-        let f = format!("rover.bodies[{i}].parent");
-        match (&b.parent, i) {
-            (None, 0) => {}
-            (Some(p), 0) => {
-                return Err(c.custom(
-                    &f,
-                    p,
-                    "the first body is the chassis, the root: it has no parent",
-                ));
-            }
-            (None, _) => {
-                return Err(c.custom(
-                    &f,
-                    "None",
-                    "every body but the first (the chassis) names its parent",
-                ));
-            }
-            (Some(p), _) => {
-                let Some(&k) = by_name.get(p.as_str()) else {
-                    return Err(c.custom(&f, p, "names no body of the rover"));
-                };
-                if k >= i {
-                    let looped = {
-                        let mut at = k;
-                        let mut steps = 0;
-                        while at != i && steps <= d.bodies.len() {
-                            at = match d.bodies[at].parent.as_deref().and_then(|n| by_name.get(n)) {
-                                Some(&n) => n,
-                                None => break,
-                            };
-                            steps += 1;
-                        }
-                        at == i
-                    };
-                    let why = if looped {
-                        "makes a loop: following the parents leads back to this body"
-                    } else {
-                        "comes after this body: list every parent before its children"
-                    };
-                    return Err(c.custom(&f, p, why));
-                }
-                parent[i] = k;
-            }
-        }
-    }
-    Ok(Names { by_name, parent })
-}
-
-/// A mass part's mass, centre of mass and inertia about it, in its body's frame.
-fn mass_part(c: &Checker, field: &str, part: &MassPart) -> Result<MassProps, ScenarioError> {
-    let mass = c.positive(&format!("{field}.mass_kg"), part.mass_kg())?;
-    let v3 = |name: &str, v: [f64; 3]| vec3(c, &format!("{field}.{name}"), v);
-    Ok(match part {
-        MassPart::Inertial {
-            com_m,
-            inertia_kgm2,
-            ..
-        } => {
-            let i = DMat3::from_cols_array_2d(inertia_kgm2);
-            let entries = i.to_cols_array();
-            let largest = entries.iter().map(|x| x.abs()).fold(0.0, f64::max);
-            let asymmetry = (i - i.transpose())
-                .to_cols_array()
-                .iter()
-                .map(|x| x.abs())
-                .fold(0.0, f64::max);
-            let symmetric = asymmetry <= 1e-12 * largest;
-            let zero = entries.iter().all(|x| *x == 0.0);
-            let definite = {
-                // Sylvester: the leading minors of a symmetric positive-definite matrix are positive.
-                let a = inertia_kgm2;
-                let m1 = a[0][0];
-                let m2 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-                m1 > 0.0 && m2 > 0.0 && i.determinant() > 0.0
-            };
-            if !entries.iter().all(|x| x.is_finite()) || !symmetric || !(zero || definite) {
-                return Err(c.custom(
-                    &format!("{field}.inertia_kgm2"),
-                    format!("{inertia_kgm2:?}"),
-                    "must be symmetric and positive definite (or all zero for a point mass)",
-                ));
-            }
-            MassProps {
-                mass,
-                com: v3("com_m", *com_m)?,
-                inertia: i,
-            }
-        }
-        MassPart::Box {
-            center_m, size_m, ..
-        } => {
-            for (i, s) in size_m.iter().enumerate() {
-                c.positive(&format!("{field}.size_m[{i}]"), *s)?;
-            }
-            MassProps::boxed(mass, v3("center_m", *center_m)?, *size_m)
-        }
-        MassPart::Cylinder {
-            center_m,
-            axis,
-            radius_m,
-            length_m,
-            ..
-        } => {
-            let a = unit(c, &format!("{field}.axis"), *axis)?;
-            MassProps::cylinder(
-                mass,
-                v3("center_m", *center_m)?,
-                a,
-                c.positive(&format!("{field}.radius_m"), *radius_m)?,
-                c.positive(&format!("{field}.length_m"), *length_m)?,
-            )
-        }
-        MassPart::PointMasses { points_m, .. } => {
-            if points_m.is_empty() {
-                return Err(c.custom(
-                    &format!("{field}.points_m"),
-                    "[]",
-                    "needs at least one point",
-                ));
-            }
-            let points = points_m
-                .iter()
-                .enumerate()
-                .map(|(k, p)| v3(&format!("points_m[{k}]"), *p))
-                .collect::<Result<Vec<_>, _>>()?;
-            MassProps::point_masses(mass, &points)
-        }
-    })
-}
-
-fn visual(c: &Checker, field: &str, v: &VisualDescription) -> Result<VisualShape, ScenarioError> {
-    let v3 = |name: &str, x: [f64; 3]| vec3(c, &format!("{field}.{name}"), x);
-    Ok(match v {
-        VisualDescription::Box {
-            center_m,
-            half_extents_m,
-        } => VisualShape::Box {
-            center: v3("center_m", *center_m)?,
-            half_extents: v3("half_extents_m", *half_extents_m)?,
-        },
-        VisualDescription::Cylinder {
-            center_m,
-            axis,
-            radius_m,
-            half_length_m,
-        } => VisualShape::Cylinder {
-            center: v3("center_m", *center_m)?,
-            axis: unit(c, &format!("{field}.axis"), *axis)?,
-            radius: c.positive(&format!("{field}.radius_m"), *radius_m)?,
-            half_length: c.positive(&format!("{field}.half_length_m"), *half_length_m)?,
-        },
-        VisualDescription::Segment {
-            from_m,
-            to_m,
-            radius_m,
-        } => VisualShape::Segment {
-            from: v3("from_m", *from_m)?,
-            to: v3("to_m", *to_m)?,
-            radius: c.positive(&format!("{field}.radius_m"), *radius_m)?,
-        },
-    })
 }
