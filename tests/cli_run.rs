@@ -261,3 +261,41 @@ fn video_without_ffmpeg_says_what_to_install_and_keeps_the_frames() {
         "the frames stay"
     );
 }
+
+#[test]
+fn a_negative_number_reaches_the_validator_which_names_its_flag() {
+    let flat = common::asset("rocky8_flat.ron");
+    let vertical = common::asset("rocky8_core_vertical.ron");
+    let (flat, vertical) = (flat.to_str().unwrap(), vertical.to_str().unwrap());
+    let out = common::scratch("negative_numbers");
+    let png = out.join("x.png");
+    let png = png.to_str().unwrap();
+    let cases: [(&[&str], &str); 11] = [
+        (
+            &["run", flat, "--push=1,0,0", "--push-start", "-1"],
+            "--push-start",
+        ),
+        (&["run", flat, "--push=1,0,0", "--ramp", "-1"], "--ramp"),
+        (&["run", flat, "--fps", "-1"], "--fps"),
+        (&["run", flat, "--cpu", "-1"], "--cpu"),
+        (&["run", flat, "--rt", "-1"], "--rt"),
+        (&["render", flat, "--at", "-1", "--out", png], "--at"),
+        (&["min-mass", vertical, "--max", "-1"], "--max"),
+        (
+            &["min-mass", vertical, "--resolution", "-1"],
+            "--resolution",
+        ),
+        (&["sweep", flat, "--mu", "-0.5"], "--mu"),
+        (&["sweep", flat, "--iterations", "-1"], "--iterations"),
+        (&["sweep", flat, "--threads", "-1"], "--threads"),
+    ];
+    for (args, flag) in cases {
+        let run = common::coresim(args);
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success(), "{args:?} was accepted");
+        assert!(
+            err.contains(flag) && !err.contains("unexpected argument"),
+            "{args:?}: {err}"
+        );
+    }
+}

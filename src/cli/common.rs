@@ -76,10 +76,10 @@ pub struct ScenarioOverrides {
     #[arg(long, default_value = "tool")]
     pub push_at: String,
     /// When the pushes start, s.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
     pub push_start: f64,
     /// Ramp the pushes linearly from zero over this long, s (0: a step).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub ramp: f64,
     /// Slip accommodation of the operational-space controller: on holds the tool tip in the world
     /// (the rock's frame), off holds it to the chassis. Overrides the scenario's choice.

@@ -12,7 +12,7 @@ pub struct Args {
     /// Scenario file (RON).
     pub scenario: PathBuf,
     /// Simulated time of the still, s.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub at: f64,
     /// Output PNG.
     #[arg(long, default_value = "out/frame.png")]

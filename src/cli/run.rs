@@ -38,7 +38,7 @@ pub struct Args {
     #[arg(long)]
     pub frames: Option<PathBuf>,
     /// Frames per second of simulated time for --frames and --video.
-    #[arg(long, default_value_t = 25)]
+    #[arg(long, default_value_t = 25, allow_negative_numbers = true)]
     pub fps: u32,
     /// Also encode the frames into this video with ffmpeg (needs --frames).
     #[arg(long, requires = "frames")]
@@ -59,11 +59,16 @@ pub struct Args {
     #[arg(long, value_name = "FILE.ron", requires = "device")]
     pub coupling: Option<PathBuf>,
     /// Pin the physics thread to this CPU (with --realtime; a clear line when the OS refuses).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub cpu: Option<usize>,
     /// Run the physics thread at this SCHED_FIFO real-time priority, 1–99 (where the OS allows; a
     /// clear line when it does not).
-    #[arg(long, value_name = "PRIORITY", value_parser = clap::value_parser!(i32).range(1..=99))]
+    #[arg(
+        long,
+        value_name = "PRIORITY",
+        value_parser = clap::value_parser!(i32).range(1..=99),
+        allow_negative_numbers = true
+    )]
     pub rt: Option<i32>,
     /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
     /// instead of the scenario's pushes and tool: the record is reproduced bit for bit.

@@ -18,17 +18,21 @@ pub struct Args {
     #[arg(default_value = "assets/scenarios/rocky8_flat.ron")]
     pub scenario: PathBuf,
     /// Friction coefficients to sweep, comma separated.
-    #[arg(long, default_value = "0.2,0.3,0.4,0.5,0.6,0.7,0.8")]
+    #[arg(
+        long,
+        default_value = "0.2,0.3,0.4,0.5,0.6,0.7,0.8",
+        allow_hyphen_values = true
+    )]
     pub mu: String,
     /// Direction of the horizontal force at the tool tip, "X,Y,Z" (normalised; −x pushes the rover back,
     /// as a rock's reaction to a horizontal tool does).
     #[arg(long, default_value = "-1,0,0", allow_hyphen_values = true)]
     pub direction: String,
     /// Bisection steps per point (each halves the bracket, starting from 1.5·μ·m·g).
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, allow_negative_numbers = true)]
     pub iterations: u32,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub threads: Option<usize>,
     /// Output folder.
     #[arg(long, default_value = "out/sweep")]
