@@ -22,11 +22,6 @@ impl<T: Copy, const N: usize> Bounded<T, N> {
             len,
         }
     }
-
-    /// The capacity.
-    pub const fn capacity() -> usize {
-        N
-    }
 }
 
 impl<T: Copy, const N: usize> Deref for Bounded<T, N> {
@@ -83,7 +78,6 @@ mod tests {
         assert_eq!(b.len(), 3);
         assert_eq!(b.iter().sum::<f64>(), 5.0);
         assert_eq!(&*b, &[0.0, 0.0, 5.0]);
-        assert_eq!(Bounded::<f64, 8>::capacity(), 8);
     }
 
     #[test]

@@ -62,6 +62,8 @@ pub struct Tree {
 /// Why a list of bodies is not a tree the dynamics can step.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum TreeError {
+    #[error("has no bodies: the first is the root (the chassis)")]
+    NoBodies,
     #[error("has {0} rigid bodies; at most {MAX_BODIES} are supported")]
     TooManyBodies(usize),
     #[error("has {0} joint coordinates; at most {MAX_DOFS} are supported")]
@@ -83,7 +85,10 @@ pub enum TreeError {
 impl Tree {
     /// Builds the ancestor chains and checks the sizes and the order.
     pub fn new(bodies: Vec<DynBody>) -> Result<Self, TreeError> {
-        if bodies.len() > MAX_BODIES || bodies.is_empty() {
+        if bodies.is_empty() {
+            return Err(TreeError::NoBodies);
+        }
+        if bodies.len() > MAX_BODIES {
             return Err(TreeError::TooManyBodies(bodies.len()));
         }
         let dofs = bodies

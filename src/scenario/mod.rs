@@ -26,7 +26,6 @@ pub use terrain_spec::{
     TerrainRockShape, TerrainRockSpec,
 };
 pub use tool_file::{load_tool, parse_tool};
-pub use urdf::read as read_urdf;
 pub use urdf_source::UrdfSource;
 
 use std::path::Path;

@@ -10,10 +10,10 @@
 //! shapes are in its own frame. The chassis (the first body, the root) has its frame origin at
 //! `chassis_origin_m` in the rover frame, normally its centre of mass.
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 
 /// A rover as a tree of bodies.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RoverDescription {
     /// Shown in messages and summaries.
@@ -36,7 +36,7 @@ pub struct RoverDescription {
 }
 
 /// One rigid body.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct BodyDescription {
     pub name: String,
@@ -54,7 +54,7 @@ pub struct BodyDescription {
 }
 
 /// How a body hangs on its parent.
-#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
 pub enum JointDescription {
     /// Rigidly attached, its frame at `origin_m` in the parent's frame.
     #[default]
@@ -88,7 +88,7 @@ pub enum JointDescription {
 }
 
 /// A piece of a body's mass.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 pub enum MassPart {
     /// A point mass at its centre of mass with its own inertia about it (kg·m², body axes; symmetric,
     /// positive definite, or all zero for a point).
@@ -131,7 +131,7 @@ impl MassPart {
 }
 
 /// A shape drawn for a body, in its frame, m.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 pub enum VisualDescription {
     Box {
         center_m: [f64; 3],
@@ -152,7 +152,7 @@ pub enum VisualDescription {
 }
 
 /// A wheel: a body whose centre (its frame origin) rolls on the ground.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct WheelDescription {
     /// Short name (`lf`): the records' column prefix and the `Wheel(..)` load point.
@@ -173,7 +173,7 @@ fn y_axis() -> [f64; 3] {
 }
 
 /// The arm: its joints from the base out, and the coring tool on the last one's body.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ArmDescription {
     /// The arm's revolute joints by name, base to tool (3 to 7; the last turns about the tool axis).
@@ -190,7 +190,7 @@ pub struct ArmDescription {
 }
 
 /// A point of the arm kept out of the ground.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ArmGroundPoint {
     pub name: String,

@@ -7,15 +7,15 @@
 
 use std::path::PathBuf;
 
+use serde::Deserialize;
 use serde::de::{self, Deserializer, IntoDeserializer, MapAccess, SeqAccess, Visitor};
-use serde::{Deserialize, Serialize};
 
 use super::RoverSpec;
 use super::rover_description::RoverDescription;
 use super::urdf_source::UrdfSource;
 
 /// The scenario's rover.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Rover {
     /// A member of the parametric rocker-bogie family (Rocky 8 by default).
     Family(RoverSpec),

@@ -118,7 +118,7 @@ impl Scenario {
 /// the chassis centre. Six wheels (Rocky 8): a rocker each side with the front wheel and a bogie with
 /// the middle and rear ones; four wheels: a rocker each side with the front and rear wheels (the same
 /// footprint, no bogies). Either way the two rockers are coupled by the differential.
-#[derive(Clone, Debug, Deserialize, serde::Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct RoverSpec {
     /// Number of wheels: 6 (rocker-bogie) or 4 (rockers only).

@@ -6,10 +6,10 @@
 
 use std::path::PathBuf;
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 
 /// `rover: Urdf(path: "../rovers/rocky8.urdf", wheels: [...], arm_base: "chassis", tool_link: "tool")`.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct UrdfSource {
     /// The URDF file, relative to the scenario's folder.
