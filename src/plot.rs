@@ -10,7 +10,20 @@ use plotters::prelude::*;
 
 use crate::font::DEJAVU_SANS as FONT;
 
+mod heatmap;
+pub use heatmap::Heatmap;
+
 static REGISTER_FONT: Once = Once::new();
+
+/// Makes the bundled font plotters' "sans-serif" (once).
+fn register_font() {
+    REGISTER_FONT.call_once(|| {
+        // The font is bundled and known-good; a failure here is a build defect.
+        plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
+            .map_err(|_| ())
+            .expect("bundled font parses");
+    });
+}
 
 /// Colours used for series, in order.
 const PALETTE: [RGBColor; 6] = [
@@ -85,12 +98,7 @@ impl LinePlot {
 
     /// Renders to an RGB8 buffer of `size.0 * size.1 * 3` bytes.
     pub fn render_rgb(&self) -> Result<Vec<u8>, PlotError> {
-        REGISTER_FONT.call_once(|| {
-            // The font is bundled and known-good; a failure here is a build defect.
-            plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
-                .map_err(|_| ())
-                .expect("bundled font parses");
-        });
+        register_font();
         let (x0, x1, y0, y1) = self.bounds()?;
         let (w, h) = self.size;
         let mut buf = vec![255u8; (w * h * 3) as usize];

@@ -7,12 +7,14 @@ mod device;
 pub use common::ScenarioOverrides;
 mod frames;
 pub mod inject;
+pub mod merge;
 pub mod min_mass;
 mod outputs;
 pub mod process;
 pub mod render;
 mod report;
 pub mod run;
+pub mod study;
 pub mod sweep;
 pub mod tool;
 pub mod traction;
@@ -41,6 +43,10 @@ pub enum Command {
     MinMass(min_mass::Args),
     /// Slip boundary: the horizontal tool force the braked rover resists, against ground friction.
     Sweep(sweep::Args),
+    /// A design study: a plan's factors over any scenario field, its responses at every point.
+    Study(study::Args),
+    /// Join the shards of a study (`study --shard I/N`) into the whole study's output.
+    Merge(merge::Args),
     /// Run one coring-tool model on its own and report its torque/force history.
     Tool(tool::Args),
     /// Wheel–soil traction: the paper's Table 2, critical slopes, traction vs slope.
@@ -56,6 +62,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Render(args) => render::run(args),
         Command::MinMass(args) => min_mass::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::Study(args) => study::run(args),
+        Command::Merge(args) => merge::run(args),
         Command::Tool(args) => tool::run(args),
         Command::Traction(args) => traction::run(args),
     }

@@ -5,5 +5,6 @@ pub mod injection;
 pub mod min_mass;
 mod outcome;
 pub mod slip_boundary;
+pub mod study;
 
 pub use outcome::{ExperimentError, Outcome, run_for};

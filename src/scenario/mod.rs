@@ -70,8 +70,13 @@ pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
 /// relative to the scenario's folder). Syntax errors and unknown fields carry the file, line and
 /// column.
 pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
+    load_text(&read_text(path)?, path)
+}
+
+/// [`load`] for text already read from `path`.
+pub fn load_text(text: &str, path: &Path) -> Result<Scenario, ScenarioError> {
     let file = path.display().to_string();
-    let mut s = parse(&read_text(path)?, &file)?;
+    let mut s = parse(text, &file)?;
     s.base_dir = path.parent().map(Path::to_path_buf);
     read_rover(&mut s, &file)?;
     Ok(s)
@@ -123,7 +128,16 @@ pub fn from_ron<T: serde::de::DeserializeOwned>(
     text: &str,
     file: &str,
 ) -> Result<T, ScenarioError> {
-    ron::Options::default()
+    from_ron_with(ron::Options::default(), text, file)
+}
+
+/// [`from_ron`] with RON options of its own (a study plan's `Option` fields need no `Some(..)`).
+pub fn from_ron_with<T: serde::de::DeserializeOwned>(
+    options: ron::Options,
+    text: &str,
+    file: &str,
+) -> Result<T, ScenarioError> {
+    options
         .from_str::<T>(text)
         .map_err(|e| ScenarioError::Syntax {
             file: file.to_string(),

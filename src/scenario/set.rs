@@ -57,13 +57,18 @@ pub fn apply(text: &str, sets: &[String]) -> Result<String, SetError> {
 /// value that does not parse, an unknown field (with the nearest field name), a value the model or
 /// run script refuses — name the flag.
 pub fn load_with(path: &Path, sets: &[String]) -> Result<Scenario, SetError> {
+    from_text_with(&super::read_text(path)?, path, sets)
+}
+
+/// [`load_with`] for a scenario whose text `text` was already read from `path` (a study reads its base
+/// scenario once and edits it per point).
+pub fn from_text_with(text: &str, path: &Path, sets: &[String]) -> Result<Scenario, SetError> {
     if sets.is_empty() {
-        return Ok(super::load(path)?);
+        return Ok(super::load_text(text, path)?);
     }
     let file = path.display().to_string();
-    let text = super::read_text(path)?;
-    super::parse(&text, &file)?;
-    let edited = edit(&text, sets)?;
+    super::parse(text, &file)?;
+    let edited = edit(text, sets)?;
     let mut s = super::parse(&edited.text, &file).map_err(|e| edited.blame(e, &file))?;
     s.base_dir = path.parent().map(Path::to_path_buf);
     super::read_rover(&mut s, &file).map_err(|e| edited.blame(e, &file))?;
