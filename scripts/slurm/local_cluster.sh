@@ -123,6 +123,8 @@ MinJobAge=900
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
+# Schedule at once on submit and on job end (default: batch jobs may wait up to 3 s).
+SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
 MpiDefault=none
 ReturnToService=2
 SlurmdTimeout=60
@@ -150,8 +152,8 @@ start() {
   # munged insists the socket's folder is world-searchable and the key's folders not world-writable.
   $sudo mkdir -p "$DIR/munge"
   $sudo chmod 0755 "$DIR" "$DIR/munge"
-  # A fresh controller state and spool each start (job ids start at 1 again); key and logs stay.
-  $sudo rm -rf "$DIR/state" "$DIR/spool"
+  # A fresh controller state, spool and job log each start (job ids start at 1 again); key, logs stay.
+  $sudo rm -rf "$DIR/state" "$DIR/spool" "$DIR/jobcomp.log"
   $sudo mkdir -p "$DIR/state" "$DIR/spool"
   if ! $sudo test -s "$DIR/munge.key"; then
     say "creating munge key $DIR/munge.key"

@@ -63,15 +63,17 @@ if bash "$cluster" status >/dev/null 2>&1; then
   say "using the local cluster that is already running (left running afterwards)"
 else
   set +e
-  bash "$cluster" start
+  bash "$cluster" start 2>"$work/cluster.err"
   rc=$?
   set -e
+  cat "$work/cluster.err" >&2
   if [ "$rc" = 77 ]; then
     keep=0
+    why=$(sed -n 's/^local_cluster: cannot start here: //p' "$work/cluster.err" | tail -n 1)
     if [ "${CORESIM_SLURM_REQUIRED:-0}" = 1 ]; then
-      fail "the local Slurm cluster cannot start on this machine (reason above) and CORESIM_SLURM_REQUIRED=1"
+      fail "the local Slurm cluster cannot start on this machine: ${why:-see above} (and CORESIM_SLURM_REQUIRED=1)"
     fi
-    say "SKIPPED: the local Slurm cluster cannot start on this machine (reason in the 'local_cluster: cannot start here' line above); the Slurm scripts were not tested"
+    say "SKIPPED: the local Slurm cluster cannot start on this machine: ${why:-see above}. The Slurm scripts were not tested."
     exit 0
   fi
   started=1
