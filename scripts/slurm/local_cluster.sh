@@ -86,7 +86,7 @@ write_conf() {
   # Sockets, cores, threads and memory as slurmd itself sees them (`slurmd -C`), so the node is not
   # drained for "Low RealMemory" or a CPU count mismatch.
   local hw
-  hw=$(slurmd -C 2>/dev/null | head -n 1 | sed -e 's/^NodeName=[^ ]* //') || true
+  hw=$($sudo slurmd -C 2>/dev/null | head -n 1 | sed -e 's/^NodeName=[^ ]* //') || true
   case "$hw" in
     *CPUs=*RealMemory=*) ;;
     *) hw="CPUs=$(nproc) RealMemory=$(( $(awk '/^MemTotal:/ {print $2}' /proc/meminfo) / 1024 ))" ;;
@@ -219,13 +219,13 @@ stop_pid() { # pidfile name
 stop() {
   [ -d "$DIR" ] || { say "not running"; return 0; }
   need_root
-  local ctld slurmd_pid i
+  local ctld i
   if ctld=$(live_pid "$DIR/slurmctld.pid" slurmctld); then
     # Every job on this private cluster is the test's: cancel them so no slurmstepd outlives slurmd.
     local jobs
     jobs=$(squeue -h -o '%A' 2>/dev/null || true)
     if [ -n "$jobs" ]; then
-      say "cancelling jobs: $(echo $jobs)"
+      say "cancelling jobs: $(tr "\n" " " <<<"$jobs")"
       # shellcheck disable=SC2086
       scancel $jobs 2>/dev/null || true
       for i in $(seq 1 50); do

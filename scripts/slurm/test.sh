@@ -86,7 +86,7 @@ local_out="$work/local"
 ids=$(bash "$here/submit.sh" "$plan" "$shards" "$out") || fail "submit.sh failed"
 array=$(sed -n 's/^array_job=//p' <<<"$ids")
 merge=$(sed -n 's/^merge_job=//p' <<<"$ids")
-[ -n "$array" ] && [ -n "$merge" ] || fail "submit.sh printed no job ids: $ids"
+if [ -z "$array" ] || [ -z "$merge" ]; then fail "submit.sh printed no job ids: $ids"; fi
 
 show_logs() {
   local f
