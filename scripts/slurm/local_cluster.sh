@@ -217,7 +217,11 @@ stop_pid() { # pidfile name
 }
 
 stop() {
-  [ -d "$DIR" ] || { say "not running"; return 0; }
+  if ! live_pid "$DIR/slurmctld.pid" slurmctld >/dev/null && ! live_pid "$DIR/slurmd.pid" slurmd >/dev/null \
+    && ! live_pid "$DIR/munge/munged.pid" munged >/dev/null; then
+    say "not running"
+    return 0
+  fi
   need_root
   local ctld i
   if ctld=$(live_pid "$DIR/slurmctld.pid" slurmctld); then
@@ -227,14 +231,14 @@ stop() {
     if [ -n "$jobs" ]; then
       say "cancelling jobs: $(tr "\n" " " <<<"$jobs")"
       # shellcheck disable=SC2086
-      scancel $jobs 2>/dev/null || true
+      $sudo env SLURM_CONF="$CONF" scancel $jobs 2>/dev/null || true
       for i in $(seq 1 50); do
         [ -z "$(squeue -h -o '%A' 2>/dev/null)" ] && break
         sleep 0.2
       done
     fi
     # Asks slurmctld and every slurmd to exit (and save state).
-    timeout 10 scontrol shutdown >/dev/null 2>&1 || true
+    $sudo env SLURM_CONF="$CONF" timeout 10 scontrol shutdown >/dev/null 2>&1 || true
     for i in $(seq 1 50); do
       [ -d "/proc/$ctld" ] || break
       sleep 0.1
