@@ -30,6 +30,8 @@ pub struct Point {
     pub labels: Vec<String>,
     /// The `--set` edits that make the point, in the plan's order.
     pub sets: Vec<String>,
+    /// The base scenario a case chose, relative to the plan's folder (`None`: the plan's).
+    pub base: Option<std::path::PathBuf>,
 }
 
 /// A number as the text a field is set to: as Rust writes it when short, else to ten significant
@@ -107,10 +109,7 @@ impl Factor {
         {
             return Err(format!("has the level {l:?} twice"));
         }
-        let numeric = !matches!(kind, Kind::Cases(_))
-            && levels
-                .iter()
-                .all(|l| l.parse::<f64>().is_ok_and(f64::is_finite));
+        let numeric = levels.iter().all(|l| l.parse::<f64>().is_ok_and(f64::is_finite));
         Ok(Factor {
             name,
             levels,
@@ -118,6 +117,14 @@ impl Factor {
             numeric,
             kind,
         })
+    }
+
+    /// The base scenario the case `label` chooses, if it chooses one.
+    pub fn base(&self, label: &str) -> Option<std::path::PathBuf> {
+        match &self.kind {
+            Kind::Path(_) => None,
+            Kind::Cases(cases) => cases.iter().find(|c| c.label == label)?.scenario.clone(),
+        }
     }
 
     /// The `--set` edits for `label`, or why there are none (an unknown case).
@@ -176,13 +183,19 @@ pub fn points(factors: &[Factor], design: &DesignSpec) -> Result<Vec<Point>, Str
         .enumerate()
         .map(|(i, labels)| {
             let mut sets = Vec::new();
+            let mut base = None;
             for (f, l) in factors.iter().zip(&labels) {
                 sets.extend(
                     f.sets(l)
                         .map_err(|e| format!("point {}: factor `{}`: {e}", i + 1, f.name))?,
                 );
+                if let Some(b) = f.base(l)
+                    && base.replace(b).is_some()
+                {
+                    return Err(format!("point {}: two factors choose the base scenario", i + 1));
+                }
             }
-            Ok(Point { labels, sets })
+            Ok(Point { labels, sets, base })
         })
         .collect()
 }

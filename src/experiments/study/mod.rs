@@ -54,9 +54,11 @@ pub struct Plan {
     pub name: String,
     /// The plan file, as given.
     pub file: String,
-    /// The base scenario file (relative to the working folder).
-    pub scenario_path: PathBuf,
-    scenario_text: String,
+    /// The base scenarios, with their text: the plan's first, then those its cases choose (paths
+    /// relative to the working folder).
+    bases: Vec<(PathBuf, String)>,
+    /// Which base each point starts from.
+    point_bases: Vec<usize>,
     base_sets: Vec<String>,
     pub factors: Vec<Factor>,
     pub points: Vec<Point>,
@@ -81,22 +83,24 @@ impl Plan {
             file: file.clone(),
             reason,
         };
-        let scenario_path = match path.parent() {
-            Some(dir) if spec.scenario.is_relative() => dir.join(&spec.scenario),
-            _ => spec.scenario.clone(),
+        let at = |p: &Path| match path.parent() {
+            Some(dir) if p.is_relative() => dir.join(p),
+            _ => p.to_path_buf(),
         };
-        let scenario_text = scenario::read_text(&scenario_path)
-            .map_err(|e| bad(format!("scenario {:?}: {e}", spec.scenario)))?;
-        let check = |sets: &[String], what: &str| {
-            scenario::set::from_text_with(&scenario_text, &scenario_path, sets)
+        let read = |p: &Path, what: &str| {
+            scenario::read_text(&at(p))
+                .map(|text| (at(p), text))
+                .map_err(|e| bad(format!("{what} {p:?}: {e}")))
+        };
+        let check = |base: &(PathBuf, String), sets: &[String], what: &str| {
+            scenario::set::from_text_with(&base.1, &base.0, sets)
                 .map(|_| ())
                 .map_err(|e| bad(format!("{what}: {e}")))
         };
-        check(&spec.set, "set")?;
+        let mut bases = vec![read(&spec.scenario, "scenario")?];
+        check(&bases[0], &spec.set, "set")?;
         if spec.factors.is_empty() {
-            return Err(bad(
-                "factors: none (a study varies at least one field)".into()
-            ));
+            return Err(bad("factors: none (a study varies at least one field)".into()));
         }
         let factors = spec
             .factors
@@ -114,39 +118,59 @@ impl Plan {
         check_responses(&spec.responses).map_err(bad)?;
         let points =
             design::points(&factors, &spec.design).map_err(|e| bad(format!("design: {e}")))?;
+        // Each case's own base scenario, read once.
+        let mut base_of = |b: &Option<PathBuf>| -> Result<usize, StudyError> {
+            let Some(b) = b else { return Ok(0) };
+            if let Some(i) = bases.iter().position(|(q, _)| *q == at(b)) {
+                return Ok(i);
+            }
+            bases.push(read(b, "case scenario")?);
+            Ok(bases.len() - 1)
+        };
+        let point_bases = points
+            .iter()
+            .map(|p| base_of(&p.base))
+            .collect::<Result<Vec<_>, _>>()?;
+        let level_bases = factors
+            .iter()
+            .map(|f| f.levels.iter().map(|l| base_of(&f.base(l))).collect())
+            .collect::<Result<Vec<Vec<usize>>, _>>()?;
         let with_base =
             |sets: Vec<String>| spec.set.iter().cloned().chain(sets).collect::<Vec<_>>();
         match &spec.design {
             DesignSpec::Points(_) => {
                 for (i, p) in points.iter().enumerate() {
-                    check(&with_base(p.sets.clone()), &format!("point {}", i + 1))?;
+                    let what = format!("point {}", i + 1);
+                    check(&bases[point_bases[i]], &with_base(p.sets.clone()), &what)?;
                 }
             }
             design => {
-                for f in &factors {
+                for (f, level_base) in factors.iter().zip(&level_bases) {
                     let levels = match (design, f.range) {
                         (DesignSpec::LatinHypercube { .. }, Some((from, to))) => {
                             vec![design::number_text(from), design::number_text(to)]
                         }
                         _ => f.levels.clone(),
                     };
-                    for l in &levels {
+                    for (k, l) in levels.iter().enumerate() {
                         let sets = f
                             .sets(l)
                             .map_err(|e| bad(format!("factor `{}`: {e}", f.name)))?;
-                        check(&with_base(sets), &format!("factor `{}` = {l}", f.name))?;
+                        let base = &bases[level_base.get(k).copied().unwrap_or(0)];
+                        check(base, &with_base(sets), &format!("factor `{}` = {l}", f.name))?;
                     }
                 }
             }
         }
-        let mut parts = vec![env!("CARGO_PKG_VERSION"), &text, &scenario_text];
+        let mut parts = vec![env!("CARGO_PKG_VERSION"), &text];
+        parts.extend(bases.iter().map(|(_, t)| t.as_str()));
         parts.extend(sets.iter().map(String::as_str));
         let fingerprint = record::fingerprint(&parts);
         Ok(Plan {
             name: spec.name,
             file,
-            scenario_path,
-            scenario_text,
+            bases,
+            point_bases,
             base_sets: spec.set,
             factors,
             points,
@@ -156,10 +180,17 @@ impl Plan {
         })
     }
 
-    /// The scenario at point `p`: the base scenario's text with the plan's and the point's edits.
-    pub fn scenario(&self, p: &Point) -> Result<Scenario, SetError> {
-        let sets: Vec<String> = self.base_sets.iter().chain(&p.sets).cloned().collect();
-        scenario::set::from_text_with(&self.scenario_text, &self.scenario_path, &sets)
+    /// The scenario at point `index` and its file: the point's base scenario's text with the plan's
+    /// and the point's edits.
+    pub fn scenario(&self, index: usize) -> (Result<Scenario, SetError>, &Path) {
+        let sets: Vec<String> = self
+            .base_sets
+            .iter()
+            .chain(&self.points[index].sets)
+            .cloned()
+            .collect();
+        let (path, text) = &self.bases[self.point_bases[index]];
+        (scenario::set::from_text_with(text, path, &sets), path)
     }
 
     /// The response columns, in order.
@@ -184,11 +215,10 @@ impl Plan {
 
     /// Measures point `index` (of the design).
     pub fn evaluate(&self, index: usize) -> Record {
-        let p = &self.points[index];
         let factors = self.factor_fields(index).unwrap_or_default();
-        let file = self.scenario_path.display().to_string();
-        let (responses, errors) = match self.scenario(p) {
-            Ok(s) => responses::evaluate(&s, &file, &self.responses),
+        let (scenario, path) = self.scenario(index);
+        let (responses, errors) = match scenario {
+            Ok(s) => responses::evaluate(&s, &path.display().to_string(), &self.responses),
             Err(e) => (
                 Fields(
                     self.columns()

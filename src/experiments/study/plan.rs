@@ -61,7 +61,8 @@ pub enum Levels {
     Range { from: f64, to: f64, count: u32 },
     /// These RON values, as text: `"Some(Honeybee)"`, `"File(\"../rovers/rocky8.ron\")"`.
     Values(Vec<String>),
-    /// Named cases, each a list of `--set` edits (for a factor that changes several fields at once).
+    /// Named cases, each a list of `--set` edits (for a factor that changes several fields at once),
+    /// and optionally a base scenario of its own (horizontal and vertical coring are two scenarios).
     Cases(Vec<CaseSpec>),
 }
 
@@ -70,6 +71,10 @@ pub enum Levels {
 #[serde(deny_unknown_fields)]
 pub struct CaseSpec {
     pub label: String,
+    /// A base scenario of its own for this case, relative to the plan's folder (default: the plan's).
+    #[serde(default)]
+    pub scenario: Option<PathBuf>,
+    #[serde(default)]
     pub set: Vec<String>,
 }
 
@@ -98,6 +103,10 @@ pub enum ResponseSpec {
         /// Bisection steps.
         #[serde(default = "ten")]
         iterations: u32,
+        /// Push with the scenario's tool pressing on its rock (default), or with both removed (the
+        /// rover's own limit in the coring pose, as `coresim sweep` measures it).
+        #[serde(default = "yes")]
+        with_tool: bool,
     },
     /// The lightest total mass that cores with the scenario's tool for its duration, kg.
     MinMass {
@@ -130,6 +139,9 @@ pub enum ResponseSpec {
 
 fn backward() -> [f64; 3] {
     [-1.0, 0.0, 0.0]
+}
+fn yes() -> bool {
+    true
 }
 fn ten() -> u32 {
     10

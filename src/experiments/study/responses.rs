@@ -52,6 +52,7 @@ impl ResponseSpec {
             ResponseSpec::SlipForce {
                 direction,
                 iterations,
+                ..
             } => {
                 let d = DVec3::from_array(direction);
                 if !d.is_finite() || d.z != 0.0 || d.length() == 0.0 {
@@ -126,12 +127,28 @@ pub fn evaluate(s: &Scenario, file: &str, responses: &[ResponseSpec]) -> (Fields
                     resolution_n,
                 },
             ) => max_preload(s, file, *max_n, *resolution_n),
+            (
+                _,
+                ResponseSpec::SlipForce {
+                    direction,
+                    iterations,
+                    with_tool: false,
+                },
+            ) => {
+                let mut bare = s.clone();
+                bare.tool = None;
+                bare.rock = None;
+                prepare(&bare, file).map_err(|e| e.to_string()).and_then(|p| {
+                    held_force(s, &p, DVec3::from_array(*direction).normalize(), *iterations)
+                })
+            }
             (Err(e), _) => Err(e.to_string()),
             (
                 Ok(p),
                 ResponseSpec::SlipForce {
                     direction,
                     iterations,
+                    with_tool: true,
                 },
             ) => held_force(s, p, DVec3::from_array(*direction).normalize(), *iterations),
             (Ok(p), other) => run
