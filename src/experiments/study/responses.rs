@@ -39,7 +39,7 @@ impl ResponseSpec {
             ],
             ResponseSpec::MinMass { .. } => &["min_mass_kg", "min_mass_below"],
             ResponseSpec::MaxPreload { .. } => &["max_preload_n", "max_preload_above"],
-            ResponseSpec::Verdict => &["verdict", "verdict_detail"],
+            ResponseSpec::Verdict => &["verdict", "verdict_detail", "axial_force_n"],
             ResponseSpec::TipMargin => &["tip_margin_n"],
             ResponseSpec::PeakTraction => &["peak_traction_use"],
             ResponseSpec::CoreQuality => &["drift_peak_m", "drift_rms_m", "tilt_peak_rad"],
@@ -229,7 +229,12 @@ fn max_preload(
         }
         let p = prepare(&v, file).map_err(|e| e.to_string())?;
         let f = observed_run(&p).map_err(|e| e.to_string())?;
-        Ok((f.holds(), f.detail))
+        let why = if f.rover_holds {
+            f.detail.clone()
+        } else {
+            format!("the rover {}", f.outcome)
+        };
+        Ok((f.holds(), why))
     };
     let (top_holds, top_why) = at(max_n)?;
     if top_holds {
@@ -255,8 +260,13 @@ struct RunFigures {
     /// held, slip, tip, limit, lost_contact or thrown.
     verdict: &'static str,
     detail: String,
+    /// Mean push of the tool on the rock along the hole's axis while coring, N (`None` without a
+    /// tool): short of the preload where the ground or the arm cannot react it.
+    axial_force_n: Option<f64>,
     /// Whether the rover neither slipped nor tipped.
     rover_holds: bool,
+    /// What the rover did, in words ("slips", "lifts a wheel (tips)").
+    outcome: String,
     /// Least wheel normal load over the run, N.
     tip_margin_n: f64,
     /// Largest |tangential force| / traction limit of a wheel in contact over the run.
@@ -274,6 +284,7 @@ impl RunFigures {
             ResponseSpec::Verdict => vec![
                 Value::String(self.verdict.into()),
                 Value::String(self.detail.clone()),
+                self.axial_force_n.map_or(Value::Null, number),
             ],
             ResponseSpec::TipMargin => vec![number(self.tip_margin_n)],
             ResponseSpec::PeakTraction => vec![number(self.peak_traction)],
@@ -317,10 +328,12 @@ fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
     };
     let outcome = Outcome::of(&state, divergence.as_ref());
     let wheel = |w: usize| &model.layout.wheel_names[w];
+    let mut axial_force_n = None;
     let (verdict, detail, quality) = match (&outcome, monitor) {
         (Outcome::Thrown(d), _) => ("thrown", d.clone(), None),
         (_, Some(m)) => {
             let (c, q) = m.report(model, state.snapshot.time_s);
+            axial_force_n = Some(c.axial_force_n);
             let v = match c.reason {
                 None => "held",
                 Some(Reason::Slip) => "slip",
@@ -343,7 +356,9 @@ fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
     Ok(RunFigures {
         verdict,
         detail,
+        axial_force_n,
         rover_holds: outcome.holds(),
+        outcome: outcome.describe(),
         tip_margin_n: least,
         peak_traction: peak,
         quality,
