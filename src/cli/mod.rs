@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 
 mod common;
 mod device;
+pub mod fields;
 pub use common::ScenarioOverrides;
 mod frames;
 pub mod inject;
@@ -45,6 +46,8 @@ pub enum Command {
     Tool(tool::Args),
     /// Wheel–soil traction: the paper's Table 2, critical slopes, traction vs slope.
     Traction(traction::Args),
+    /// List every scenario field a `--set` or a study factor can name: path, unit, value, bounds, meaning.
+    Fields(fields::Args),
 }
 
 pub use report::error_chain;
@@ -58,5 +61,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Sweep(args) => sweep::run(args),
         Command::Tool(args) => tool::run(args),
         Command::Traction(args) => traction::run(args),
+        Command::Fields(args) => fields::run(args),
     }
 }

@@ -6,6 +6,7 @@
 
 mod arm_control;
 mod error;
+pub mod fields;
 mod list;
 mod rover_description;
 mod rover_source;

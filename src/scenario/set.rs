@@ -77,6 +77,14 @@ pub fn load_with(path: &Path, sets: &[String]) -> Result<Scenario, SetError> {
     }
 }
 
+/// The text of the value `path` (`tool`, `arm.controller`) has in the scenario text `text`, if the
+/// text has the field (a field left to its default is not in the text).
+pub fn value_text<'t>(text: &'t str, path: &str) -> Option<&'t str> {
+    let path = edit::parse_path(path).ok()?;
+    let found = edit::plan(text, &path, "").ok()?;
+    (found.created_from == path.len()).then(|| &text[found.range])
+}
+
 fn edit(text: &str, sets: &[String]) -> Result<Edited, SetError> {
     let mut edited = Edited {
         text: text.to_string(),
