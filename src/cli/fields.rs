@@ -37,13 +37,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// longer than its column pushes the rest of its line right).
 fn table(list: &[Field]) -> String {
     let bounds: Vec<String> = list.iter().map(|f| f.bounds.to_string()).collect();
-    let width = |len: &dyn Fn(usize) -> usize, cap: usize| {
-        (0..list.len()).map(len).max().unwrap_or(0).min(cap)
-    };
-    let path = width(&|i| list[i].path.chars().count(), 40);
-    let unit = width(&|i| list[i].unit.chars().count(), 12).max(4);
-    let value = width(&|i| list[i].value.chars().count(), 16);
-    let bound = width(&|i| bounds[i].chars().count(), 16);
+    let path = width(list.iter().map(|f| f.path.as_str()), 40);
+    let unit = width(list.iter().map(|f| f.unit), 12).max(4);
+    let value = width(list.iter().map(|f| f.value.as_str()), 16);
+    let bound = width(bounds.iter().map(String::as_str), 16);
     let mut out = format!(
         "{:path$}  {:unit$}  {:value$}  {:bound$}  meaning\n",
         "path", "unit", "value", "bounds"
@@ -58,4 +55,9 @@ fn table(list: &[Field]) -> String {
         out.push('\n');
     }
     out
+}
+
+/// The widest of `cells`, in characters, at most `cap`.
+fn width<'a>(cells: impl Iterator<Item = &'a str>, cap: usize) -> usize {
+    cells.map(|c| c.chars().count()).max().unwrap_or(0).min(cap)
 }

@@ -70,7 +70,7 @@ pub fn list(s: &Scenario, text: &str) -> Vec<Field> {
 /// The unit a field's name states by its suffix; `1` for a name without one whose meaning says it is
 /// dimensionless; empty otherwise.
 pub fn unit(name: &str, meaning: &str) -> &'static str {
-    const SUFFIXES: [(&str, &str); 23] = [
+    const SUFFIXES: &[(&str, &str)] = &[
         ("_nm_s_per_rad", "N·m·s/rad"),
         ("_nms_per_rad", "N·m·s/rad"),
         ("_nm_per_rad", "N·m/rad"),
@@ -96,7 +96,7 @@ pub fn unit(name: &str, meaning: &str) -> &'static str {
         ("_restitution", "1"),
     ];
     match SUFFIXES.iter().find(|(suffix, _)| name.ends_with(suffix)) {
-        Some((_, unit)) => unit,
+        Some((_, unit)) => *unit,
         None if meaning.contains("dimensionless") => "1",
         None => "",
     }
@@ -153,7 +153,7 @@ impl Rows<'_> {
 
     /// Walks the struct in field `name` with `walk`.
     fn within(&mut self, name: &str, walk: impl FnOnce(&mut Self)) {
-        let outer = std::mem::replace(&mut self.prefix, String::new());
+        let outer = std::mem::take(&mut self.prefix);
         self.prefix = if outer.is_empty() {
             name.to_string()
         } else {

@@ -72,7 +72,8 @@ fn drill(r: &mut Rows, d: &DrillParams) {
     r.value("secondary_stiffness_n_per_m", &d.secondary_stiffness_n_per_m, NON_NEGATIVE, "secondary spring k2, bit to lever");
     r.value("lever_damping_n_s_per_m", &d.lever_damping_n_s_per_m, NON_NEGATIVE, "dashpot c2, lever to drive");
     r.value("drive", &d.drive, Bounds::NONE, "ConstantSpeed or Motor((..)) with a torque–speed line");
-    if let (Drive::Motor(m), Some(_)) = (&d.drive, r.in_text("drive")) {
+    let written = r.in_text("drive").is_some();
+    if let (Drive::Motor(m), true) = (&d.drive, written) {
         r.within("drive", |r| {
             r.value("stall_torque_nm", &m.stall_torque_nm, POSITIVE, "output torque at zero speed");
             r.value("rated_torque_nm", &m.rated_torque_nm, POSITIVE.and("below stall_torque_nm"), "output torque at the tool's rpm");
