@@ -6,20 +6,22 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
+use coresim::scenario::Scenario;
 use coresim::scenario::fields::{self, Field, Limit};
 use coresim::scenario::set::{SetError, load_with};
-use coresim::scenario::Scenario;
 use serde::de::{self, Deserializer, Visitor};
 
 use common::{asset, coresim, scratch};
 
 /// Sets that give the bundled horizontal coring scenario (a rotary-percussive tool under OSC on a rock)
-/// every optional part `fields` descends into: a motor drive, a mount, a target step, a push.
-const EVERYTHING: [&str; 3] = [
+/// every optional part `fields` descends into: a motor drive, a mount, a target step, a push, the
+/// tool body.
+const EVERYTHING: [&str; 4] = [
     "tool=Some(RotaryPercussive((preload_n: 50.0, rpm: 800.0, mount: Some(()), \
      drill: (drive: Motor(())))))",
     "arm.controller=Osc((accommodation: true, step: Some((at_s: 2.0, offset_m: (0.0, 0.0, 0.001)))))",
     "push=Some((point: ToolTip, force_n: (-1.0, 0.0, 0.0)))",
+    "arm.tool=(length_m: 0.25, mass_kg: 1.5, radius_m: 0.04)",
 ];
 
 /// The other two tools, each with a mount.
@@ -69,8 +71,8 @@ fn every_printed_path_takes_its_printed_value_back_unchanged() {
         for f in &list {
             let mut again = sets.clone();
             again.push(format!("{}={}", f.path, f.value));
-            let after = read(&path, &again)
-                .unwrap_or_else(|e| panic!("{} {sets:?}: {e}", path.display()));
+            let after =
+                read(&path, &again).unwrap_or_else(|e| panic!("{} {sets:?}: {e}", path.display()));
             assert_eq!(
                 format!("{after:?}"),
                 before,
@@ -131,7 +133,11 @@ fn serde_fields<T: de::DeserializeOwned>() -> &'static [&'static str] {
     }
     let mut fields: &'static [&'static str] = &[];
     let _ = T::deserialize(Recorder(&mut fields));
-    assert!(!fields.is_empty(), "{} is not a struct", std::any::type_name::<T>());
+    assert!(
+        !fields.is_empty(),
+        "{} is not a struct",
+        std::any::type_name::<T>()
+    );
     fields
 }
 
@@ -263,11 +269,18 @@ fn each_stated_bound_is_the_validators() {
                     Err(e) => panic!("{out:?}: refused, but not naming the flag: {e}"),
                     Ok(_) => panic!("{}: {out:?} is accepted", path.display()),
                 }
+                // Another field's check (the bounds' note) may refuse the value, never its own.
                 let ins = with(inside(limit, current, integer));
-                let s = read(&path, &ins).unwrap_or_else(|e| panic!("{ins:?}: {e}"));
-                // Another field's check (the note) may refuse the value, never this field's own.
-                if let Err(e) = compiles(&s) {
-                    assert!(!e.contains(name), "{ins:?} is refused by its own check: {e}");
+                let refusal = match read(&path, &ins) {
+                    Ok(s) => compiles(&s).err(),
+                    Err(e) => Some(e.to_string()),
+                };
+                if let Some(e) = refusal {
+                    let reason = e.split_once(": ").map_or(e.as_str(), |(_, r)| r);
+                    assert!(
+                        !reason.contains(name),
+                        "{ins:?} is refused by its own check: {e}"
+                    );
                 }
                 checked += 1;
             }
@@ -298,13 +311,28 @@ fn line<'a>(table: &'a str, path: &str) -> Vec<&'a str> {
 #[test]
 fn the_command_prints_the_defaults_a_scenarios_values_and_refuses_a_missing_file() {
     let table = stdout(&["fields"]);
-    assert_eq!(line(&table, "friction.static_mu")[..3], ["friction.static_mu", "1", "0.5"]);
+    assert_eq!(
+        line(&table, "friction.static_mu")[..3],
+        ["friction.static_mu", "1", "0.5"]
+    );
     let slope = asset("rocky8_slope25.ron");
     let table = stdout(&["fields", slope.to_str().unwrap()]);
-    assert_eq!(line(&table, "terrain.slope_deg")[..3], ["terrain.slope_deg", "°", "25.0"]);
-    let table = stdout(&["fields", "--set", "terrain.slope_deg=10.0", "--grep", "terrain."]);
+    assert_eq!(
+        line(&table, "terrain.slope_deg")[..3],
+        ["terrain.slope_deg", "°", "25.0"]
+    );
+    let table = stdout(&[
+        "fields",
+        "--set",
+        "terrain.slope_deg=10.0",
+        "--grep",
+        "terrain.",
+    ]);
     assert_eq!(line(&table, "terrain.slope_deg")[2], "10.0");
-    assert!(table.lines().skip(1).all(|l| l.starts_with("terrain.")), "{table}");
+    assert!(
+        table.lines().skip(1).all(|l| l.starts_with("terrain.")),
+        "{table}"
+    );
 
     let missing = scratch("fields_missing").join("no_such_scenario.ron");
     let out = coresim(&["fields", missing.to_str().unwrap()]);

@@ -33,12 +33,12 @@ pub use params::{
     DrillParams, Drive, FrictionLawParams, ImpactParams, MotorParams, MountParams,
     RotaryFrictionParams, RotaryPercussiveParams, UltrasonicParams,
 };
+pub use trace::{
+    Quantity, Trace, TraceOptions, TraceSample, TraceStats, trace, trace_with_progress,
+};
 pub use validate::{
     MAX_HORN_FREQUENCY_HZ, MAX_IMPACTS_PER_REVOLUTION, MAX_PRELOAD_N, MAX_RPM,
     MAX_SUBSTEPS_PER_IMPACT, MIN_SUBSTEP_S,
-};
-pub use trace::{
-    Quantity, Trace, TraceOptions, TraceSample, TraceStats, trace, trace_with_progress,
 };
 
 use rotary_friction::{DrillConfig, DrillModel};

@@ -102,8 +102,12 @@ impl std::fmt::Display for Bounds {
                 n(hi.value),
                 if hi.inclusive { ']' } else { ')' }
             ),
-            (Some(lo), None) => format!("{} {}", if lo.inclusive { ">=" } else { ">" }, n(lo.value)),
-            (None, Some(hi)) => format!("{} {}", if hi.inclusive { "<=" } else { "<" }, n(hi.value)),
+            (Some(lo), None) => {
+                format!("{} {}", if lo.inclusive { ">=" } else { ">" }, n(lo.value))
+            }
+            (None, Some(hi)) => {
+                format!("{} {}", if hi.inclusive { "<=" } else { "<" }, n(hi.value))
+            }
             (None, None) => String::new(),
         };
         match (interval.is_empty(), self.note.is_empty()) {
