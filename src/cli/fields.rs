@@ -37,10 +37,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// longer than its column pushes the rest of its line right).
 fn table(list: &[Field]) -> String {
     let bounds: Vec<String> = list.iter().map(|f| f.bounds.to_string()).collect();
-    let path = width(list.iter().map(|f| f.path.as_str()), 40);
+    let path = width(list.iter().map(|f| f.path.as_str()), 40).max(4);
     let unit = width(list.iter().map(|f| f.unit), 12).max(4);
-    let value = width(list.iter().map(|f| f.value.as_str()), 16);
-    let bound = width(bounds.iter().map(String::as_str), 16);
+    let value = width(list.iter().map(|f| f.value.as_str()), 16).max(5);
+    let bound = width(bounds.iter().map(String::as_str), 16).max(6);
     let mut out = format!(
         "{:path$}  {:unit$}  {:value$}  {:bound$}  meaning\n",
         "path", "unit", "value", "bounds"
