@@ -96,7 +96,7 @@ pub fn unit(name: &str, meaning: &str) -> &'static str {
         ("_restitution", "1"),
     ];
     match SUFFIXES.iter().find(|(suffix, _)| name.ends_with(suffix)) {
-        Some((_, unit)) => *unit,
+        Some((_, unit)) => unit,
         None if meaning.contains("dimensionless") => "1",
         None => "",
     }
