@@ -93,9 +93,10 @@ fn a_slip_force_study_equals_the_sweep_of_the_same_points() {
 #[test]
 fn threads_shards_and_a_resumed_run_give_the_same_bytes() {
     let dir = scratch("study_bytes");
+    let plan = tiny();
     let run = |out: &str, extra: &[&str]| {
         let out = dir.join(out);
-        let mut args = vec!["study", s(&tiny()), "--out", s(&out)];
+        let mut args = vec!["study", s(&plan), "--out", s(&out)];
         args.extend_from_slice(extra);
         ok(coresim(&args));
         out
