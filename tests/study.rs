@@ -221,3 +221,43 @@ fn bad_plans_are_refused_naming_what_is_wrong_and_nothing_is_written() {
     assert!(e.contains("shard 2/2 is missing"), "{e}");
     assert!(!out.exists());
 }
+
+#[test]
+fn the_arm_mount_study_maps_the_slip_force_over_the_deck() {
+    let dir = scratch("study_arm_mount");
+    let plan = asset("../studies/arm_mount.ron");
+    ok(coresim(&["study", s(&plan), "--out", s(&dir)]));
+    let study = json(&dir.join("study.json"));
+    let at = |x: f64, y: f64, column: &str| {
+        let p = study["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["factors"]["arm.mount_m[0]"] == x && p["factors"]["arm.mount_m[1]"] == y)
+            .unwrap_or_else(|| panic!("no point ({x}, {y})"));
+        p["responses"][column].as_f64().unwrap()
+    };
+    // A push along the centre line yaws nothing: every wheel slides at once, at μ·m·g (114.48 N),
+    // wherever along the deck the arm stands; off the centre line the push yaws the rover and it slips
+    // sooner.
+    let mu_weight = 0.5 * 62.0 * 3.693;
+    for x in [-0.26, 0.0, 0.26] {
+        let centre = at(x, 0.0, "slip_force_n");
+        assert!((centre - mu_weight).abs() / mu_weight < 0.005, "x = {x}: {centre} N");
+        for y in [-0.14, 0.14] {
+            assert!(at(x, y, "slip_force_n") < centre - 5.0, "({x}, {y})");
+        }
+    }
+    // The default mount is a point of the grid: it needs the pinned 91.6 kg.
+    assert!((at(0.26, 0.14, "min_mass_kg") - 91.575).abs() < 1e-9);
+    assert!(at(0.0, 0.0, "min_mass_kg") < 88.0, "the centre mount needs less");
+    // The README's picture.
+    let (width, height, rgba) =
+        coresim::image_io::read_rgba_png(&dir.join("slip_force_n_map.png")).expect("the heatmap");
+    let image = coresim::render::Image {
+        width,
+        height,
+        rgba,
+    };
+    coresim::render::snapshot::assert_snapshot("study_arm_mount_slip_force", &image);
+}

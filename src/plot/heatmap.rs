@@ -66,7 +66,7 @@ impl Heatmap {
         {
             let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
             root.fill(&WHITE).map_err(|e| draw_err(&e))?;
-            let (main, bar) = root.split_horizontally(w - 130);
+            let (main, bar) = root.split_horizontally(w - 150);
             let (nx, ny) = (self.xs.len(), self.ys.len());
             let mut chart = ChartBuilder::on(&main)
                 .caption(&self.title, ("sans-serif", 22))
@@ -118,8 +118,8 @@ impl Heatmap {
             let mut legend = ChartBuilder::on(&bar)
                 .margin_top(48)
                 .margin_bottom(60)
-                .margin_right(12)
-                .y_label_area_size(70)
+                .margin_left(8)
+                .right_y_label_area_size(90)
                 .build_cartesian_2d(0.0..1.0, lo..if hi > lo { hi } else { lo + 1.0 })
                 .map_err(|e| draw_err(&e))?;
             legend
@@ -127,6 +127,7 @@ impl Heatmap {
                 .disable_mesh()
                 .disable_x_axis()
                 .y_desc(&self.value_label)
+                .y_label_formatter(&|v| crate::number::shown(*v))
                 .label_style(("sans-serif", 13))
                 .draw()
                 .map_err(|e| draw_err(&e))?;
