@@ -142,6 +142,35 @@ fn threads_shards_and_a_resumed_run_give_the_same_bytes() {
     let csv = String::from_utf8(bytes(&one, "study.csv")).unwrap();
     let verdicts: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').nth(3).unwrap()).collect();
     assert_eq!(verdicts, ["slip", "slip", "held", "held"], "{csv}");
+    // Each point is the run `coresim run BASE --set (plan's) --set (point's)` makes: the same slip,
+    // at the same wheel.
+    let study = json(&one.join("study.json"));
+    for p in study["points"].as_array().unwrap() {
+        let f = &p["factors"];
+        let summary = dir.join(format!("run_{}.json", p["index"]));
+        let sets = [
+            "duration_s=0.6".to_string(),
+            "arm.mount_m=(0.26, 0.14, 0.395)".into(),
+            "friction.dynamic_mu=0.2".into(),
+            "push=Some((point: ToolTip, force_n: (-60.0, 0.0, 0.0), start_s: 0.1, ramp_s: 0.2))".into(),
+            format!("friction.static_mu={}", f["friction.static_mu"]),
+            format!("arm.mount_m[1]={}", f["arm.mount_m[1]"]),
+        ];
+        let mut args = vec!["run", s(&asset("rocky8_flat.ron")), "--summary", s(&summary)];
+        for set in &sets {
+            args.extend(["--set", set.as_str()]);
+        }
+        ok(coresim(&args));
+        let run = json(&summary);
+        let r = &p["responses"];
+        match run["events"]["slip"]["wheel"].as_str() {
+            Some(w) => {
+                assert_eq!(r["verdict"], "slip", "point {}", p["index"]);
+                assert_eq!(r["verdict_detail"], format!("wheel {w} slipped"));
+            }
+            None => assert_eq!(r["verdict"], "held", "point {}", p["index"]),
+        }
+    }
     // A shard's folder is not the whole study's: rerunning the whole study into it is refused.
     let e = err(coresim(&["study", s(&tiny()), "--out", s(&a)]));
     assert!(e.contains("holds shard 1/2 of this study"), "{e}");
