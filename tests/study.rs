@@ -145,6 +145,7 @@ fn threads_shards_and_a_resumed_run_give_the_same_bytes() {
     // Each point is the run `coresim run BASE --set (plan's) --set (point's)` makes: the same slip,
     // at the same wheel.
     let study = json(&one.join("study.json"));
+    let base = asset("rocky8_flat.ron");
     for p in study["points"].as_array().unwrap() {
         let f = &p["factors"];
         let summary = dir.join(format!("run_{}.json", p["index"]));
@@ -156,7 +157,7 @@ fn threads_shards_and_a_resumed_run_give_the_same_bytes() {
             format!("friction.static_mu={}", f["friction.static_mu"]),
             format!("arm.mount_m[1]={}", f["arm.mount_m[1]"]),
         ];
-        let mut args = vec!["run", s(&asset("rocky8_flat.ron")), "--summary", s(&summary)];
+        let mut args = vec!["run", s(&base), "--summary", s(&summary)];
         for set in &sets {
             args.extend(["--set", set.as_str()]);
         }
