@@ -34,7 +34,9 @@ fn study(c: &mut Criterion) {
     let plan = Plan::load(&path, &[]).unwrap();
     assert_eq!(plan.points.len(), 100);
     let mut group = c.benchmark_group("study_100_points");
-    group.sample_size(10).measurement_time(Duration::from_secs(30));
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(30));
     for threads in [1, 2] {
         group.bench_function(format!("plan_threads_{threads}"), |b| {
             b.iter(|| {

@@ -85,8 +85,12 @@ fn a_slip_force_study_equals_the_sweep_of_the_same_points() {
         assert_eq!(r["slip_failure"], "slip");
     }
     // The reference: 105.57 N at μ = 0.5 to the sweep's resolution (10 steps there, 6 here).
-    let f = study["points"][1]["responses"]["slip_force_n"].as_f64().unwrap();
-    let res = study["points"][1]["responses"]["slip_resolution_n"].as_f64().unwrap();
+    let f = study["points"][1]["responses"]["slip_force_n"]
+        .as_f64()
+        .unwrap();
+    let res = study["points"][1]["responses"]["slip_resolution_n"]
+        .as_f64()
+        .unwrap();
     assert!((f - 105.567).abs() <= res, "{f} ± {res}");
 }
 
@@ -113,7 +117,11 @@ fn threads_shards_and_a_resumed_run_give_the_same_bytes() {
     std::fs::copy(one.join("study_meta.json"), resumed.join("study_meta.json")).unwrap();
     let lines = String::from_utf8(bytes(&one, "points.jsonl")).unwrap();
     let kept: Vec<&str> = lines.lines().take(2).collect();
-    let cut = format!("{}\n{}", kept.join("\n"), &lines.lines().nth(2).unwrap()[..40]);
+    let cut = format!(
+        "{}\n{}",
+        kept.join("\n"),
+        &lines.lines().nth(2).unwrap()[..40]
+    );
     std::fs::write(resumed.join("points.jsonl"), cut).unwrap();
     let text = ok(coresim(&[
         "study",
@@ -123,11 +131,13 @@ fn threads_shards_and_a_resumed_run_give_the_same_bytes() {
         "--threads",
         "2",
     ]));
-    assert!(
-        text.contains("resumed: 2 points were already in"),
-        "{text}"
-    );
-    for file in ["study.csv", "study.json", "points.jsonl", "tip_margin_n_map.png"] {
+    assert!(text.contains("resumed: 2 points were already in"), "{text}");
+    for file in [
+        "study.csv",
+        "study.json",
+        "points.jsonl",
+        "tip_margin_n_map.png",
+    ] {
         let reference = bytes(&one, file);
         for other in [&two, &merged, &resumed] {
             assert!(
@@ -140,7 +150,11 @@ fn threads_shards_and_a_resumed_run_give_the_same_bytes() {
     }
     // The table says what the physics says: μ = 0.2 cannot hold a 60 N push, μ = 0.5 can.
     let csv = String::from_utf8(bytes(&one, "study.csv")).unwrap();
-    let verdicts: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').nth(3).unwrap()).collect();
+    let verdicts: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(3).unwrap())
+        .collect();
     assert_eq!(verdicts, ["slip", "slip", "held", "held"], "{csv}");
     // Each point is the run `coresim run BASE --set (plan's) --set (point's)` makes: the same slip,
     // at the same wheel.
@@ -153,7 +167,8 @@ fn threads_shards_and_a_resumed_run_give_the_same_bytes() {
             "duration_s=0.6".to_string(),
             "arm.mount_m=(0.26, 0.14, 0.395)".into(),
             "friction.dynamic_mu=0.2".into(),
-            "push=Some((point: ToolTip, force_n: (-60.0, 0.0, 0.0), start_s: 0.1, ramp_s: 0.2))".into(),
+            "push=Some((point: ToolTip, force_n: (-60.0, 0.0, 0.0), start_s: 0.1, ramp_s: 0.2))"
+                .into(),
             format!("friction.static_mu={}", f["friction.static_mu"]),
             format!("arm.mount_m[1]={}", f["arm.mount_m[1]"]),
         ];
@@ -183,7 +198,9 @@ fn the_tool_choice_plan_reproduces_the_pinned_minimum_masses() {
     let find = |direction: &str, tool: &str| {
         plan.points
             .iter()
-            .position(|p| p.labels[0] == direction && p.labels[1].contains(tool) && p.labels[2] == "None")
+            .position(|p| {
+                p.labels[0] == direction && p.labels[1].contains(tool) && p.labels[2] == "None"
+            })
             .unwrap_or_else(|| panic!("no point {direction} {tool}"))
     };
     for (direction, tool, kg) in [
@@ -232,7 +249,14 @@ fn bad_plans_are_refused_naming_what_is_wrong_and_nothing_is_written() {
         "factors: [(path: \"duration_s\", levels: Numbers([1.0]))], responses: []",
         &["responses: none"],
     );
-    let e = err(coresim(&["study", s(&tiny()), "--shard", "3/2", "--out", s(&out)]));
+    let e = err(coresim(&[
+        "study",
+        s(&tiny()),
+        "--shard",
+        "3/2",
+        "--out",
+        s(&out),
+    ]));
     assert!(e.contains("--shard") && e.contains("3/2"), "{e}");
     assert!(!out.exists());
     // Shards of two different plans do not merge.
@@ -243,8 +267,22 @@ fn bad_plans_are_refused_naming_what_is_wrong_and_nothing_is_written() {
         "set: [\"duration_s=0.2\"], factors: [(path: \"friction.static_mu\", levels: Numbers([0.4, 0.5]))], responses: [TipMargin]",
     );
     let (x, y) = (dir.join("x"), dir.join("y"));
-    ok(coresim(&["study", s(&tiny()), "--shard", "1/2", "--out", s(&x)]));
-    ok(coresim(&["study", s(&other), "--shard", "2/2", "--out", s(&y)]));
+    ok(coresim(&[
+        "study",
+        s(&tiny()),
+        "--shard",
+        "1/2",
+        "--out",
+        s(&x),
+    ]));
+    ok(coresim(&[
+        "study",
+        s(&other),
+        "--shard",
+        "2/2",
+        "--out",
+        s(&y),
+    ]));
     let e = err(coresim(&["merge", s(&out), s(&x), s(&y)]));
     assert!(e.contains("is a shard of another study"), "{e}");
     let e = err(coresim(&["merge", s(&out), s(&x)]));
@@ -273,14 +311,20 @@ fn the_arm_mount_study_maps_the_slip_force_over_the_deck() {
     let mu_weight = 0.5 * 62.0 * 3.693;
     for x in [-0.26, 0.0, 0.26] {
         let centre = at(x, 0.0, "slip_force_n");
-        assert!((centre - mu_weight).abs() / mu_weight < 0.005, "x = {x}: {centre} N");
+        assert!(
+            (centre - mu_weight).abs() / mu_weight < 0.005,
+            "x = {x}: {centre} N"
+        );
         for y in [-0.14, 0.14] {
             assert!(at(x, y, "slip_force_n") < centre - 5.0, "({x}, {y})");
         }
     }
     // The default mount is a point of the grid: it needs the pinned 91.6 kg.
     assert!((at(0.26, 0.14, "min_mass_kg") - 91.575).abs() < 1e-9);
-    assert!(at(0.0, 0.0, "min_mass_kg") < 88.0, "the centre mount needs less");
+    assert!(
+        at(0.0, 0.0, "min_mass_kg") < 88.0,
+        "the centre mount needs less"
+    );
     // The README's picture.
     let (width, height, rgba) =
         coresim::image_io::read_rgba_png(&dir.join("slip_force_n_map.png")).expect("the heatmap");

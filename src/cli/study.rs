@@ -169,7 +169,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// A value for the terminal: numbers to five significant figures.
 fn shown(v: &serde_json::Value) -> String {
     match v.as_f64() {
-        Some(x) if v.is_f64() => format!("{}", crate::number::shown(round5(x))),
+        Some(x) if v.is_f64() => crate::number::shown(round5(x)),
         _ => cell_text(v),
     }
 }

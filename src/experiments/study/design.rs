@@ -109,7 +109,9 @@ impl Factor {
         {
             return Err(format!("has the level {l:?} twice"));
         }
-        let numeric = levels.iter().all(|l| l.parse::<f64>().is_ok_and(f64::is_finite));
+        let numeric = levels
+            .iter()
+            .all(|l| l.parse::<f64>().is_ok_and(f64::is_finite));
         Ok(Factor {
             name,
             levels,
@@ -192,7 +194,10 @@ pub fn points(factors: &[Factor], design: &DesignSpec) -> Result<Vec<Point>, Str
                 if let Some(b) = f.base(l)
                     && base.replace(b).is_some()
                 {
-                    return Err(format!("point {}: two factors choose the base scenario", i + 1));
+                    return Err(format!(
+                        "point {}: two factors choose the base scenario",
+                        i + 1
+                    ));
                 }
             }
             Ok(Point { labels, sets, base })

@@ -100,7 +100,9 @@ impl Plan {
         let mut bases = vec![read(&spec.scenario, "scenario")?];
         check(&bases[0], &spec.set, "set")?;
         if spec.factors.is_empty() {
-            return Err(bad("factors: none (a study varies at least one field)".into()));
+            return Err(bad(
+                "factors: none (a study varies at least one field)".into()
+            ));
         }
         let factors = spec
             .factors
@@ -157,7 +159,11 @@ impl Plan {
                             .sets(l)
                             .map_err(|e| bad(format!("factor `{}`: {e}", f.name)))?;
                         let base = &bases[level_base.get(k).copied().unwrap_or(0)];
-                        check(base, &with_base(sets), &format!("factor `{}` = {l}", f.name))?;
+                        check(
+                            base,
+                            &with_base(sets),
+                            &format!("factor `{}` = {l}", f.name),
+                        )?;
                     }
                 }
             }

@@ -72,7 +72,7 @@ impl ResponseSpec {
                 if !(max_kg.is_finite() && max_kg > 0.0) {
                     return Err(format!("max_kg {max_kg}: must be > 0"));
                 }
-                if !(resolution_kg >= min) {
+                if resolution_kg.is_nan() || resolution_kg < min {
                     return Err(format!(
                         "resolution_kg {resolution_kg}: must be at least {min} kg"
                     ));
@@ -138,9 +138,16 @@ pub fn evaluate(s: &Scenario, file: &str, responses: &[ResponseSpec]) -> (Fields
                 let mut bare = s.clone();
                 bare.tool = None;
                 bare.rock = None;
-                prepare(&bare, file).map_err(|e| e.to_string()).and_then(|p| {
-                    held_force(s, &p, DVec3::from_array(*direction).normalize(), *iterations)
-                })
+                prepare(&bare, file)
+                    .map_err(|e| e.to_string())
+                    .and_then(|p| {
+                        held_force(
+                            s,
+                            &p,
+                            DVec3::from_array(*direction).normalize(),
+                            *iterations,
+                        )
+                    })
             }
             (Err(e), _) => Err(e.to_string()),
             (
