@@ -3,8 +3,8 @@
 //!
 //! Units come from the field names' suffixes (`_kg`, `_n_per_m`, ...; see [`unit`]). Values are RON
 //! that `--set PATH=VALUE` takes back unchanged. Lists are listed whole (`arm.links`,
-//! `arm.joint_targets_deg`): an element path such as `arm.joint_targets_deg[1]` is only accepted once
-//! the file has the list. The fields inside an option or an enum variant (`tool.preload_n`,
+//! `arm.joint_targets_deg`); `--set` takes an element path such as `arm.joint_targets_deg[1]` too,
+//! writing out a list the file lacks with its value from here first. The fields inside an option or an enum variant (`tool.preload_n`,
 //! `arm.controller.position_hz`) are listed when the scenario's text has that option or variant, since
 //! `--set` descends into a wrapper only where the text has one.
 

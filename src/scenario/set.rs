@@ -108,11 +108,53 @@ fn edit(text: &str, sets: &[String]) -> Result<Edited, SetError> {
         let value = value.trim();
         scan::single_value(value)
             .map_err(|e| refuse(format!("the value is not one RON value: {}", e.reason)))?;
-        let change = edit::plan(&edited.text, &path, value).map_err(&refuse)?;
+        let change = match edit::plan(&edited.text, &path, value) {
+            Ok(change) => change,
+            // An element of a list the file does not have: the list is written out with the
+            // scenario's value first (`arm.mount_m[0]` in a file without `arm.mount_m`).
+            Err(reason) => match whole_list(&edited.text, &path) {
+                Some((list, whole)) => {
+                    let change = edit::plan(&edited.text, &list, &whole).map_err(&refuse)?;
+                    edited.commit(change, n);
+                    edit::plan(&edited.text, &path, value).map_err(&refuse)?
+                }
+                None => return Err(refuse(reason)),
+            },
+        };
+        let created_from = change.created_from;
+        edited.commit(change, n);
+        edited.flags.push(Flag {
+            given: given.clone(),
+            path,
+            created_from,
+        });
+    }
+    Ok(edited)
+}
+
+/// For a path through an element of a list the scenario text `text` does not have, the list's path
+/// and its value (the default, as `coresim fields` prints it); `None` otherwise.
+fn whole_list(text: &str, path: &[Segment]) -> Option<(Vec<Segment>, String)> {
+    let j = path.iter().position(|s| matches!(s, Segment::Index(_)))?;
+    let list = &path[..j];
+    if edit::plan(text, list, "").is_ok_and(|found| found.created_from == list.len()) {
+        return None; // the file has the list: the element is out of range, an error of its own
+    }
+    let scenario = super::parse(text, "").ok()?;
+    let name = show(list);
+    let field = super::fields::list(&scenario, text)
+        .into_iter()
+        .find(|f| f.path == name)?;
+    Some((list.to_vec(), field.value))
+}
+
+impl Edited {
+    /// Applies `change`, written by flag `n`, keeping the other flags' spans on their bytes.
+    fn commit(&mut self, change: edit::Edit, n: usize) {
         let Range { start, end } = change.range.clone();
         let delta = change.text.len() as isize - (end - start) as isize;
         let shift = |at: usize| (at as isize + delta) as usize;
-        edited.owned.retain_mut(|(span, _)| {
+        self.owned.retain_mut(|(span, _)| {
             if start < end && start <= span.start && span.end <= end {
                 return false; // overwritten by this flag
             }
@@ -125,17 +167,10 @@ fn edit(text: &str, sets: &[String]) -> Result<Edited, SetError> {
             }
             true
         });
-        edited.text.replace_range(start..end, &change.text);
-        edited
-            .owned
+        self.text.replace_range(start..end, &change.text);
+        self.owned
             .push((start + change.owned.start..start + change.owned.end, n));
-        edited.flags.push(Flag {
-            given: given.clone(),
-            path,
-            created_from: change.created_from,
-        });
     }
-    Ok(edited)
 }
 
 impl Edited {

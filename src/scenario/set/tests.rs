@@ -102,8 +102,12 @@ fn indexes_lists_and_tuples() {
     );
     let e = refused(text, &["arm.links[2].length_m=3"]);
     assert!(e.contains("`arm.links` has 2 elements"), "{e}");
-    let e = refused("(arm: ())", &["arm.links[0].length_m=3"]);
-    assert!(e.contains("`arm.links` is not in the file"), "{e}");
+    // A list the scenario does not write is written out with its value (the default) first.
+    let text = set("(arm: ())", &["arm.mount_m[1]=0.0"]);
+    assert_eq!(text, "(arm: (mount_m: (0.26,0.0,0.395)))");
+    // Not a scenario: nothing to take the list's value from.
+    let e = refused("(a: ())", &["a.b[0]=3"]);
+    assert!(e.contains("`a.b` is not in the file"), "{e}");
 }
 
 #[test]
