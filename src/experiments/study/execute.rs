@@ -278,6 +278,16 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<Meta, StudyError> {
     let first = shards
         .first()
         .ok_or_else(|| folder(out, "no shard folders given".into()))?;
+    let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    if let Some(dir) = shards.iter().find(|d| same(d, out)) {
+        return Err(folder(
+            out,
+            format!("is the shard folder {}: merge into another folder", dir.display()),
+        ));
+    }
     let mut meta = read_meta(&first.join(META_FILE))?;
     let Some([_, count]) = meta.shard else {
         return Err(folder(first, "holds a whole study, not a shard".into()));
