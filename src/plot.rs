@@ -1,7 +1,8 @@
 //! Line plots to PNG, with a bundled font so no system fonts are needed.
 //!
-//! Every experiment that writes a plot goes through [`LinePlot`]: one x axis, one y axis, any number of
-//! named series. The image is rendered by `plotters` into an RGB buffer and encoded with `png`.
+//! Every experiment that writes a plot goes through [`LinePlot`] (one x axis, one y axis, any number of
+//! named series) or [`polar::PolarPlot`] (a force by direction). The image is rendered by `plotters` into
+//! an RGB buffer and encoded with `png`.
 
 use std::path::Path;
 use std::sync::Once;
@@ -10,7 +11,19 @@ use plotters::prelude::*;
 
 use crate::font::DEJAVU_SANS as FONT;
 
+pub mod polar;
+
 static REGISTER_FONT: Once = Once::new();
+
+/// Registers the bundled font as "sans-serif", once.
+fn register_font() {
+    REGISTER_FONT.call_once(|| {
+        // The font is bundled and known-good; a failure here is a build defect.
+        plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
+            .map_err(|_| ())
+            .expect("bundled font parses");
+    });
+}
 
 /// Colours used for series, in order.
 const PALETTE: [RGBColor; 6] = [
@@ -85,12 +98,7 @@ impl LinePlot {
 
     /// Renders to an RGB8 buffer of `size.0 * size.1 * 3` bytes.
     pub fn render_rgb(&self) -> Result<Vec<u8>, PlotError> {
-        REGISTER_FONT.call_once(|| {
-            // The font is bundled and known-good; a failure here is a build defect.
-            plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
-                .map_err(|_| ())
-                .expect("bundled font parses");
-        });
+        register_font();
         let (x0, x1, y0, y1) = self.bounds()?;
         let (w, h) = self.size;
         let mut buf = vec![255u8; (w * h * 3) as usize];

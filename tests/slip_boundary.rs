@@ -4,8 +4,10 @@ mod common;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use coresim::experiments::slip_boundary::{Failure, sweep};
+use coresim::experiments::slip_boundary::{Failure, point, pushed, sweep, with_friction};
+use coresim::experiments::{Outcome, REST_DRIFT_MPS};
 use coresim::math::DVec3;
+use coresim::runtime::prepare;
 
 #[test]
 fn the_simulated_boundary_follows_the_quasi_static_limit_and_rises_with_friction() {
@@ -90,4 +92,31 @@ fn coresim_sweep_writes_the_table_csv_and_plot() {
         .output()
         .unwrap();
     assert!(String::from_utf8_lossy(&bad.stderr).contains("\"x\" is not a number"));
+}
+
+#[test]
+fn a_soft_grip_that_creeps_past_the_rigid_limit_does_not_hold() {
+    // Issue 20, item 7: with a tenth of the default grip the wheels alternate between stick and slide
+    // and the rover creeps, each slide short of the 5 mm slip threshold; a held force must also leave
+    // the rover at rest, so the sweep finds the limit analysis's answer, not 111.1 N.
+    let mut s = common::scenario("rocky8_flat.ron");
+    s.friction.grip_n_per_m = 2.0e4;
+    let p = point(&s, "soft grip", 0.5, DVec3::NEG_X, 10).expect("point");
+    assert_eq!(p.failure, Failure::Slip);
+    let qs = p
+        .quasi_static_n
+        .expect("a slip point has a quasi-static limit");
+    // The limit analysis over the soft run's own loads, and the default grip's 105.77 N.
+    for limit in [qs, 105.77] {
+        assert!(
+            (p.slip_force_n - limit).abs() < 0.01 * limit,
+            "soft grip holds {:.2} N; limit analysis {limit:.2} N",
+            p.slip_force_n
+        );
+    }
+    let prepared = prepare(&with_friction(&s, 0.5), "soft grip").unwrap();
+    match pushed(&prepared, DVec3::NEG_X, 110.0).unwrap().0 {
+        Outcome::Creeps(mps) => assert!(mps > 10.0 * REST_DRIFT_MPS, "{mps} m/s"),
+        o => panic!("110 N on the soft grip: {o:?}, expected a creep"),
+    }
 }

@@ -13,6 +13,7 @@ pub mod process;
 pub mod render;
 mod report;
 pub mod run;
+pub mod slip_limit;
 pub mod sweep;
 pub mod tool;
 pub mod traction;
@@ -41,6 +42,8 @@ pub enum Command {
     MinMass(min_mass::Args),
     /// Slip boundary: the horizontal tool force the braked rover resists, against ground friction.
     Sweep(sweep::Args),
+    /// Polar slip limit: the horizontal tool force the braked rover holds in every direction.
+    SlipLimit(slip_limit::Args),
     /// Run one coring-tool model on its own and report its torque/force history.
     Tool(tool::Args),
     /// Wheel–soil traction: the paper's Table 2, critical slopes, traction vs slope.
@@ -56,6 +59,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Render(args) => render::run(args),
         Command::MinMass(args) => min_mass::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::SlipLimit(args) => slip_limit::run(args),
         Command::Tool(args) => tool::run(args),
         Command::Traction(args) => traction::run(args),
     }

@@ -4,6 +4,8 @@
 pub mod injection;
 pub mod min_mass;
 mod outcome;
+mod pool;
 pub mod slip_boundary;
+pub mod slip_limit;
 
-pub use outcome::{ExperimentError, Outcome, run_for};
+pub use outcome::{ExperimentError, Outcome, REST_DRIFT_MPS, REST_WINDOW_S, run_for};

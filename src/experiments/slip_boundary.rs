@@ -8,6 +8,7 @@
 use glam::DVec2;
 
 use super::outcome::{ExperimentError, Outcome, run_for};
+use super::pool::map_in_order;
 use crate::dynamics::{Kinematics, center_of_mass, forward};
 use crate::math::DVec3;
 use crate::model::ForcePoint;
@@ -24,7 +25,8 @@ const PUSH_HOLD_S: f64 = 2.5;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Failure {
-    /// The wheels slide.
+    /// The wheels slide: past the slip threshold, or still creeping at the end of the hold
+    /// ([`Outcome::Creeps`]).
     Slip,
     /// A wheel lifts before the wheels slide: the rover tips over.
     Tip,
@@ -148,32 +150,38 @@ pub fn quasi_static_limit(
     Ok(limit.force_n / along.length())
 }
 
-/// The failing force by bisection: `iterations` halvings of [0, 1.5·μ·m·g], after checking that the
-/// ends hold and fail. Returns (midpoint, half-width, how it fails there).
-pub fn slip_force(
+/// Why a bisection over pushes has no answer, wherever its top came from.
+#[derive(Debug, thiserror::Error)]
+pub enum SearchError {
+    #[error(transparent)]
+    Run(#[from] ExperimentError),
+    #[error("with a push of {force_n:.2} N the rover {outcome}")]
+    Failed { force_n: f64, outcome: String },
+    #[error("the rover holds {force_n:.2} N, the top of the search")]
+    NeverFails { force_n: f64 },
+}
+
+/// The failing force along unit `direction` by bisection: `iterations` halvings of [0, `top_n`] (N),
+/// after checking that the ends hold and fail. Returns (midpoint, half-width, how it fails there), N.
+pub fn held_force(
     p: &Prepared,
-    mu: f64,
     direction: DVec3,
+    top_n: f64,
     iterations: u32,
-) -> Result<(f64, f64, Failure), PointError> {
-    let run = |f: f64| {
-        pushed(p, direction, f)
-            .map(|(o, _)| o)
-            .map_err(|source| PointError::Run { mu, source })
-    };
-    let failed = |force_n: f64, o: &Outcome| PointError::Failed {
-        mu,
+) -> Result<(f64, f64, Failure), SearchError> {
+    let run = |f: f64| pushed(p, direction, f).map(|(o, _)| o);
+    let failed = |force_n: f64, o: &Outcome| SearchError::Failed {
         force_n,
         outcome: o.describe(),
     };
-    let (mut lo, mut hi) = (0.0, 1.5 * mu * p.model.weight_n());
+    let (mut lo, mut hi) = (0.0, top_n);
     let at_zero = run(lo)?;
     if !at_zero.holds() {
         return Err(failed(lo, &at_zero));
     }
     let mut at_hi = run(hi)?;
     if at_hi.holds() {
-        return Err(PointError::NeverFails { mu, force_n: hi });
+        return Err(SearchError::NeverFails { force_n: hi });
     }
     for _ in 0..iterations {
         let mid = 0.5 * (lo + hi);
@@ -183,11 +191,29 @@ pub fn slip_force(
         }
     }
     let failure = match at_hi {
-        Outcome::Slips => Failure::Slip,
+        Outcome::Slips | Outcome::Creeps(_) => Failure::Slip,
         Outcome::Tips => Failure::Tip,
         o => return Err(failed(hi, &o)),
     };
     Ok((0.5 * (lo + hi), 0.5 * (hi - lo), failure))
+}
+
+/// The sweep's bisection at friction `mu`: [`held_force`] over [0, 1.5·μ·m·g].
+pub fn slip_force(
+    p: &Prepared,
+    mu: f64,
+    direction: DVec3,
+    iterations: u32,
+) -> Result<(f64, f64, Failure), PointError> {
+    held_force(p, direction, 1.5 * mu * p.model.weight_n(), iterations).map_err(|e| match e {
+        SearchError::Run(source) => PointError::Run { mu, source },
+        SearchError::Failed { force_n, outcome } => PointError::Failed {
+            mu,
+            force_n,
+            outcome,
+        },
+        SearchError::NeverFails { force_n } => PointError::NeverFails { mu, force_n },
+    })
 }
 
 /// One boundary point at friction `mu`.
@@ -229,25 +255,10 @@ pub fn sweep(
     threads: usize,
     done: impl Fn() + Sync,
 ) -> Vec<Result<BoundaryPoint, PointError>> {
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let mut results: Vec<Option<Result<BoundaryPoint, PointError>>> =
-        (0..mus.len()).map(|_| None).collect();
-    let slots = std::sync::Mutex::new(&mut results);
-    std::thread::scope(|scope| {
-        for _ in 0..threads.max(1) {
-            scope.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    let Some(&mu) = mus.get(i) else { break };
-                    let r = point(scenario, file, mu, direction, iterations);
-                    slots.lock().unwrap_or_else(|e| e.into_inner())[i] = Some(r);
-                    done();
-                }
-            });
-        }
-    });
-    results
-        .into_iter()
-        .map(|r| r.expect("every index was taken by a worker"))
-        .collect()
+    map_in_order(
+        mus,
+        threads,
+        |&mu| point(scenario, file, mu, direction, iterations),
+        done,
+    )
 }
