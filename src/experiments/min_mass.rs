@@ -3,7 +3,7 @@
 //! bisection on `rover.total_mass_kg` (the chassis takes the difference; arm, tool and wheels stay)
 //! between the lightest rover that can be built and `max_kg`, after running both ends.
 
-use super::outcome::{ExperimentError, Outcome, run_for};
+use super::outcome::{ExperimentError, Outcome, run_to_rest};
 use crate::runtime::{Prepared, prepare};
 use crate::scenario::{Scenario, ScenarioError};
 
@@ -63,7 +63,7 @@ pub fn prepared_at(
 pub fn outcome_at(scenario: &Scenario, file: &str, mass_kg: f64) -> Result<Outcome, MinMassError> {
     let p = prepared_at(scenario, file, mass_kg)?;
     let ticks = p.script.ticks(&p.model);
-    Ok(run_for(&p, Vec::new(), ticks)?.0)
+    Ok(run_to_rest(&p, Vec::new(), ticks)?.0)
 }
 
 /// The lightest total mass that can be built from the scenario: the parts other than the chassis plus a

@@ -8,4 +8,7 @@ mod pool;
 pub mod slip_boundary;
 pub mod slip_limit;
 
-pub use outcome::{ExperimentError, Outcome, REST_DRIFT_MPS, REST_WINDOW_S, run_for};
+pub use outcome::{
+    ExperimentError, Outcome, REST_DRIFT_MPS, REST_MAX_EXTENSION_S, REST_WINDOW_S, run_for,
+    run_to_rest,
+};

@@ -1,8 +1,9 @@
 //! What one run of an experiment did: held, slipped, crept, tipped, or was thrown (diverged).
 //!
-//! A run holds only if the rover has neither slipped nor tipped *and* is at rest at its end: a rover
-//! that creeps (soft contacts whose wheels alternate between stick and slide, each slide short of the
-//! slip threshold) would slip given a longer run, so it does not hold ([`REST_DRIFT_MPS`]).
+//! An experiment's run holds ([`run_to_rest`]) only if the rover has neither slipped nor tipped *and*
+//! comes to rest: a rover that creeps (soft contacts whose wheels alternate between stick and slide,
+//! each slide short of the slip threshold) would slip given a longer run, so it does not hold
+//! ([`REST_DRIFT_MPS`]).
 
 use glam::DVec2;
 
@@ -11,20 +12,23 @@ use crate::runtime::{ForceSource, Prepared, TickError, simulate};
 use crate::scenario::ScenarioError;
 use crate::sim::{Divergence, State};
 
-/// The part of a run watched for the rover coming to rest: its last second (the whole run if shorter), s.
-/// The sweep's push is held for 2.5 s, so the window starts 1.5 s after the ramp ends, when the contacts'
-/// stick transients (time constant grip damping / grip, 0.01 s at the default grip, 0.1 s at a tenth of
-/// it) have long decayed.
+/// The window over which the rover's drift is measured at the end of a run, s.
 pub const REST_WINDOW_S: f64 = 1.0;
 
-/// The fastest drift at which a rover that has not slipped still holds, m/s (10 µm/s): the largest
+/// The fastest drift at which a rover that has not slipped is at rest, m/s (10 µm/s): the largest
 /// in-plane displacement of a wheel contact point carried with the chassis over [`REST_WINDOW_S`],
-/// divided by it. A braked rover below its limit sits at a fixed elastic deflection (measured residual
-/// below 0.01 µm/s over the window, default grip, 0.1 N under the slip force); above the limit of a
-/// soft contact (grip a tenth of the default) it creeps at the excess force over the stick dampers,
-/// ≈ 0.5 mm/s at 5 % over and ≈ 0.1 mm/s at 1 %: the bound sits between them, so a sweep on soft
-/// contacts finds the limit within 1 %.
+/// divided by it. Measured on the default scenario (μ = 0.5, backward push at the tool tip, 2.5 s hold):
+/// at the default grip the residual is below 0.001 µm/s from 90 N to 105.6 N, 0.1 N under the slip
+/// force; at a tenth of the grip the rover below its limit creeps with a transient that decays with a time
+/// constant of ≈ 1.5 s (≈ 230 µm/s at the end of the hold at 105 N, 2 µm/s 7.5 s later), and above it creeps
+/// steadily at ≈ 0.22 mm/s per newton over ≈ 105.5 N (4 µm/s at 105.5 N, 0.12 mm/s at 106 N, 1.2 mm/s at
+/// 111 N). The bound is between the decayed transient and the steady creep 0.1 N over the limit.
 pub const REST_DRIFT_MPS: f64 = 1e-5;
+
+/// Longest a run that holds but is still moving is extended, window by window, to see whether its
+/// drift decays below [`REST_DRIFT_MPS`], s. A decaying transient takes ≈ 8 s at a tenth of the default
+/// grip.
+pub const REST_MAX_EXTENSION_S: f64 = 20.0;
 
 /// Why an experiment could not run.
 #[derive(Debug, thiserror::Error)]
@@ -44,8 +48,9 @@ pub enum Outcome {
     Holds,
     /// A wheel slid past the slip threshold first.
     Slips,
-    /// No wheel slid past the slip threshold, but the rover was still moving at the end of the run:
-    /// its drift rate over [`REST_WINDOW_S`], m/s, above [`REST_DRIFT_MPS`]. Given time, it slips.
+    /// No wheel slid past the slip threshold, but the rover did not come to rest: its drift over
+    /// [`REST_WINDOW_S`] stayed above [`REST_DRIFT_MPS`] and stopped decaying (or was still above it
+    /// after [`REST_MAX_EXTENSION_S`]). Holds that drift rate, m/s. Given time, it slips.
     Creeps(f64),
     /// A wheel left the ground first (at the same tick as a slip, tipping is reported).
     Tips,
@@ -75,7 +80,7 @@ impl Outcome {
             Outcome::Holds => "holds".into(),
             Outcome::Slips => "slips".into(),
             Outcome::Creeps(mps) => format!(
-                "creeps at {:.3} mm/s at the end (faster than the {:.3} mm/s of a rover at rest)",
+                "creeps at {:.3} mm/s, not decaying (a rover at rest drifts under {:.3} mm/s)",
                 1e3 * mps,
                 1e3 * REST_DRIFT_MPS
             ),
@@ -114,41 +119,69 @@ impl RestMark {
 }
 
 /// Runs `prepared` from its start for `ticks` with its script's sources plus `extra`; a divergence ends
-/// the run and is part of the outcome, not an error. A run that neither slips nor tips but drifts faster
-/// than [`REST_DRIFT_MPS`] over its last [`REST_WINDOW_S`] creeps.
+/// the run and is part of the outcome, not an error. The outcome is the events': see [`run_to_rest`]
+/// for an experiment that decides whether the rover holds.
 pub fn run_for(
     prepared: &Prepared,
     extra: Vec<Box<dyn ForceSource>>,
     ticks: u64,
 ) -> Result<(Outcome, State), ExperimentError> {
-    let model = &prepared.model;
     let mut state = prepared.start.clone();
     let mut sources = prepared.script.sources()?;
     sources.extend(extra);
-    let window = ((REST_WINDOW_S * f64::from(model.tick_rate_hz)).round() as u64).min(ticks);
-    let mut mark = RestMark::of(&state);
-    let watch_from = state.tick + ticks - window;
-    let divergence = match simulate(model, &mut state, &mut sources, ticks, |s| {
-        if s.tick == watch_from {
-            mark = RestMark::of(s);
+    let divergence = stretch(prepared, &mut state, &mut sources, ticks)?;
+    Ok((Outcome::of(&state, divergence.as_ref()), state))
+}
+
+/// [`run_for`], then, if the rover neither slipped nor tipped, whether it is at rest: its drift over the
+/// last [`REST_WINDOW_S`] at most [`REST_DRIFT_MPS`]. While it is faster and still decaying, the run goes
+/// on (the sources as they are) window by window, up to [`REST_MAX_EXTENSION_S`]; a drift that stops
+/// decaying, or outlasts the extension, creeps. A rover at rest after `ticks` runs exactly `ticks`.
+pub fn run_to_rest(
+    prepared: &Prepared,
+    extra: Vec<Box<dyn ForceSource>>,
+    ticks: u64,
+) -> Result<(Outcome, State), ExperimentError> {
+    let model = &prepared.model;
+    let rate_hz = f64::from(model.tick_rate_hz);
+    let window = ((REST_WINDOW_S * rate_hz).round() as u64).min(ticks);
+    let mut state = prepared.start.clone();
+    let mut sources = prepared.script.sources()?;
+    sources.extend(extra);
+    let mut divergence = stretch(prepared, &mut state, &mut sources, ticks - window)?;
+    let (e1, e2) = (model.terrain.downhill, model.terrain.across);
+    let (mut previous, mut extended) = (f64::INFINITY, 0);
+    let most = (REST_MAX_EXTENSION_S * rate_hz).round() as u64;
+    loop {
+        let mark = RestMark::of(&state);
+        if divergence.is_none() {
+            divergence = stretch(prepared, &mut state, &mut sources, window)?;
         }
-    }) {
-        Ok(()) => None,
-        Err(TickError::Diverged(d)) => Some(d),
-        Err(e) => return Err(e.into()),
-    };
-    let outcome = match Outcome::of(&state, divergence.as_ref()) {
-        Outcome::Holds if window > 0 => {
-            let (e1, e2) = (model.terrain.downhill, model.terrain.across);
-            let rate =
-                mark.drift_m(&state.base, e1, e2) * f64::from(model.tick_rate_hz) / window as f64;
-            if rate > REST_DRIFT_MPS {
-                Outcome::Creeps(rate)
-            } else {
-                Outcome::Holds
-            }
+        let outcome = Outcome::of(&state, divergence.as_ref());
+        if !outcome.holds() || window == 0 {
+            return Ok((outcome, state));
         }
-        o => o,
-    };
-    Ok((outcome, state))
+        let drift_mps = mark.drift_m(&state.base, e1, e2) * rate_hz / window as f64;
+        if drift_mps <= REST_DRIFT_MPS {
+            return Ok((Outcome::Holds, state));
+        }
+        if drift_mps >= previous || extended >= most {
+            return Ok((Outcome::Creeps(drift_mps), state));
+        }
+        (previous, extended) = (drift_mps, extended + window);
+    }
+}
+
+/// `ticks` more ticks of `state` under `sources`; a divergence stops them and is returned.
+fn stretch(
+    prepared: &Prepared,
+    state: &mut State,
+    sources: &mut [Box<dyn ForceSource>],
+    ticks: u64,
+) -> Result<Option<Divergence>, ExperimentError> {
+    match simulate(&prepared.model, state, sources, ticks, |_| {}) {
+        Ok(()) => Ok(None),
+        Err(TickError::Diverged(d)) => Ok(Some(d)),
+        Err(e) => Err(e.into()),
+    }
 }

@@ -7,7 +7,7 @@
 
 use glam::DVec2;
 
-use super::outcome::{ExperimentError, Outcome, run_for};
+use super::outcome::{ExperimentError, Outcome, run_to_rest};
 use super::pool::map_in_order;
 use crate::dynamics::{Kinematics, center_of_mass, forward};
 use crate::math::DVec3;
@@ -109,7 +109,7 @@ pub fn pushed(
     let extra: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push(direction, force_n)))];
     let ticks = ((PUSH_START_S + PUSH_RAMP_S + PUSH_HOLD_S) * f64::from(p.model.tick_rate_hz))
         .round() as u64;
-    run_for(p, extra, ticks)
+    run_to_rest(p, extra, ticks)
 }
 
 /// The quasi-static slip limit for a push along `direction` at the tool tip, over the wheel loads and
