@@ -4,10 +4,10 @@ mod common;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use coresim::experiments::slip_boundary::{Failure, point, pushed, sweep, with_friction};
-use coresim::experiments::{Outcome, REST_DRIFT_MPS};
+use coresim::experiments::slip_boundary::{self, Failure, point, pushed, sweep, with_friction};
+use coresim::experiments::{Outcome, REST_DRIFT_MPS, run_for};
 use coresim::math::DVec3;
-use coresim::runtime::prepare;
+use coresim::runtime::{ScriptedPush, prepare};
 
 #[test]
 fn the_simulated_boundary_follows_the_quasi_static_limit_and_rises_with_friction() {
@@ -114,9 +114,15 @@ fn a_soft_grip_that_creeps_past_the_rigid_limit_does_not_hold() {
             p.slip_force_n
         );
     }
+    eprintln!("soft grip: holds {p:?}");
+    // 110 N: no wheel slides 5 mm within the push's 5 s (the events alone would say it holds), but the
+    // rover is still moving; watched until it rests or stops slowing, it does not hold.
     let prepared = prepare(&with_friction(&s, 0.5), "soft grip").unwrap();
-    match pushed(&prepared, DVec3::NEG_X, 110.0).unwrap().0 {
-        Outcome::Creeps(mps) => assert!(mps > 10.0 * REST_DRIFT_MPS, "{mps} m/s"),
-        o => panic!("110 N on the soft grip: {o:?}, expected a creep"),
-    }
+    let push = || vec![Box::new(ScriptedPush(slip_boundary::push(DVec3::NEG_X, 110.0))) as _];
+    assert_eq!(run_for(&prepared, push(), 5000).unwrap().0, Outcome::Holds);
+    let (watched, _) = pushed(&prepared, DVec3::NEG_X, 110.0).unwrap();
+    assert!(
+        matches!(watched, Outcome::Slips | Outcome::Creeps(v) if v > 10.0 * REST_DRIFT_MPS),
+        "110 N on the soft grip: {watched:?}"
+    );
 }
