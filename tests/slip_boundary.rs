@@ -122,7 +122,11 @@ fn a_soft_grip_that_creeps_past_the_rigid_limit_does_not_hold() {
     assert_eq!(run_for(&prepared, push(), 5000).unwrap().0, Outcome::Holds);
     let (watched, _) = pushed(&prepared, DVec3::NEG_X, 110.0).unwrap();
     assert!(
-        matches!(watched, Outcome::Slips | Outcome::Creeps(v) if v > 10.0 * REST_DRIFT_MPS),
+        match watched {
+            Outcome::Slips => true,
+            Outcome::Creeps(v) => v > 10.0 * REST_DRIFT_MPS,
+            _ => false,
+        },
         "110 N on the soft grip: {watched:?}"
     );
 }

@@ -8,7 +8,9 @@ use anyhow::Context;
 
 use super::common::{progress_bar, write_json};
 use crate::experiments::slip_boundary::Failure;
-use crate::experiments::slip_limit::{DirectionLimit, Footprint, footprint, polar_limit};
+use crate::experiments::slip_limit::{
+    DirectionLimit, Footprint, footprint, polar_limit, search_top_n,
+};
 use crate::plot::polar::PolarPlot;
 use crate::runtime::prepare;
 use crate::scenario;
@@ -56,7 +58,7 @@ pub fn plot(title: &str, limits: &[DirectionLimit], footprint: &Footprint) -> Po
             "simulated held force (slips above)",
             curve(|l| (l.failure == Failure::Slip).then_some(l.force_n)),
         )
-        .curve("quasi-static limit", curve(|l| l.quasi_static_n))
+        .dashed_curve("quasi-static limit", curve(|l| l.quasi_static_n))
         .markers(
             "simulated tip-over force (a wheel lifts)",
             curve(|l| (l.failure == Failure::Tip).then_some(l.force_n)),
@@ -83,12 +85,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let bar = progress_bar(args.directions as u64, "searching directions");
-    let results = polar_limit(&p, args.directions, args.iterations, threads, || bar.inc(1));
+    let top_n = search_top_n(&p)?;
+    let results = polar_limit(&p, top_n, args.directions, args.iterations, threads, || {
+        bar.inc(1)
+    });
     bar.finish_and_clear();
     let (limits, failed): (Vec<_>, Vec<_>) = results.into_iter().partition(Result::is_ok);
     let limits: Vec<DirectionLimit> = limits.into_iter().filter_map(Result::ok).collect();
     let failed: Vec<_> = failed.into_iter().filter_map(Result::err).collect();
-    let rover = footprint(&p);
+    let rover = footprint(&p)?;
 
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;

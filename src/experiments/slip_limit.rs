@@ -4,10 +4,12 @@
 
 use glam::DVec2;
 
+use super::outcome::{ExperimentError, run_for};
 use super::pool::map_in_order;
 use super::slip_boundary::{Failure, SearchError, held_force, quasi_static_limit};
 use crate::math::DVec3;
 use crate::runtime::Prepared;
+use crate::sim::State;
 
 /// The held force in one direction.
 #[derive(Clone, Copy, Debug, serde::Serialize)]
@@ -56,21 +58,28 @@ pub fn angle_deg(k: usize, n: usize) -> f64 {
     360.0 * k as f64 / n as f64
 }
 
+/// The rover after its first tick from the settled start: where its wheels touch the ground.
+fn first_tick(p: &Prepared) -> Result<State, ExperimentError> {
+    Ok(run_for(p, Vec::new(), 1)?.1)
+}
+
 /// The top of the search, N: 1.5 × the ground's traction under the rover's weight shared equally by the
-/// wheels, plus gravity's pull along the ground. On flat Coulomb ground, 1.5·μ_s·m·g: the sweep's top.
-pub fn search_top_n(p: &Prepared) -> f64 {
+/// wheels (each at its own contact's ground), plus gravity's pull along the ground. On flat Coulomb
+/// ground, 1.5·μ_s·m·g: the sweep's top.
+pub fn search_top_n(p: &Prepared) -> Result<f64, ExperimentError> {
     let m = &p.model;
     let normal = m.terrain.downhill.cross(m.terrain.across).normalize();
     let weight = m.gravity * m.mass_kg();
     let pressing = weight.dot(normal).abs();
-    let wheels = &p.start.snapshot.wheels;
+    let first = first_tick(p)?;
+    let wheels = &first.snapshot.wheels;
     let share = pressing / wheels.len() as f64;
     let traction: f64 = wheels
         .iter()
         .map(|w| m.traction_at(w.point).limits(&m.friction, share).0)
         .sum();
     let pull = (weight - normal * weight.dot(normal)).length();
-    1.5 * (traction + pull)
+    Ok(1.5 * (traction + pull))
 }
 
 /// The held force along the direction at `angle_deg`, searched over [0, `top_n`] N.
@@ -103,17 +112,18 @@ pub fn direction_limit(
     })
 }
 
-/// The held force in `directions` equally spaced horizontal directions (see [`angle_deg`]), spread over
-/// `threads` worker threads, in direction order; a direction that fails is reported as its error and
-/// does not stop the others. `done` is called as directions finish.
+/// The held force in `directions` equally spaced horizontal directions (see [`angle_deg`]), each
+/// searched over [0, `top_n`] N ([`search_top_n`]), spread over `threads` worker threads, in direction
+/// order; a direction that fails is reported as its error and does not stop the others. `done` is called
+/// as directions finish.
 pub fn polar_limit(
     p: &Prepared,
+    top_n: f64,
     directions: usize,
     iterations: u32,
     threads: usize,
     done: impl Fn() + Sync,
 ) -> Vec<Result<DirectionLimit, DirectionError>> {
-    let top_n = search_top_n(p);
     let angles: Vec<f64> = (0..directions).map(|k| angle_deg(k, directions)).collect();
     map_in_order(
         &angles,
@@ -123,18 +133,18 @@ pub fn polar_limit(
     )
 }
 
-/// The settled rover's footprint.
-pub fn footprint(p: &Prepared) -> Footprint {
-    let s = &p.start;
+/// The settled rover's footprint, after its first tick.
+pub fn footprint(p: &Prepared) -> Result<Footprint, ExperimentError> {
+    let s = &first_tick(p)?;
     let centre = s.base.position;
     let flat = |x: DVec3| {
         let d = x - centre;
         (d.x, d.y)
     };
     let forward = s.base.rotation * DVec3::X;
-    Footprint {
+    Ok(Footprint {
         wheels: s.snapshot.wheels.iter().map(|w| flat(w.point)).collect(),
         tool_tip: flat(s.snapshot.tool_tip),
         heading_deg: DVec2::new(forward.x, forward.y).to_angle().to_degrees(),
-    }
+    })
 }

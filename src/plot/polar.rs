@@ -15,6 +15,8 @@ const FOOTPRINT_SHARE: f64 = 0.22;
 struct PolarSeries {
     name: String,
     points: Vec<(f64, f64)>,
+    /// Drawn dashed and thin, over the solid curves (a reference that may coincide with them).
+    dashed: bool,
 }
 
 /// The rover at the centre: wheel contacts and tool tip (x, y), m, and its heading, deg.
@@ -54,6 +56,17 @@ impl PolarPlot {
         self.curves.push(PolarSeries {
             name: name.into(),
             points,
+            dashed: false,
+        });
+        self
+    }
+
+    /// A curve drawn dashed and thin, on top of the solid ones.
+    pub fn dashed_curve(mut self, name: &str, points: Vec<(f64, f64)>) -> Self {
+        self.curves.push(PolarSeries {
+            name: name.into(),
+            points,
+            dashed: true,
         });
         self
     }
@@ -63,6 +76,7 @@ impl PolarPlot {
         self.markers.push(PolarSeries {
             name: name.into(),
             points,
+            dashed: false,
         });
         self
     }
@@ -126,7 +140,7 @@ impl PolarPlot {
                 chart
                     .draw_series(std::iter::once(Text::new(
                         format!("{r:.0}"),
-                        at(96.0, r),
+                        at(75.0, r),
                         ("sans-serif", 13).into_font().color(&RGBColor(90, 90, 90)),
                     )))
                     .map_err(|e| draw_err(&e))?;
@@ -151,30 +165,42 @@ impl PolarPlot {
             chart
                 .draw_series(std::iter::once(Text::new(
                     self.radius_label.clone(),
-                    (0.03 * r_max, -1.1 * r_max),
+                    (-1.1 * r_max, 1.08 * r_max),
                     ("sans-serif", 14),
                 )))
                 .map_err(|e| draw_err(&e))?;
             if let Some(rover) = &self.rover {
                 draw_rover(&mut chart, rover, FOOTPRINT_SHARE * r_max).map_err(|e| draw_err(&e))?;
             }
-            for (i, s) in self.curves.iter().enumerate() {
+            // Solid curves first, so the dashed references stay visible where they coincide.
+            let mut order: Vec<usize> = (0..self.curves.len()).collect();
+            order.sort_by_key(|&i| self.curves[i].dashed);
+            for i in order {
+                let s = &self.curves[i];
                 let color = PALETTE[i % PALETTE.len()];
+                let width = if s.dashed { 1 } else { 3 };
                 let xy: Vec<(f64, f64)> = s.points.iter().map(|&(a, r)| at(a, r)).collect();
                 for run in joined_runs(&s.points) {
-                    chart
-                        .draw_series(LineSeries::new(
-                            run.iter().map(|&j| xy[j]),
-                            color.stroke_width(2),
+                    let line = run.iter().map(|&j| xy[j]);
+                    if s.dashed {
+                        chart.draw_series(DashedLineSeries::new(
+                            line,
+                            7,
+                            5,
+                            color.stroke_width(width),
                         ))
-                        .map_err(|e| draw_err(&e))?;
+                    } else {
+                        chart.draw_series(LineSeries::new(line, color.stroke_width(width)))
+                    }
+                    .map_err(|e| draw_err(&e))?;
                 }
+                let dot = if s.dashed { 2 } else { 4 };
                 chart
-                    .draw_series(xy.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .draw_series(xy.iter().map(|&p| Circle::new(p, dot, color.filled())))
                     .map_err(|e| draw_err(&e))?
                     .label(s.name.as_str())
                     .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(width))
                     });
             }
             for (i, s) in self.markers.iter().enumerate() {
@@ -246,7 +272,7 @@ fn draw_rover<DB: DrawingBackend>(
     chart.draw_series(std::iter::once(Cross::new(tip, 6, RED.stroke_width(2))))?;
     chart.draw_series(std::iter::once(Text::new(
         "tool tip",
-        (tip.0 + half, tip.1 + 2.0 * half),
+        (tip.0 - 3.0 * half, tip.1 + 3.5 * half),
         ("sans-serif", 12),
     )))?;
     let a = rover.heading_deg.to_radians();
@@ -268,8 +294,13 @@ fn draw_rover<DB: DrawingBackend>(
         ink.stroke_width(2),
     )))?;
     chart.draw_series(std::iter::once(Text::new(
-        "heading (rover not to scale)",
-        (end.0 - 0.4 * radius, end.1 - 0.35 * radius),
+        "heading",
+        (end.0 + 0.1 * radius, end.1 + 0.1 * radius),
+        ("sans-serif", 12),
+    )))?;
+    chart.draw_series(std::iter::once(Text::new(
+        "rover from above, not to scale",
+        (-radius, -1.3 * radius),
         ("sans-serif", 12),
     )))?;
     Ok(())
