@@ -17,17 +17,18 @@ pub const REST_WINDOW_S: f64 = 1.0;
 
 /// The fastest drift at which a rover that has not slipped is at rest, m/s (10 µm/s): the largest
 /// in-plane displacement of a wheel contact point carried with the chassis over [`REST_WINDOW_S`],
-/// divided by it. Measured on the default scenario (μ = 0.5, backward push at the tool tip, 2.5 s hold):
-/// at the default grip the residual is below 0.001 µm/s from 90 N to 105.6 N, 0.1 N under the slip
-/// force; at a tenth of the grip the rover below its limit creeps with a transient that decays with a time
-/// constant of ≈ 1.5 s (≈ 230 µm/s at the end of the hold at 105 N, 2 µm/s 7.5 s later), and above it creeps
-/// steadily at ≈ 0.22 mm/s per newton over ≈ 105.5 N (4 µm/s at 105.5 N, 0.12 mm/s at 106 N, 1.2 mm/s at
-/// 111 N). The bound is between the decayed transient and the steady creep 0.1 N over the limit.
+/// divided by it. Measured on the default scenario (μ = 0.5, backward push at the tool tip, 2.5 s
+/// hold): at the default grip the residual is below 0.001 µm/s from 90 N to 105.6 N, 0.1 N under the
+/// slip force. At a tenth of the grip, below the limit the rover creeps in a transient that decays with
+/// a time constant of ≈ 1.5 s (≈ 230 µm/s at the end of the hold at 105 N, 2 µm/s 7.5 s later); above
+/// it, it creeps steadily at ≈ 0.22 mm/s per newton over ≈ 105.5 N (4 µm/s at 105.5 N, 0.12 mm/s at
+/// 106 N, 1.2 mm/s at 111 N). The bound lies between the decayed transient and the steady creep 0.1 N
+/// over the limit.
 pub const REST_DRIFT_MPS: f64 = 1e-5;
 
 /// Longest a run that holds but is still moving is extended, window by window, to see whether its
-/// drift decays below [`REST_DRIFT_MPS`], s. A decaying transient takes ≈ 8 s at a tenth of the default
-/// grip.
+/// drift decays below [`REST_DRIFT_MPS`], s. At a tenth of the default grip the transient below the
+/// limit falls under the bound 5 to 10 s after the end of the hold.
 pub const REST_MAX_EXTENSION_S: f64 = 20.0;
 
 /// Why an experiment could not run.
