@@ -100,7 +100,8 @@ pub fn push(direction: DVec3, force_n: f64) -> Push {
     }
 }
 
-/// Runs a ramped-and-held push of `force_n` along unit `direction` at the tool tip.
+/// Runs a ramped-and-held push of `force_n` (N) along unit `direction` at the tool tip; a push that
+/// neither slips nor tips is held on until the rover is at rest or creeps ([`run_to_rest`]).
 pub fn pushed(
     p: &Prepared,
     direction: DVec3,
