@@ -130,3 +130,23 @@ fn a_soft_grip_that_creeps_past_the_rigid_limit_does_not_hold() {
         "110 N on the soft grip: {watched:?}"
     );
 }
+
+#[test]
+fn at_the_default_grip_a_held_push_is_at_rest_when_the_hold_ends() {
+    // The rest check costs the rigid contacts nothing: 0.2 N under the slip force the drift over the
+    // hold's last second is far under the bound, so the run is not extended.
+    let s = common::scenario("rocky8_flat.ron");
+    let p = prepare(&with_friction(&s, 0.5), "flat").unwrap();
+    let (outcome, state) = pushed(&p, DVec3::NEG_X, 105.4).unwrap();
+    assert_eq!(outcome, Outcome::Holds);
+    assert_eq!(
+        state.tick - p.start.tick,
+        5000,
+        "the 5 s push, not extended"
+    );
+    assert!(
+        state.snapshot.chassis_velocity.length() < 1e-3 * REST_DRIFT_MPS,
+        "chassis at {:e} m/s",
+        state.snapshot.chassis_velocity.length()
+    );
+}
