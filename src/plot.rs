@@ -1,7 +1,8 @@
 //! Line plots to PNG, with a bundled font so no system fonts are needed.
 //!
-//! Every experiment that writes a plot goes through [`LinePlot`]: one x axis, one y axis, any number of
-//! named series. The image is rendered by `plotters` into an RGB buffer and encoded with `png`.
+//! Every experiment that writes a plot goes through [`LinePlot`] (one x axis, one y axis, any number of
+//! named series) or [`polar::PolarPlot`] (a force by direction). The image is rendered by `plotters` into
+//! an RGB buffer and encoded with `png`.
 
 use std::path::Path;
 use std::sync::Once;
@@ -12,6 +13,7 @@ use crate::font::DEJAVU_SANS as FONT;
 
 mod heatmap;
 pub use heatmap::Heatmap;
+pub mod polar;
 
 static REGISTER_FONT: Once = Once::new();
 

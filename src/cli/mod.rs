@@ -15,6 +15,7 @@ pub mod process;
 pub mod render;
 mod report;
 pub mod run;
+pub mod slip_limit;
 pub mod study;
 pub mod sweep;
 pub mod tool;
@@ -48,6 +49,8 @@ pub enum Command {
     Study(study::Args),
     /// Join the shards of a study (`study --shard I/N`) into the whole study's output.
     Merge(merge::Args),
+    /// Polar slip limit: the horizontal tool force the braked rover holds in every direction.
+    SlipLimit(slip_limit::Args),
     /// Run one coring-tool model on its own and report its torque/force history.
     Tool(tool::Args),
     /// Wheel–soil traction: the paper's Table 2, critical slopes, traction vs slope.
@@ -67,6 +70,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Sweep(args) => sweep::run(args),
         Command::Study(args) => study::run(args),
         Command::Merge(args) => merge::run(args),
+        Command::SlipLimit(args) => slip_limit::run(args),
         Command::Tool(args) => tool::run(args),
         Command::Traction(args) => traction::run(args),
         Command::Fields(args) => fields::run(args),

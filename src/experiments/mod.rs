@@ -4,7 +4,12 @@
 pub mod injection;
 pub mod min_mass;
 mod outcome;
+mod pool;
 pub mod slip_boundary;
+pub mod slip_limit;
 pub mod study;
 
-pub use outcome::{ExperimentError, Outcome, run_for};
+pub use outcome::{
+    ExperimentError, Outcome, REST_DRIFT_MPS, REST_MAX_EXTENSION_S, REST_WINDOW_S, run_for,
+    run_to_rest,
+};

@@ -285,7 +285,10 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<Meta, StudyError> {
     if let Some(dir) = shards.iter().find(|d| same(d, out)) {
         return Err(folder(
             out,
-            format!("is the shard folder {}: merge into another folder", dir.display()),
+            format!(
+                "is the shard folder {}: merge into another folder",
+                dir.display()
+            ),
         ));
     }
     let mut meta = read_meta(&first.join(META_FILE))?;

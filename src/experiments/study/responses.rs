@@ -8,7 +8,8 @@ use serde_json::Value;
 use super::plan::ResponseSpec;
 use super::record::Fields;
 use crate::experiments::min_mass::min_mass;
-use crate::experiments::slip_boundary::{Failure, quasi_static_limit, slip_force};
+use crate::experiments::slip_boundary::{self, Failure, quasi_static_limit};
+use crate::experiments::slip_limit::search_top_n;
 use crate::experiments::{ExperimentError, Outcome};
 use crate::math::DVec3;
 use crate::runtime::{CoreQuality, Prepared, Reason, TickError, prepare, simulate};
@@ -141,12 +142,7 @@ pub fn evaluate(s: &Scenario, file: &str, responses: &[ResponseSpec]) -> (Fields
                 prepare(&bare, file)
                     .map_err(|e| e.to_string())
                     .and_then(|p| {
-                        held_force(
-                            s,
-                            &p,
-                            DVec3::from_array(*direction).normalize(),
-                            *iterations,
-                        )
+                        held_force(&p, DVec3::from_array(*direction).normalize(), *iterations)
                     })
             }
             (Err(e), _) => Err(e.to_string()),
@@ -157,7 +153,7 @@ pub fn evaluate(s: &Scenario, file: &str, responses: &[ResponseSpec]) -> (Fields
                     iterations,
                     with_tool: true,
                 },
-            ) => held_force(s, p, DVec3::from_array(*direction).normalize(), *iterations),
+            ) => held_force(p, DVec3::from_array(*direction).normalize(), *iterations),
             (Ok(p), other) => run
                 .get_or_insert_with(|| observed_run(p).map_err(|e| e.to_string()))
                 .as_ref()
@@ -181,21 +177,13 @@ fn number(x: f64) -> Value {
     serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
 }
 
-/// The sweep's bisection at the scenario's own ground: the bracket's top is 1.5·μ_s·m·g (1.5·m·g on a
-/// soil, whose traction is not one coefficient).
-fn held_force(
-    s: &Scenario,
-    p: &Prepared,
-    direction: DVec3,
-    iterations: u32,
-) -> Result<Vec<Value>, String> {
-    let mu = if s.soil.is_some() {
-        1.0
-    } else {
-        s.friction.static_mu
-    };
+/// The sweep's bisection at the scenario's own ground, over [0, the polar limit's search top]
+/// (1.5·μ_s·m·g on flat Coulomb ground, the sweep's; 1.5 × the soil's traction plus gravity's pull
+/// along a slope otherwise).
+fn held_force(p: &Prepared, direction: DVec3, iterations: u32) -> Result<Vec<Value>, String> {
+    let top = search_top_n(p).map_err(|e| e.to_string())?;
     let (force, resolution, failure) =
-        slip_force(p, mu, direction, iterations).map_err(|e| e.to_string())?;
+        slip_boundary::held_force(p, direction, top, iterations).map_err(|e| e.to_string())?;
     let quasi = match failure {
         Failure::Slip => number(
             quasi_static_limit(p, direction, (force - resolution).max(0.0))
@@ -351,7 +339,7 @@ fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
             (v, c.detail, Some(q))
         }
         (Outcome::Holds, None) => ("held", "no wheel slipped or lifted".into(), None),
-        (Outcome::Slips, None) => {
+        (Outcome::Slips | Outcome::Creeps(_), None) => {
             let w = state.events.slip.map_or(0, |e| e.wheel);
             ("slip", format!("wheel {} slipped", wheel(w)), None)
         }
