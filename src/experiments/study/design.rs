@@ -34,19 +34,15 @@ pub struct Point {
     pub base: Option<std::path::PathBuf>,
 }
 
-/// A number as the text a field is set to: as Rust writes it when short, else to ten significant
-/// digits (so a range's `0.30000000000000004` is set as `3e-1`).
+/// A number as the text a field is set to: rounded to ten significant digits (so a range's
+/// `0.30000000000000004` is set as `0.3`), as Rust writes it, in scientific notation when that is long.
 pub fn number_text(x: f64) -> String {
-    let plain = format!("{x}");
-    if plain.len() <= 12 {
-        return plain;
-    }
-    let sci = format!("{x:.9e}");
-    match sci.split_once('e') {
-        Some((m, e)) if m.contains('.') => {
-            format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
-        }
-        _ => sci,
+    let y: f64 = format!("{x:.9e}").parse().unwrap_or(x);
+    let plain = format!("{y}");
+    if plain.len() <= 20 {
+        plain
+    } else {
+        format!("{y:e}")
     }
 }
 
@@ -312,8 +308,9 @@ mod tests {
         );
         assert_eq!(f.levels, ["0", "0.1", "0.2", "0.3"]);
         assert!(f.numeric);
-        assert_eq!(number_text(0.1 + 0.2), "3e-1");
-        assert_eq!("3e-1".parse::<f64>().unwrap(), 0.3);
+        assert_eq!(number_text(0.1 + 0.2), "0.3");
+        assert_eq!(number_text(1.0e-30), "1e-30");
+        assert_eq!(number_text(105_369.324_412_3), "105369.3244");
     }
 
     #[test]
