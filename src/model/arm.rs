@@ -205,11 +205,7 @@ fn osc(
     // Roll (the last joint) turns about the tool axis: it moves neither the tip nor the axis. The
     // three-DOF variant also freezes the yaw (the paper's proposal: accommodation in the arm's
     // vertical plane).
-    let n = ctx.arm.count;
-    let mut active = [false; MAX_ARM_JOINTS];
-    for (j, on) in active.iter_mut().enumerate().take(n - 1) {
-        *on = !(o.three_dof && j == 0);
-    }
+    let active = super::ik::task_joints(ctx.arm, o.three_dof);
     let placeholder = DVec3::ZERO;
     Ok(Osc {
         tool_body: ctx.tool_body,

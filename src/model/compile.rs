@@ -163,6 +163,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
                         .iter()
                         .map(|(lo, hi)| (lo.to_radians(), hi.to_radians())),
                 ),
+                free: ik::task_joints(arm_joints, false),
             },
             set_points,
         )?,
@@ -209,6 +210,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         gravity,
         terrain,
         tree: layout.tree,
+        chassis_com: layout.chassis_com,
         layout: layout.layout,
         bodies: layout.bodies,
         wheels: layout.wheels,

@@ -2,14 +2,17 @@
 //! tool axis along a direction, in the rover frame, within the joint stops.
 //!
 //! Damped least squares (Levenberg–Marquardt; Wampler 1986, Nakamura & Hanafusa 1986) on the residual
-//! `[tip − p*; w·(a − a*)]` with `w = 0.3 m/rad`, over every joint but the last (the yaw and the
-//! pitches), from several starts; the roll keeps its set-point (it turns about the tool axis). Rocky 8's
-//! arm has four such joints for five coordinates: the axis's azimuth must lie in the arm's plane
-//! through the tip; an arm with fewer pitches reaches fewer tool directions at a point. A target the
-//! solver cannot meet within 1 mm and 0.01 rad is refused with the nearest pose it reached.
+//! `[tip − p*; w·(a − a*)]` with `w = 0.3 m/rad`, over the free joints ([`task_joints`]: every joint
+//! but the last, the yaw and the pitches; the three-DOF variant also freezes the yaw), from several
+//! starts; frozen joints keep their set-points (the roll turns about the tool axis). Rocky 8's arm has
+//! four such joints for five coordinates: the axis's azimuth must lie in the arm's plane through the
+//! tip; an arm with fewer pitches reaches fewer tool directions at a point, and the three-DOF arm
+//! reaches only its own vertical plane. A target the solver cannot meet within 1 mm and 0.01 rad is
+//! refused with the nearest pose it reached.
 
 use super::layout::{ArmJoints, MAX_ARM_JOINTS};
 use super::validate::Checker;
+use super::Model;
 use crate::control::ArmArray;
 use crate::dynamics::{Kinematics, MAX_DOFS, MAX_NV, Tree, cholesky_solve, forward};
 use crate::math::{DQuat, DVec3, Pose};
@@ -18,9 +21,20 @@ use crate::scenario::{ScenarioError, ToolTargetSpec};
 /// Weight of the axis error against the tip error, m/rad.
 const AXIS_WEIGHT_M: f64 = 0.3;
 /// Largest tip error accepted, m.
-const TIP_TOLERANCE_M: f64 = 1e-3;
+pub const TIP_TOLERANCE_M: f64 = 1e-3;
 /// Largest axis error accepted, rad.
-const AXIS_TOLERANCE_RAD: f64 = 0.01;
+pub const AXIS_TOLERANCE_RAD: f64 = 0.01;
+
+/// The joints that move the tool tip and axis under control: every joint but the roll (the last, which
+/// turns about the tool axis); `three_dof` also freezes the yaw (the first), leaving the pitches (the
+/// paper's three-DOF proposal: accommodation in the arm's vertical plane).
+pub fn task_joints(arm: ArmJoints, three_dof: bool) -> ArmArray<bool> {
+    let mut on = [false; MAX_ARM_JOINTS];
+    for (j, on) in on.iter_mut().enumerate().take(arm.count - 1) {
+        *on = !(three_dof && j == 0);
+    }
+    on
+}
 
 /// What IK needs of the rover.
 pub struct IkArm<'a> {
@@ -36,18 +50,55 @@ pub struct IkArm<'a> {
     pub arm: ArmJoints,
     /// Joint stops, (min, max) rad per arm joint.
     pub range_rad: ArmArray<(f64, f64)>,
+    /// The joints the solver moves ([`task_joints`]); the others keep their start.
+    pub free: ArmArray<bool>,
+}
+
+impl<'a> IkArm<'a> {
+    /// The compiled `model`'s arm within its stops, moving the joints `free`.
+    pub fn of(model: &'a Model, free: ArmArray<bool>) -> Self {
+        let arm = model.layout.arm;
+        let mut range_rad = [(0.0, 0.0); MAX_ARM_JOINTS];
+        for j in arm.joints() {
+            range_rad[j] = model.limits.range_rad[arm.dof(j)];
+        }
+        IkArm {
+            tree: &model.tree,
+            tool_body: model.tool_dyn_body,
+            tip: model.tool.tip,
+            axis: model.tool.axis,
+            chassis_com: model.chassis_com,
+            arm,
+            range_rad,
+            free,
+        }
+    }
+}
+
+/// The compiled `model`'s arm set-points, rad: `arm.joint_targets_deg`, or the angles its
+/// `arm.tool_target` was solved to.
+pub fn set_points(model: &Model) -> ArmArray<f64> {
+    let arm = model.layout.arm;
+    let mut q = [0.0; MAX_ARM_JOINTS];
+    q[..arm.count].copy_from_slice(&model.placement_q[arm.dof(0)..arm.dof(arm.count)]);
+    q
 }
 
 impl IkArm<'_> {
-    /// Tool tip (m) and axis in the rover frame at arm angles `q`.
-    fn tool(&self, q: &ArmArray<f64>) -> (DVec3, DVec3) {
+    /// The tree's poses in the rover frame at arm angles `q` (the suspension level).
+    pub fn kinematics(&self, q: &ArmArray<f64>) -> Kinematics {
         let n = self.arm.count;
         let mut full = [0.0; MAX_DOFS];
         full[self.arm.dof(0)..self.arm.dof(n)].copy_from_slice(&q[..n]);
         let mut kin = Kinematics::default();
         let base = Pose::new(self.chassis_com, DQuat::IDENTITY);
         forward(self.tree, &base, &full, &[0.0; MAX_NV], &mut kin);
-        let pose = kin.pose[self.tool_body];
+        kin
+    }
+
+    /// Tool tip (m) and axis in the rover frame at arm angles `q`.
+    pub fn tool(&self, q: &ArmArray<f64>) -> (DVec3, DVec3) {
+        let pose = self.kinematics(q).pose[self.tool_body];
         (pose.transform_point(self.tip), pose.rotation * self.axis)
     }
 
@@ -66,16 +117,21 @@ impl IkArm<'_> {
     /// Levenberg–Marquardt from `q`; returns the angles and the squared residual.
     fn descend(&self, mut q: ArmArray<f64>, p: DVec3, a: DVec3) -> (ArmArray<f64>, f64) {
         let norm2 = |r: &[f64; 6]| r.iter().map(|x| x * x).sum::<f64>();
-        // Every joint but the roll.
-        let task = self.arm.count - 1;
+        // The free joints, in chain order.
+        let mut joint = [0; MAX_ARM_JOINTS];
+        let mut task = 0;
+        for j in (0..self.arm.count).filter(|&j| self.free[j]) {
+            joint[task] = j;
+            task += 1;
+        }
         let mut r = self.residual(&q, p, a);
         let mut lambda = 1e-3;
         for _ in 0..300 {
-            // Numerical Jacobian over the yaw and the pitches.
+            // Numerical Jacobian over the free joints.
             let mut jac = [[0.0; MAX_ARM_JOINTS]; 6];
             for k in 0..task {
                 let mut qk = q;
-                qk[k] += 1e-7;
+                qk[joint[k]] += 1e-7;
                 let rk = self.residual(&qk, p, a);
                 for i in 0..6 {
                     jac[i][k] = (rk[i] - r[i]) / 1e-7;
@@ -96,7 +152,7 @@ impl IkArm<'_> {
             }
             let mut trial = q;
             for k in 0..task {
-                trial[k] += dq[k];
+                trial[joint[k]] += dq[k];
             }
             self.clamp(&mut trial);
             let rt = self.residual(&trial, p, a);
@@ -138,38 +194,12 @@ pub fn solve(
             "must not be zero",
         ));
     }
-    let a = a.normalize();
-    // The set-points, then three bends of the pitches (Rocky 8's: shoulder, elbow, wrist); the roll
-    // keeps its set-point.
-    let n = arm.arm.count;
-    let start = |pitches: [f64; 3]| {
-        let mut s = start_rad;
-        for k in 1..n - 1 {
-            s[k] = pitches[(k - 1).min(2)];
-        }
-        s[0] = 0.0;
-        s
-    };
-    let starts = [
-        start_rad,
-        start([-0.5, 1.0, -0.5]),
-        start([-1.0, 2.0, 0.5]),
-        start([0.3, 0.5, 0.3]),
-    ];
-    let mut best = (start_rad, f64::INFINITY);
-    for mut s in starts {
-        arm.clamp(&mut s);
-        let r = arm.descend(s, p, a);
-        if r.1 < best.1 {
-            best = r;
-        }
+    let near = nearest(arm, p, a.normalize(), start_rad);
+    if near.meets() {
+        return Ok(near.q_rad);
     }
-    let q = best.0;
-    let (tip, axis) = arm.tool(&q);
-    let (miss, tilt) = ((tip - p).length(), axis.angle_between(a));
-    if miss <= TIP_TOLERANCE_M && tilt <= AXIS_TOLERANCE_RAD {
-        return Ok(q);
-    }
+    let (q, tip, axis, n) = (near.q_rad, near.tip, near.axis, arm.arm.count);
+    let (miss, tilt) = (near.tip_error_m, near.axis_error_rad);
     Err(c.custom(
         "arm.tool_target",
         format!("(point_m: {:?}, direction: {:?})", target.point_m, target.direction),
@@ -191,4 +221,81 @@ pub fn solve(
                 .join(", ")
         ),
     ))
+}
+
+/// The pose nearest a target that the solver reaches.
+#[derive(Clone, Copy, Debug)]
+pub struct Nearest {
+    /// Arm angles, rad.
+    pub q_rad: ArmArray<f64>,
+    /// Tool tip there, rover frame, m.
+    pub tip: DVec3,
+    /// Tool axis there, rover frame, unit.
+    pub axis: DVec3,
+    /// Distance of the tip from the target point, m.
+    pub tip_error_m: f64,
+    /// Angle of the axis from the target direction, rad.
+    pub axis_error_rad: f64,
+}
+
+impl Nearest {
+    /// Whether it meets the target within 1 mm and 0.01 rad.
+    pub fn meets(&self) -> bool {
+        within_tolerance(self.tip_error_m, self.axis_error_rad)
+    }
+}
+
+fn within_tolerance(tip_error_m: f64, axis_error_rad: f64) -> bool {
+    tip_error_m <= TIP_TOLERANCE_M && axis_error_rad <= AXIS_TOLERANCE_RAD
+}
+
+/// The pose nearest the tool tip at `p` (rover frame, m) with the axis along `a` (unit), moving only
+/// `arm.free` from the starts below within the stops; `start_rad` gives the frozen joints and the first
+/// start.
+pub fn nearest(arm: &IkArm, p: DVec3, a: DVec3, start_rad: ArmArray<f64>) -> Nearest {
+    // The set-points, then three bends of the free pitches (Rocky 8's: shoulder, elbow, wrist) with
+    // a free yaw at zero; frozen joints keep their set-points. Only if none of those meets the target,
+    // the bends again with the yaw turned a quarter, a half and three quarters round (a target beside
+    // or behind the yaw axis).
+    let n = arm.arm.count;
+    let start = |yaw: f64, pitches: [f64; 3]| {
+        let mut s = start_rad;
+        for k in (1..n - 1).filter(|&k| arm.free[k]) {
+            s[k] = pitches[(k - 1).min(2)];
+        }
+        if arm.free[0] {
+            s[0] = yaw;
+        }
+        s
+    };
+    const BENDS: [[f64; 3]; 3] = [[-0.5, 1.0, -0.5], [-1.0, 2.0, 0.5], [0.3, 0.5, 0.3]];
+    let first = std::iter::once(start_rad).chain(BENDS.map(|b| start(0.0, b)));
+    let turned = [0.5, -0.5, 1.0]
+        .into_iter()
+        .filter(|_| arm.free[0])
+        .flat_map(|turn| BENDS.map(|b| start(turn * std::f64::consts::PI, b)));
+    let meets = |q: &ArmArray<f64>| {
+        let (tip, axis) = arm.tool(q);
+        within_tolerance((tip - p).length(), axis.angle_between(a))
+    };
+    let mut best = (start_rad, f64::INFINITY);
+    for (i, mut s) in first.chain(turned).enumerate() {
+        if i == 1 + BENDS.len() && meets(&best.0) {
+            break;
+        }
+        arm.clamp(&mut s);
+        let r = arm.descend(s, p, a);
+        if r.1 < best.1 {
+            best = r;
+        }
+    }
+    let q_rad = best.0;
+    let (tip, axis) = arm.tool(&q_rad);
+    Nearest {
+        q_rad,
+        tip,
+        axis,
+        tip_error_m: (tip - p).length(),
+        axis_error_rad: axis.angle_between(a),
+    }
 }

@@ -5,11 +5,12 @@ pub mod arm_ground;
 mod compile;
 mod description;
 mod family;
-mod ik;
+pub mod ik;
 pub mod layout;
 mod limits;
 mod mass_props;
 pub mod plausibility;
+pub mod reach;
 mod rock;
 mod soil_map;
 pub mod terrain;
@@ -183,6 +184,9 @@ pub struct Model {
     pub gravity: DVec3,
     pub terrain: Terrain,
     pub tree: Tree,
+    /// The chassis frame's origin (the tree's root) in the rover frame (x forward, y left, z up, origin
+    /// on the ground under the chassis centre), m.
+    pub chassis_com: DVec3,
     /// Names and roles of the rover's parts: wheel and joint names, the arm's coordinates.
     pub layout: Layout,
     /// The bodies as drawn and as load points (`Body` loads index them), chassis first.
