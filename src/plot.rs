@@ -10,7 +10,9 @@ use plotters::prelude::*;
 
 use crate::font::DEJAVU_SANS as FONT;
 
+mod category_map;
 mod heatmap;
+pub use category_map::CategoryMap;
 pub use heatmap::Heatmap;
 
 static REGISTER_FONT: Once = Once::new();

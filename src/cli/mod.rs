@@ -12,6 +12,7 @@ pub mod merge;
 pub mod min_mass;
 mod outputs;
 pub mod process;
+pub mod reach;
 pub mod render;
 mod report;
 pub mod run;
@@ -42,6 +43,9 @@ pub enum Command {
     Render(render::Args),
     /// The lightest rover that can core with the scenario's tool without slipping or tipping.
     MinMass(min_mass::Args),
+    /// Reachability: where on the deck the full arm and its three-DOF variant put the tool into a
+    /// sample container straight down, as maps.
+    Reach(reach::Args),
     /// Slip boundary: the horizontal tool force the braked rover resists, against ground friction.
     Sweep(sweep::Args),
     /// A design study: a plan's factors over any scenario field, its responses at every point.
@@ -64,6 +68,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Inject(args) => inject::run(args),
         Command::Render(args) => render::run(args),
         Command::MinMass(args) => min_mass::run(args),
+        Command::Reach(args) => reach::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Study(args) => study::run(args),
         Command::Merge(args) => merge::run(args),

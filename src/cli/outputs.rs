@@ -38,3 +38,11 @@ pub fn render_plan(args: &super::render::Args) -> OutputPlan {
 pub fn min_mass_plan(args: &super::min_mass::Args) -> OutputPlan {
     scenario_inputs(OutputPlan::new(), &args.scenario).file("--json", args.json.as_deref())
 }
+
+/// `coresim reach`: the scenario and what it reads in; the CSV, JSON and picture in `--out` out.
+pub fn reach_plan(args: &super::reach::Args, csv: &Path, json: &Path, png: &Path) -> OutputPlan {
+    scenario_inputs(OutputPlan::new(), &args.scenario)
+        .file("--out", Some(csv))
+        .file("--out", Some(json))
+        .file("--out", Some(png))
+}

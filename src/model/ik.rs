@@ -10,9 +10,9 @@
 //! reaches only its own vertical plane. A target the solver cannot meet within 1 mm and 0.01 rad is
 //! refused with the nearest pose it reached.
 
+use super::Model;
 use super::layout::{ArmJoints, MAX_ARM_JOINTS};
 use super::validate::Checker;
-use super::Model;
 use crate::control::ArmArray;
 use crate::dynamics::{Kinematics, MAX_DOFS, MAX_NV, Tree, cholesky_solve, forward};
 use crate::math::{DQuat, DVec3, Pose};
@@ -254,9 +254,10 @@ fn within_tolerance(tip_error_m: f64, axis_error_rad: f64) -> bool {
 /// start.
 pub fn nearest(arm: &IkArm, p: DVec3, a: DVec3, start_rad: ArmArray<f64>) -> Nearest {
     // The set-points, then three bends of the free pitches (Rocky 8's: shoulder, elbow, wrist) with
-    // a free yaw at zero; frozen joints keep their set-points. Only if none of those meets the target,
-    // the bends again with the yaw turned a quarter, a half and three quarters round (a target beside
-    // or behind the yaw axis).
+    // a free yaw at zero; frozen joints keep their set-points. Only if none of those meets the target:
+    // the arm bent over its shoulder (elbow up, wrist folded back: a target behind and below the
+    // wrist, as on the deck), then every bend with the yaw turned a quarter, a half and three quarters
+    // round (a target beside or behind the yaw axis).
     let n = arm.arm.count;
     let start = |yaw: f64, pitches: [f64; 3]| {
         let mut s = start_rad;
@@ -268,19 +269,31 @@ pub fn nearest(arm: &IkArm, p: DVec3, a: DVec3, start_rad: ArmArray<f64>) -> Nea
         }
         s
     };
-    const BENDS: [[f64; 3]; 3] = [[-0.5, 1.0, -0.5], [-1.0, 2.0, 0.5], [0.3, 0.5, 0.3]];
-    let first = std::iter::once(start_rad).chain(BENDS.map(|b| start(0.0, b)));
-    let turned = [0.5, -0.5, 1.0]
-        .into_iter()
-        .filter(|_| arm.free[0])
-        .flat_map(|turn| BENDS.map(|b| start(turn * std::f64::consts::PI, b)));
+    const BENDS: [[f64; 3]; 4] = [
+        [-0.5, 1.0, -0.5],
+        [-1.0, 2.0, 0.5],
+        [0.3, 0.5, 0.3],
+        [-1.2, -1.5, -2.0],
+    ];
+    let first = std::iter::once(start_rad).chain(BENDS[..3].iter().map(|&b| start(0.0, b)));
+    let yaws: &[f64] = if arm.free[0] {
+        &[0.0, 0.5, -0.5, 1.0]
+    } else {
+        &[0.0]
+    };
+    let more = yaws.iter().flat_map(|&turn| {
+        BENDS
+            .iter()
+            .skip(if turn == 0.0 { 3 } else { 0 })
+            .map(move |&b| start(turn * std::f64::consts::PI, b))
+    });
     let meets = |q: &ArmArray<f64>| {
         let (tip, axis) = arm.tool(q);
         within_tolerance((tip - p).length(), axis.angle_between(a))
     };
     let mut best = (start_rad, f64::INFINITY);
-    for (i, mut s) in first.chain(turned).enumerate() {
-        if i == 1 + BENDS.len() && meets(&best.0) {
+    for (i, mut s) in first.chain(more).enumerate() {
+        if i == 4 && meets(&best.0) {
             break;
         }
         arm.clamp(&mut s);
