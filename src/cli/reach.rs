@@ -261,7 +261,7 @@ fn write_csv(path: &Path, model: &Model, map: &Map) -> anyhow::Result<()> {
                 let [x, y, z] = t.point_m;
                 write!(
                     w,
-                    "{place},{x},{y},{z},{},{},{},{:e},{:e}",
+                    "{place},{x:.6},{y:.6},{z:.6},{},{},{},{:e},{:e}",
                     v.key(),
                     u8::from(a.reached()),
                     serde_json::to_value(a.verdict)
