@@ -243,11 +243,11 @@ fn the_command_prints_both_maps_and_writes_the_files() {
     let arms = json["arms"].as_array().unwrap();
     let count = |k: usize| arms[k]["reached"].as_u64().unwrap();
     assert_eq!(arms[0]["containers"], 651);
-    for k in 0..2 {
+    for arm in arms {
         let line = format!(
             "{}: {} of 651 containers reached",
-            arms[k]["description"].as_str().unwrap(),
-            count(k)
+            arm["description"].as_str().unwrap(),
+            arm["reached"]
         );
         assert!(stdout.contains(&line), "{line}");
     }
@@ -272,6 +272,41 @@ fn the_command_prints_both_maps_and_writes_the_files() {
         rgba,
     };
     coresim::render::snapshot::assert_snapshot("reach_rocky8", &image);
+}
+
+#[test]
+fn set_turns_the_three_dof_arms_plane_with_the_yaw_set_point() {
+    let out = common::scratch("reach_set").join("out");
+    let scenario = common::asset("rocky8_flat.ron");
+    let run = common::coresim(&[
+        "reach",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--x",
+        "0.2,0.3,6",
+        "--y",
+        "-0.2,0.2,11",
+        "--set",
+        "arm.joint_targets_deg[0]=-90",
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let csv = std::fs::read_to_string(out.join("reach.csv")).unwrap();
+    let reached: Vec<&str> = csv
+        .lines()
+        .filter(|l| l.contains(",three_dof,1,"))
+        .collect();
+    // The arm held pointing right: its plane is x = 0.26 m, through the yaw axis.
+    assert!(!reached.is_empty());
+    for l in &reached {
+        assert!(l.starts_with("grid,0.260000,"), "{l}");
+        // The yaw held at its set-point.
+        assert!(l.contains(",-90.0000,"), "{l}");
+    }
 }
 
 #[test]
