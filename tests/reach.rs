@@ -185,7 +185,11 @@ fn the_full_arms_map_agrees_with_rocky8s_closed_form() {
             assert!(closed_form(x, y, 2.0), "({x}, {y}): {:?}", t.full);
         }
     }
-    assert!(reached > map.len() / 3, "{reached} of {}", map.len());
+    assert!(
+        reached > map.containers() / 3,
+        "{reached} of {}",
+        map.containers()
+    );
 }
 
 #[test]

@@ -212,7 +212,7 @@ fn text_map(model: &Model, map: &Map, v: Variant) -> String {
         "\n  {}: {} of {} containers reached",
         v.describe(model),
         map.count(v),
-        map.len()
+        map.containers()
     );
     let _ = writeln!(out, "   y (m)");
     for (j, y) in ys.iter().enumerate().rev() {
@@ -264,10 +264,7 @@ fn write_csv(path: &Path, model: &Model, map: &Map) -> anyhow::Result<()> {
                     "{place},{x:.6},{y:.6},{z:.6},{},{},{},{:e},{:e}",
                     v.key(),
                     u8::from(a.reached()),
-                    serde_json::to_value(a.verdict)
-                        .ok()
-                        .and_then(|s| s.as_str().map(String::from))
-                        .unwrap_or_default(),
+                    a.verdict.key(),
                     a.tip_error_m,
                     a.axis_error_rad
                 )?;
@@ -291,7 +288,7 @@ fn summary(name: &str, model: &Model, map: &Map) -> serde_json::Value {
                 "arm": v.key(),
                 "description": v.describe(model),
                 "reached": map.count(v),
-                "containers": map.len(),
+                "containers": map.containers(),
                 "station_reached": map.station.as_ref().map(|t| t.attempt(v).reached()),
             })
         })

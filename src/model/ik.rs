@@ -21,9 +21,9 @@ use crate::scenario::{ScenarioError, ToolTargetSpec};
 /// Weight of the axis error against the tip error, m/rad.
 const AXIS_WEIGHT_M: f64 = 0.3;
 /// Largest tip error accepted, m.
-pub const TIP_TOLERANCE_M: f64 = 1e-3;
+const TIP_TOLERANCE_M: f64 = 1e-3;
 /// Largest axis error accepted, rad.
-pub const AXIS_TOLERANCE_RAD: f64 = 0.01;
+const AXIS_TOLERANCE_RAD: f64 = 0.01;
 
 /// The joints that move the tool tip and axis under control: every joint but the roll (the last, which
 /// turns about the tool axis); `three_dof` also freezes the yaw (the first), leaving the pitches (the

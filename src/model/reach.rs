@@ -144,6 +144,17 @@ pub enum Verdict {
     OutOfReach,
 }
 
+impl Verdict {
+    /// Its name in files: `reached`, `through_deck`, `out_of_reach`.
+    pub fn key(self) -> &'static str {
+        match self {
+            Verdict::Reached => "reached",
+            Verdict::ThroughDeck => "through_deck",
+            Verdict::OutOfReach => "out_of_reach",
+        }
+    }
+}
+
 /// One arm's try at one container.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Attempt {
@@ -230,13 +241,9 @@ impl Map {
             .count()
     }
 
-    /// Grid points.
-    pub fn len(&self) -> usize {
+    /// How many containers the grid holds.
+    pub fn containers(&self) -> usize {
         self.grid.x.n * self.grid.y.n
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
     }
 }
 
