@@ -8,6 +8,7 @@ use super::outcome::{ExperimentError, run_for};
 use super::pool::map_in_order;
 use super::slip_boundary::{Failure, SearchError, held_force, quasi_static_limit};
 use crate::math::DVec3;
+use crate::model::TractionLaw;
 use crate::runtime::Prepared;
 use crate::sim::State;
 
@@ -63,13 +64,19 @@ fn first_tick(p: &Prepared) -> Result<State, ExperimentError> {
     Ok(run_for(p, Vec::new(), 1)?.1)
 }
 
-/// The top of the search, N: 1.5 × the ground's traction under the rover's weight shared equally by the
-/// wheels (each at its own contact's ground), plus gravity's pull along the ground. On flat Coulomb
-/// ground, 1.5·μ_s·m·g: the sweep's top.
+/// The top of the search, N: on Coulomb ground (no soil anywhere), 1.5·(μ_s·m·g + gravity's pull
+/// along the ground), which on flat ground is the sweep's top to the last bit; on a soil, 1.5 × (the
+/// soil's traction under the rover's weight shared equally by the wheels, each at its own contact's
+/// ground, + the pull).
 pub fn search_top_n(p: &Prepared) -> Result<f64, ExperimentError> {
     let m = &p.model;
     let normal = m.terrain.downhill.cross(m.terrain.across).normalize();
     let weight = m.gravity * m.mass_kg();
+    let pull = (weight - normal * weight.dot(normal)).length();
+    if matches!(m.traction, TractionLaw::Coulomb) && m.soil_map.regions.is_empty() {
+        // Written as the sweep writes it, so a flat Coulomb search is the sweep's to the last bit.
+        return Ok(1.5 * m.friction.static_mu * m.weight_n() + 1.5 * pull);
+    }
     let pressing = weight.dot(normal).abs();
     let first = first_tick(p)?;
     let wheels = &first.snapshot.wheels;
@@ -78,7 +85,6 @@ pub fn search_top_n(p: &Prepared) -> Result<f64, ExperimentError> {
         .iter()
         .map(|w| m.traction_at(w.point).limits(&m.friction, share).0)
         .sum();
-    let pull = (weight - normal * weight.dot(normal)).length();
     Ok(1.5 * (traction + pull))
 }
 
