@@ -174,7 +174,10 @@ fn pause_holds_simulated_time_and_steps_take_one_and_ten_ticks() {
     ]);
     let s = json(&summary);
     assert_eq!(s["ticks"], 411, "{s}");
-    assert_eq!(s["sim_time_s"], 0.411);
+    // 411 ticks of 1 ms (the tick count above is the exact check; the time is their f64 sum, which
+    // JSON now reads back to the last bit: 0.41100000000000003).
+    let t = s["sim_time_s"].as_f64().unwrap();
+    assert!((t - 0.411).abs() < 1e-12, "{t}");
     assert_eq!(s["window"]["frames"], 50);
 }
 
