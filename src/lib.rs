@@ -14,6 +14,7 @@ pub mod control;
 pub mod corer;
 pub mod dynamics;
 pub mod experiments;
+pub mod export;
 pub mod font;
 pub mod image_io;
 pub mod input;

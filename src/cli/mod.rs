@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 
 mod common;
 mod device;
+pub mod export;
 pub mod fields;
 pub use common::ScenarioOverrides;
 mod frames;
@@ -61,6 +62,8 @@ pub enum Command {
     Traction(traction::Args),
     /// List every scenario field a `--set` or a study factor can name: path, unit, value, bounds, meaning.
     Fields(fields::Args),
+    /// Write the scenario's rover for another simulator: `export mjcf SCENARIO -o rover.xml`.
+    Export(export::Args),
 }
 
 pub use report::error_chain;
@@ -79,5 +82,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Tool(args) => tool::run(args),
         Command::Traction(args) => traction::run(args),
         Command::Fields(args) => fields::run(args),
+        Command::Export(args) => export::run(args),
     }
 }

@@ -1,0 +1,3 @@
+//! Writing the compiled rover out for other simulators.
+
+pub mod mjcf;
