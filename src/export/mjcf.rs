@@ -72,7 +72,7 @@ pub fn mjcf(model: &Model, at: &Configuration) -> Result<String, ExportError> {
     );
     let _ = writeln!(
         x,
-        "<!-- {} ({}), exported by `coresim export mjcf` at the settled start. -->",
+        "<!-- {} ({}), exported by `coresim export mjcf`. -->",
         xml_escape(&model.name),
         xml_escape(&model.source)
     );
