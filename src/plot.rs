@@ -29,6 +29,41 @@ fn register_font() {
     });
 }
 
+/// A plot's drawing area: a white RGB8 canvas.
+type Canvas<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+
+/// An RGB8 image of `size` pixels for the plot titled `title`: the bundled font registered, a white
+/// canvas that `draw` paints (its errors, plotters' in words, become [`PlotError::Draw`]).
+fn render(
+    title: &str,
+    size: (u32, u32),
+    draw: impl FnOnce(&Canvas) -> Result<(), String>,
+) -> Result<Vec<u8>, PlotError> {
+    register_font();
+    let (w, h) = size;
+    let mut buf = vec![255u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        root.fill(&WHITE)
+            .map_err(|e| e.to_string())
+            .and_then(|()| draw(&root))
+            .and_then(|()| root.present().map_err(|e| e.to_string()))
+            .map_err(|message| PlotError::Draw {
+                title: title.to_string(),
+                message,
+            })?;
+    }
+    Ok(buf)
+}
+
+/// Writes the RGB8 image `rgb` of `size` pixels as a PNG at `path`.
+fn write_png(path: &Path, size: (u32, u32), rgb: &[u8]) -> Result<(), PlotError> {
+    crate::image_io::write_rgb_png(path, size.0, size.1, rgb).map_err(|source| PlotError::Write {
+        path: path.display().to_string(),
+        source,
+    })
+}
+
 /// Colours used for series, in order.
 const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
@@ -102,31 +137,23 @@ impl LinePlot {
 
     /// Renders to an RGB8 buffer of `size.0 * size.1 * 3` bytes.
     pub fn render_rgb(&self) -> Result<Vec<u8>, PlotError> {
-        register_font();
         let (x0, x1, y0, y1) = self.bounds()?;
         let (w, h) = self.size;
-        let mut buf = vec![255u8; (w * h * 3) as usize];
-        let draw_err = |e: &dyn std::fmt::Display| PlotError::Draw {
-            title: self.title.clone(),
-            message: e.to_string(),
-        };
-        {
-            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| draw_err(&e))?;
-            let mut chart = ChartBuilder::on(&root)
+        render(&self.title, (w, h), |root| {
+            let mut chart = ChartBuilder::on(root)
                 .caption(&self.title, ("sans-serif", 22))
                 .margin(12)
                 .x_label_area_size(44)
                 .y_label_area_size(64)
                 .build_cartesian_2d(x0..x1, y0..y1)
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             chart
                 .configure_mesh()
                 .x_desc(&self.x_label)
                 .y_desc(&self.y_label)
                 .label_style(("sans-serif", 14))
                 .draw()
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             for (value, label) in &self.h_lines {
                 let grey = RGBColor(120, 120, 120);
                 chart
@@ -136,7 +163,7 @@ impl LinePlot {
                         4,
                         grey.stroke_width(1),
                     ))
-                    .map_err(|e| draw_err(&e))?
+                    .map_err(|e| e.to_string())?
                     .label(label.as_str())
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], grey));
             }
@@ -153,7 +180,7 @@ impl LinePlot {
                             .filter(|(x, y)| x.is_finite() && y.is_finite()),
                         color.stroke_width(width),
                     ))
-                    .map_err(|e| draw_err(&e))?
+                    .map_err(|e| e.to_string())?
                     .label(s.name.as_str())
                     .legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
@@ -166,22 +193,15 @@ impl LinePlot {
                     .border_style(BLACK)
                     .label_font(("sans-serif", 14))
                     .draw()
-                    .map_err(|e| draw_err(&e))?;
+                    .map_err(|e| e.to_string())?;
             }
-            root.present().map_err(|e| draw_err(&e))?;
-        }
-        Ok(buf)
+            Ok(())
+        })
     }
 
     /// Renders and writes a PNG file.
     pub fn write_png(&self, path: &Path) -> Result<(), PlotError> {
-        let rgb = self.render_rgb()?;
-        crate::image_io::write_rgb_png(path, self.size.0, self.size.1, &rgb).map_err(|source| {
-            PlotError::Write {
-                path: path.display().to_string(),
-                source,
-            }
-        })
+        write_png(path, self.size, &self.render_rgb()?)
     }
 
     fn bounds(&self) -> Result<(f64, f64, f64, f64), PlotError> {

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::{PlotError, register_font};
+use super::{PlotError, render, write_png};
 
 /// Cells centred on `xs` × `ys` (evenly spaced, in the axes' unit); `cells[j][i]`, at (`xs[i]`,
 /// `ys[j]`), indexes `categories`.
@@ -57,7 +57,6 @@ impl CategoryMap {
 
     /// Renders to an RGB8 buffer of the [`size`](CategoryMap::size)'s `w * h * 3` bytes.
     pub fn render_rgb(&self) -> Result<Vec<u8>, PlotError> {
-        register_font();
         if self.xs.is_empty() || self.ys.is_empty() {
             return Err(PlotError::Empty {
                 title: self.title.clone(),
@@ -66,21 +65,14 @@ impl CategoryMap {
         let ((x0, x1), (y0, y1)) = self.bounds();
         let (sx, sy) = self.steps();
         let (w, h) = self.size();
-        let mut buf = vec![255u8; (w * h * 3) as usize];
-        let draw_err = |e: &dyn std::fmt::Display| PlotError::Draw {
-            title: self.title.clone(),
-            message: e.to_string(),
-        };
-        {
-            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| draw_err(&e))?;
-            let mut chart = ChartBuilder::on(&root)
+        render(&self.title, (w, h), |root| {
+            let mut chart = ChartBuilder::on(root)
                 .caption(&self.title, ("sans-serif", 20))
                 .margin(12)
                 .x_label_area_size(44)
                 .y_label_area_size(54)
                 .build_cartesian_2d(x0..x1, y0..y1)
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             chart
                 .configure_mesh()
                 .disable_mesh()
@@ -88,7 +80,7 @@ impl CategoryMap {
                 .y_desc(&self.y_label)
                 .label_style(("sans-serif", 14))
                 .draw()
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             for (k, (name, [r, g, b])) in self.categories.iter().enumerate() {
                 let fill = RGBColor(*r, *g, *b);
                 let cells = self.cells.iter().enumerate().flat_map(|(j, row)| {
@@ -104,7 +96,7 @@ impl CategoryMap {
                             fill.filled(),
                         )
                     }))
-                    .map_err(|e| draw_err(&e))?
+                    .map_err(|e| e.to_string())?
                     .label(name.as_str())
                     .legend(move |(x, y)| {
                         Rectangle::new([(x, y - 6), (x + 14, y + 6)], fill.filled())
@@ -116,14 +108,14 @@ impl CategoryMap {
                         Circle::new((*x, *y), 6, BLACK.stroke_width(2)),
                         Circle::new((*x, *y), 3, WHITE.filled()),
                     ])
-                    .map_err(|e| draw_err(&e))?;
+                    .map_err(|e| e.to_string())?;
                 chart
                     .draw_series([Text::new(
                         label.clone(),
                         (*x + 0.6 * sx, *y + 0.6 * sy),
                         ("sans-serif", 14).into_font().color(&BLACK),
                     )])
-                    .map_err(|e| draw_err(&e))?;
+                    .map_err(|e| e.to_string())?;
             }
             chart
                 .configure_series_labels()
@@ -132,19 +124,13 @@ impl CategoryMap {
                 .border_style(BLACK)
                 .label_font(("sans-serif", 14))
                 .draw()
-                .map_err(|e| draw_err(&e))?;
-            root.present().map_err(|e| draw_err(&e))?;
-        }
-        Ok(buf)
+                .map_err(|e| e.to_string())?;
+            Ok(())
+        })
     }
 
     /// Renders and writes a PNG file.
     pub fn write_png(&self, path: &Path) -> Result<(), PlotError> {
-        let rgb = self.render_rgb()?;
-        let (w, h) = self.size();
-        crate::image_io::write_rgb_png(path, w, h, &rgb).map_err(|source| PlotError::Write {
-            path: path.display().to_string(),
-            source,
-        })
+        write_png(path, self.size(), &self.render_rgb()?)
     }
 }

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::{PlotError, register_font};
+use super::{PlotError, render, write_png};
 
 /// Cells over `xs` × `ys` (the factors' levels, in order); `values[j][i]` is at (`xs[i]`, `ys[j]`).
 #[derive(Clone, Debug)]
@@ -40,7 +40,6 @@ fn colour(t: f64) -> RGBColor {
 impl Heatmap {
     /// Renders to an RGB8 buffer of `size.0 * size.1 * 3` bytes.
     pub fn render_rgb(&self) -> Result<Vec<u8>, PlotError> {
-        register_font();
         let finite: Vec<f64> = self
             .values
             .iter()
@@ -58,14 +57,7 @@ impl Heatmap {
         let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let scale = |v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
         let (w, h) = self.size;
-        let mut buf = vec![255u8; (w * h * 3) as usize];
-        let draw_err = |e: &dyn std::fmt::Display| PlotError::Draw {
-            title: self.title.clone(),
-            message: e.to_string(),
-        };
-        {
-            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| draw_err(&e))?;
+        render(&self.title, (w, h), |root| {
             let (main, bar) = root.split_horizontally(w - 150);
             let (nx, ny) = (self.xs.len(), self.ys.len());
             let mut chart = ChartBuilder::on(&main)
@@ -74,7 +66,7 @@ impl Heatmap {
                 .x_label_area_size(48)
                 .y_label_area_size(72)
                 .build_cartesian_2d(0.0..nx as f64, 0.0..ny as f64)
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             let (xs, ys) = (&self.xs, &self.ys);
             chart
                 .configure_mesh()
@@ -87,7 +79,7 @@ impl Heatmap {
                 .y_label_formatter(&|y| cell_label(ys, *y))
                 .label_style(("sans-serif", 14))
                 .draw()
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             for (j, row) in self.values.iter().enumerate() {
                 for (i, v) in row.iter().enumerate() {
                     let (x, y) = (i as f64, j as f64);
@@ -97,7 +89,7 @@ impl Heatmap {
                     };
                     chart
                         .draw_series([Rectangle::new([(x, y), (x + 1.0, y + 1.0)], fill.filled())])
-                        .map_err(|e| draw_err(&e))?;
+                        .map_err(|e| e.to_string())?;
                     let text = v.map_or("—".to_string(), |v| format!("{v:.4}"));
                     let ink = if v.is_some_and(|v| scale(v) > 0.6) {
                         BLACK
@@ -112,7 +104,7 @@ impl Heatmap {
                     );
                     chart
                         .draw_series([Text::new(text, (x + 0.5, y + 0.5), style)])
-                        .map_err(|e| draw_err(&e))?;
+                        .map_err(|e| e.to_string())?;
                 }
             }
             let mut legend = ChartBuilder::on(&bar)
@@ -121,7 +113,7 @@ impl Heatmap {
                 .margin_left(8)
                 .right_y_label_area_size(90)
                 .build_cartesian_2d(0.0..1.0, lo..if hi > lo { hi } else { lo + 1.0 })
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             legend
                 .configure_mesh()
                 .disable_mesh()
@@ -130,7 +122,7 @@ impl Heatmap {
                 .y_label_formatter(&|v| crate::number::shown(*v))
                 .label_style(("sans-serif", 13))
                 .draw()
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             let steps = 64;
             let top = if hi > lo { hi } else { lo + 1.0 };
             legend
@@ -139,21 +131,14 @@ impl Heatmap {
                     let b = lo + (top - lo) * (k + 1) as f64 / steps as f64;
                     Rectangle::new([(0.0, a), (1.0, b)], colour(scale(a)).filled())
                 }))
-                .map_err(|e| draw_err(&e))?;
-            root.present().map_err(|e| draw_err(&e))?;
-        }
-        Ok(buf)
+                .map_err(|e| e.to_string())?;
+            Ok(())
+        })
     }
 
     /// Renders and writes a PNG file.
     pub fn write_png(&self, path: &Path) -> Result<(), PlotError> {
-        let rgb = self.render_rgb()?;
-        crate::image_io::write_rgb_png(path, self.size.0, self.size.1, &rgb).map_err(|source| {
-            PlotError::Write {
-                path: path.display().to_string(),
-                source,
-            }
-        })
+        write_png(path, self.size, &self.render_rgb()?)
     }
 }
 

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::{PALETTE, PlotError, register_font};
+use super::{PALETTE, PlotError, render, write_png};
 
 /// Radius of the footprint drawing, as a share of the plot's outer radius.
 const FOOTPRINT_SHARE: f64 = 0.22;
@@ -93,7 +93,6 @@ impl PolarPlot {
 
     /// Renders to an RGB8 buffer of `size.0 * size.1 * 3` bytes.
     pub fn render_rgb(&self) -> Result<Vec<u8>, PlotError> {
-        register_font();
         let outer = self
             .curves
             .iter()
@@ -111,19 +110,12 @@ impl PolarPlot {
         let r_max = rings * step;
         let lim = 1.12 * r_max;
         let (w, h) = self.size;
-        let mut buf = vec![255u8; (w * h * 3) as usize];
-        let draw_err = |e: &dyn std::fmt::Display| PlotError::Draw {
-            title: self.title.clone(),
-            message: e.to_string(),
-        };
-        {
-            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| draw_err(&e))?;
-            let mut chart = ChartBuilder::on(&root)
+        render(&self.title, (w, h), |root| {
+            let mut chart = ChartBuilder::on(root)
                 .caption(&self.title, ("sans-serif", 20))
                 .margin(16)
                 .build_cartesian_2d(-lim..lim, -lim..lim)
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             let grey = RGBColor(170, 170, 170);
             let at = |deg: f64, r: f64| {
                 let a = deg.to_radians();
@@ -136,14 +128,14 @@ impl PolarPlot {
                         (0..=180).map(|i| at(2.0 * f64::from(i), r)),
                         grey.stroke_width(1),
                     ))
-                    .map_err(|e| draw_err(&e))?;
+                    .map_err(|e| e.to_string())?;
                 chart
                     .draw_series(std::iter::once(Text::new(
                         format!("{r:.0}"),
                         at(75.0, r),
                         ("sans-serif", 13).into_font().color(&RGBColor(90, 90, 90)),
                     )))
-                    .map_err(|e| draw_err(&e))?;
+                    .map_err(|e| e.to_string())?;
             }
             for k in 0..12 {
                 let deg = 30.0 * f64::from(k);
@@ -152,7 +144,7 @@ impl PolarPlot {
                         [(0.0, 0.0), at(deg, r_max)],
                         grey.stroke_width(1),
                     ))
-                    .map_err(|e| draw_err(&e))?;
+                    .map_err(|e| e.to_string())?;
                 let (x, y) = at(deg, 1.06 * r_max);
                 chart
                     .draw_series(std::iter::once(Text::new(
@@ -160,7 +152,7 @@ impl PolarPlot {
                         (x - 0.03 * r_max, y + 0.015 * r_max),
                         ("sans-serif", 14),
                     )))
-                    .map_err(|e| draw_err(&e))?;
+                    .map_err(|e| e.to_string())?;
             }
             chart
                 .draw_series(std::iter::once(Text::new(
@@ -168,9 +160,10 @@ impl PolarPlot {
                     (-1.1 * r_max, 1.08 * r_max),
                     ("sans-serif", 14),
                 )))
-                .map_err(|e| draw_err(&e))?;
+                .map_err(|e| e.to_string())?;
             if let Some(rover) = &self.rover {
-                draw_rover(&mut chart, rover, FOOTPRINT_SHARE * r_max).map_err(|e| draw_err(&e))?;
+                draw_rover(&mut chart, rover, FOOTPRINT_SHARE * r_max)
+                    .map_err(|e| e.to_string())?;
             }
             // Solid curves first, so the dashed references stay visible where they coincide.
             let mut order: Vec<usize> = (0..self.curves.len()).collect();
@@ -192,12 +185,12 @@ impl PolarPlot {
                     } else {
                         chart.draw_series(LineSeries::new(line, color.stroke_width(width)))
                     }
-                    .map_err(|e| draw_err(&e))?;
+                    .map_err(|e| e.to_string())?;
                 }
                 let dot = if s.dashed { 2 } else { 4 };
                 chart
                     .draw_series(xy.iter().map(|&p| Circle::new(p, dot, color.filled())))
-                    .map_err(|e| draw_err(&e))?
+                    .map_err(|e| e.to_string())?
                     .label(s.name.as_str())
                     .legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(width))
@@ -214,7 +207,7 @@ impl PolarPlot {
                             .iter()
                             .map(|&(a, r)| TriangleMarker::new(at(a, r), 8, color.filled())),
                     )
-                    .map_err(|e| draw_err(&e))?
+                    .map_err(|e| e.to_string())?
                     .label(s.name.as_str())
                     .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 7, color.filled()));
             }
@@ -225,21 +218,14 @@ impl PolarPlot {
                 .border_style(BLACK)
                 .label_font(("sans-serif", 14))
                 .draw()
-                .map_err(|e| draw_err(&e))?;
-            root.present().map_err(|e| draw_err(&e))?;
-        }
-        Ok(buf)
+                .map_err(|e| e.to_string())?;
+            Ok(())
+        })
     }
 
     /// Renders and writes a PNG file.
     pub fn write_png(&self, path: &Path) -> Result<(), PlotError> {
-        let rgb = self.render_rgb()?;
-        crate::image_io::write_rgb_png(path, self.size.0, self.size.1, &rgb).map_err(|source| {
-            PlotError::Write {
-                path: path.display().to_string(),
-                source,
-            }
-        })
+        write_png(path, self.size, &self.render_rgb()?)
     }
 }
 
