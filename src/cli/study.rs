@@ -70,13 +70,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     );
     let bar = super::common::progress_bar(0, &format!("study {}", plan.name));
     let logged = std::sync::atomic::AtomicUsize::new(0);
-    let quiet = std::io::stderr().is_terminal();
+    let terminal = std::io::stderr().is_terminal();
     let progress = |done: usize, total: usize| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
         // Without a terminal (a cluster's log), a line at each tenth.
         let tenth = done * 10 / total.max(1);
-        if !quiet && logged.fetch_max(tenth + 1, std::sync::atomic::Ordering::Relaxed) <= tenth {
+        if !terminal && logged.fetch_max(tenth + 1, std::sync::atomic::Ordering::Relaxed) <= tenth {
             eprintln!("study {}: {done} of {total} points", plan.name);
         }
     };
