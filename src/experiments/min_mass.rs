@@ -1,16 +1,18 @@
 //! The minimum rover mass that can core: the lightest total mass at which the rover, with the scenario's
-//! tool pressing on the rock for the scenario's duration, neither slips nor lifts a wheel. Found by
+//! tool pressing on the rock for the scenario's duration, neither slips nor lifts a wheel, and the rock
+//! gets the preload (at least [`super::MIN_PRELOAD_SHARE`] of it, under force control). Found by
 //! bisection on `rover.total_mass_kg` (the chassis takes the difference; arm, tool and wheels stay)
 //! between the lightest rover that can be built and `max_kg`, after running both ends.
 //!
 //! The question is bounded by the scenario's duration ("cores for 4.0 s"), so a run's verdict is its
-//! events (`run_for`), without the pushes' rest check (`run_to_rest`): that check would go on coring
+//! events (`run_coring`), without the pushes' rest check (`run_to_rest`): that check would go on coring
 //! past the duration while the rover moves, and asks whether it holds for ever. Near the answer the two
 //! differ: under the Honeybee's 155 N (`rocky8_core_horizontal_rotary.ron`) 91.5 kg slides 2.0 mm in
 //! the 4 s and then creeps steadily at 21 µm/s (the 5 mm slip threshold after about 2.5 min more of
 //! coring), while 91.9 kg is at rest (≈ 1 µm/s of tool vibration).
 
-use super::outcome::{ExperimentError, Outcome, run_for};
+use super::coring_run::run_coring;
+use super::outcome::{ExperimentError, Outcome};
 use crate::runtime::{Prepared, prepare};
 use crate::scenario::{Scenario, ScenarioError};
 
@@ -69,8 +71,7 @@ pub fn prepared_at(
 /// Runs the scenario's tool for its duration at `mass_kg` and says what happened.
 pub fn outcome_at(scenario: &Scenario, file: &str, mass_kg: f64) -> Result<Outcome, MinMassError> {
     let p = prepared_at(scenario, file, mass_kg)?;
-    let ticks = p.script.ticks(&p.model);
-    Ok(run_for(&p, Vec::new(), ticks)?.0)
+    Ok(run_coring(&p, |_| {})?.outcome)
 }
 
 /// The lightest total mass that can be built from the scenario: the parts other than the chassis plus a

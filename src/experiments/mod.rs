@@ -3,13 +3,15 @@
 
 pub mod injection;
 pub mod min_mass;
+mod coring_run;
 mod outcome;
 mod pool;
 pub mod slip_boundary;
 pub mod slip_limit;
 pub mod study;
 
+pub use coring_run::{CoringRun, run_coring};
 pub use outcome::{
-    ExperimentError, Outcome, REST_DRIFT_MPS, REST_MAX_EXTENSION_S, REST_WINDOW_S, run_for,
+    ExperimentError, MIN_PRELOAD_SHARE, Outcome, REST_DRIFT_MPS, REST_MAX_EXTENSION_S, REST_WINDOW_S, run_for,
     run_to_rest,
 };

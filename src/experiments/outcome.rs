@@ -42,6 +42,12 @@ pub enum ExperimentError {
     Tick(#[from] TickError),
 }
 
+/// Least share of the commanded preload the rock must get, averaged while coring, for a coring run
+/// to hold: below it the tool is not coring at the load its model assumes. At the bundled minimum
+/// masses the rock gets 99–100 % (154.9 of 155 N, 49.5 of 50 N); the singular, nearly straight arm of
+/// `standoff.ron`'s "far" reach gives 23 % on a 20 kg rover that does not slip.
+pub const MIN_PRELOAD_SHARE: f64 = 0.95;
+
 /// How a run ended.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -55,6 +61,10 @@ pub enum Outcome {
     Creeps(f64),
     /// A wheel left the ground first (at the same tick as a slip, tipping is reported).
     Tips,
+    /// Coring: no wheel slipped or lifted, but the rock got less than [`MIN_PRELOAD_SHARE`] of the
+    /// preload the arm's force control commands (mean while coring, N): the arm cannot press the tool
+    /// on in this pose, or the rover gives way without slipping.
+    ShortOfPreload { axial_n: f64, preload_n: f64 },
     /// The run diverged: the rover was thrown. Holds the diagnosis.
     Thrown(String),
 }
@@ -86,6 +96,11 @@ impl Outcome {
                 1e3 * REST_DRIFT_MPS
             ),
             Outcome::Tips => "lifts a wheel (tips)".into(),
+            Outcome::ShortOfPreload { axial_n, preload_n } => format!(
+                "pushes only {axial_n:.1} N of its {preload_n:.1} N preload onto the rock (at least \
+                 {:.0} % counts as coring at the preload)",
+                100.0 * MIN_PRELOAD_SHARE
+            ),
             Outcome::Thrown(d) => format!("is thrown ({d})"),
         }
     }

@@ -127,7 +127,7 @@ pub enum ResponseSpec {
         #[serde(default = "one")]
         resolution_n: f64,
     },
-    /// The run's verdict (held, slip, tip, limit, lost_contact, thrown), why, and the mean axial push
+    /// The run's verdict (held, slip, tip, limit, lost_contact, short_of_preload, thrown), why, and the mean axial push
     /// of the tool on the rock while coring, N.
     Verdict,
     /// The least wheel normal load over the run, N: how far the rover is from lifting a wheel.

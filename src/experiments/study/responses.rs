@@ -10,9 +10,9 @@ use super::record::Fields;
 use crate::experiments::min_mass::min_mass;
 use crate::experiments::slip_boundary::{self, Failure, quasi_static_limit};
 use crate::experiments::slip_limit::search_top_n;
-use crate::experiments::{ExperimentError, Outcome};
+use crate::experiments::{CoringRun, ExperimentError, Outcome, run_coring};
 use crate::math::DVec3;
-use crate::runtime::{CoreQuality, Prepared, Reason, TickError, prepare, simulate};
+use crate::runtime::{CoreQuality, Prepared, Reason, prepare};
 use crate::scenario::{ControllerSpec, Scenario};
 
 impl ResponseSpec {
@@ -299,15 +299,12 @@ impl RunFigures {
 /// Runs `p` for its script's duration, watching the coring, the wheel loads and the traction use.
 fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
     let model = &p.model;
-    let mut state = p.start.clone();
-    let mut sources = p.script.sources()?;
-    let mut monitor = p.script.coring_monitor(model);
     let (mut least, mut peak) = (f64::INFINITY, 0.0_f64);
-    let ticks = p.script.ticks(model);
-    let ran = simulate(model, &mut state, &mut sources, ticks, |st| {
-        if let Some(m) = monitor.as_mut() {
-            m.observe(model, st);
-        }
+    let CoringRun {
+        outcome,
+        state,
+        coring,
+    } = run_coring(p, |st| {
         for w in &st.snapshot.wheels {
             least = least.min(w.normal_n);
             if w.in_contact && w.traction_limit_n > 0.0 {
@@ -315,19 +312,16 @@ fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
                 peak = peak.max(tangential.length() / w.traction_limit_n);
             }
         }
-    });
-    let divergence = match ran {
-        Ok(()) => None,
-        Err(TickError::Diverged(d)) => Some(d),
-        Err(e) => return Err(e.into()),
-    };
-    let outcome = Outcome::of(&state, divergence.as_ref());
+    })?;
     let wheel = |w: usize| &model.layout.wheel_names[w];
     let mut axial_force_n = None;
-    let (verdict, detail, quality) = match (&outcome, monitor) {
+    let (verdict, detail, quality) = match (&outcome, coring) {
         (Outcome::Thrown(d), _) => ("thrown", d.clone(), None),
-        (_, Some(m)) => {
-            let (c, q) = m.report(model, state.snapshot.time_s);
+        (Outcome::ShortOfPreload { axial_n, .. }, coring) => {
+            axial_force_n = Some(*axial_n);
+            ("short_of_preload", outcome.describe(), coring.map(|(_, q)| q))
+        }
+        (_, Some((c, q))) => {
             axial_force_n = Some(c.axial_force_n);
             let v = match c.reason {
                 None => "held",
