@@ -69,3 +69,23 @@ fn a_scenario_without_a_tool_is_refused() {
     let err = min_mass(&s, "rocky8_flat.ron", 200.0, 1.0, || {}).unwrap_err();
     assert!(matches!(err, MinMassError::NoTool), "{err}");
 }
+
+#[test]
+fn a_rover_that_does_not_slip_but_cannot_press_the_preload_on_does_not_hold() {
+    // The Honeybee from the nearly straight arm (singular along the tool axis) on the lightest rover:
+    // no wheel passes the slip threshold in the 4 s, but the rock gets a fraction of the 155 N.
+    let path = common::asset("rocky8_core_horizontal_rotary.ron");
+    let file = path.display().to_string();
+    let far = ["arm.joint_targets_deg=[0.0, -5.0, 10.0, -5.0, 0.0]".to_string()];
+    let s = scenario::set::load_with(&path, &far).unwrap();
+    match outcome_at(&s, &file, 20.4).unwrap() {
+        Outcome::ShortOfPreload { axial_n, preload_n } => {
+            assert_eq!(preload_n, 155.0);
+            assert!(axial_n < 0.5 * preload_n, "{axial_n} N reached the rock");
+        }
+        o => panic!("expected short of preload, got {o:?}"),
+    }
+    // In the bundled pose, at the bundled minimum mass, the rock gets the preload: it holds.
+    let bundled = scenario::load(&path).unwrap();
+    assert_eq!(outcome_at(&bundled, &file, 91.6).unwrap(), Outcome::Holds);
+}

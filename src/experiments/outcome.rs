@@ -64,7 +64,10 @@ pub enum Outcome {
     /// Coring: no wheel slipped or lifted, but the rock got less than [`MIN_PRELOAD_SHARE`] of the
     /// preload the arm's force control commands (mean while coring, N): the arm cannot press the tool
     /// on in this pose, or the rover gives way without slipping.
-    ShortOfPreload { axial_n: f64, preload_n: f64 },
+    ShortOfPreload {
+        axial_n: f64,
+        preload_n: f64,
+    },
     /// The run diverged: the rover was thrown. Holds the diagnosis.
     Thrown(String),
 }

@@ -319,7 +319,11 @@ fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
         (Outcome::Thrown(d), _) => ("thrown", d.clone(), None),
         (Outcome::ShortOfPreload { axial_n, .. }, coring) => {
             axial_force_n = Some(*axial_n);
-            ("short_of_preload", outcome.describe(), coring.map(|(_, q)| q))
+            (
+                "short_of_preload",
+                outcome.describe(),
+                coring.map(|(_, q)| q),
+            )
         }
         (_, Some((c, q))) => {
             axial_force_n = Some(c.axial_force_n);
