@@ -8,7 +8,9 @@
 //! `arm.controller.position_hz`) are listed when the scenario's text has that option or variant, since
 //! `--set` descends into a wrapper only where the text has one.
 
+mod arm;
 mod bounds;
+mod rover;
 mod table;
 mod tool;
 
