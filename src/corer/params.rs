@@ -8,7 +8,7 @@
 //!
 //! The paper gives no m1, m2, k1, k2, c2 or v_cr; it chose values so that the Honeybee Mini-Corer model
 //! gives "about 200 RPM", a 155 N preload and a 2 N·m average torque, and says the choice is not unique.
-//! The values here were chosen the same way, with these aims (each checked in `tests/corer_claims.rs`):
+//! The values here were chosen the same way, with these aims (each checked in `tests/it/corer_claims.rs`):
 //! - at 200 RPM the bit speed (0.52 m/s) is below v_cr = 1.25 m/s, on the falling branch of eq. 2, and
 //!   the drill settles into a stick-slip limit cycle (83 Hz);
 //! - at the percussive tool's 800 RPM (2.1 m/s, above v_cr) the bit slides steadily on the rising
@@ -97,7 +97,7 @@ pub enum FrictionLawParams {
     Batako,
     /// Plain Coulomb friction: `kinetic_ratio`·f_st at any sliding speed, e.g.
     /// `Coulomb(kinetic_ratio: 0.6)`. The textbook stick-slip oscillator, whose limit cycle is known in
-    /// closed form (`tests/corer_coulomb.rs`).
+    /// closed form (`tests/it/corer_coulomb.rs`).
     Coulomb {
         /// Kinetic over static friction, dimensionless, in (0, 1].
         kinetic_ratio: f64,

@@ -17,7 +17,7 @@
 //!   with the rotary-friction tool's drill parameters. At that speed the bit slides steadily on the
 //!   rising branch of eq. 2, and that, more than the impacts (their mean, a0·(2/π)·τ/period ≈ 0.5 N,
 //!   adds 0.3 % to the 155 N normal force), is what makes its mean torque higher than the
-//!   rotary-friction tool's at 200 RPM. See `tests/corer_claims.rs`.
+//!   rotary-friction tool's at 200 RPM. See `tests/it/corer_claims.rs`.
 
 use super::params::RotaryPercussiveParams;
 use super::rotary_friction::{DrillConfig, DrillModel, ImpactModel};

@@ -16,7 +16,7 @@
 //!   with the coupled point's world position from the last snapshot, then
 //!   `inputs.add_spring(terms.spring(force_point))` (the step's implicit spring). After the step:
 //!   `feedback = coupling.feedback(snapshot.spring_forces[i])`, `device.render(feedback.force_n)`
-//!   (`tests/input_coupling_step.rs` does exactly this). Guidance along the tool axis:
+//!   (`tests/it/input_coupling_step.rs` does exactly this). Guidance along the tool axis:
 //!   `coupling.set_guidance(Some(Guidance::Line { .. }))` from the snapshot's tool pose on engage.
 //! - [`udp`] + [`wire`]: `--device udp:HOST:PORT` ([`udp::parse_device`]) binds a
 //!   [`udp::UdpLink`]. Per tick: `status = link.poll(now_s)` (the pacer's monotonic clock),

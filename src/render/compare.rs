@@ -20,7 +20,7 @@ pub struct Tolerance {
 
 impl Default for Tolerance {
     /// Set on lavapipe (Mesa's Vulkan CPU driver, reported as "llvmpipe (LLVM 15.0.6, 256 bits)"), 640×480,
-    /// 4× MSAA, the four scenes of `tests/render_snapshots.rs`: repeated renders are byte-identical (0 pixels
+    /// 4× MSAA, the four scenes of `tests/it/render_snapshots.rs`: repeated renders are byte-identical (0 pixels
     /// over, mean 0); the same scenes through GL llvmpipe against the Vulkan references gave at most 1 pixel
     /// over ΔE 10 and mean ΔE ≤ 0.0002. Removing one GRF arrow gave 655 pixels over (0.21 %, mean 0.16) and
     /// greying one red wheel 2034 pixels, so 0.02 % (61 pixels) leaves a 10× margin each way. The mean

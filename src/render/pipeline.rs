@@ -10,7 +10,7 @@ use super::mesh::Vertex;
 use super::shadow::SHADOW_FORMAT;
 
 /// Embedded shaders, each with the shared `Globals` prepended (validated by naga in
-/// `tests/render_shaders.rs`).
+/// `tests/it/render_shaders.rs`).
 pub const MESH_WGSL: &str = concat!(
     include_str!("../../shaders/globals.wgsl"),
     include_str!("../../shaders/mesh.wgsl")
