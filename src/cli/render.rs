@@ -49,12 +49,25 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     super::outputs::render_plan(&args).prepare()?;
     let mut renderer = super::frames::open_renderer(w, h)?;
     let mut state = start.clone();
-    let ticks = (args.at * f64::from(model.tick_rate_hz)).round() as u64;
-    simulate(&model, &mut state, &mut script.sources()?, ticks, |_| {})?;
+    // The still is the snapshot of the tick at `--at` (nearest on the tick grid): that tick publishes
+    // the configuration at its start with its contact forces, so it runs too — `run --frames` draws
+    // its frame k from the same tick.
+    let rate = f64::from(model.tick_rate_hz);
+    let tick = (args.at * rate).round() as u64;
+    if (tick as f64 / rate - args.at).abs() > 1e-9 {
+        eprintln!(
+            "note: --at {} is between ticks of the {} Hz grid; drawing the nearest, t = {} s",
+            args.at,
+            model.tick_rate_hz,
+            tick as f64 / rate
+        );
+    }
+    simulate(&model, &mut state, &mut script.sources()?, tick + 1, |_| {})?;
     let frame = Extractor::new(&model, &start.snapshot).frame(&model, &state.snapshot, camera);
     renderer.render(&frame)?.write_png(&args.out)?;
+    let grf_z: f64 = state.snapshot.wheels.iter().map(|w| w.force.z).sum();
     println!(
-        "{} at t = {:.3} s → {} ({w}×{h}, {})",
+        "{} at t = {:.3} s (vertical GRF sum {grf_z:.1} N) → {} ({w}×{h}, {})",
         model.name,
         state.snapshot.time_s,
         args.out.display(),

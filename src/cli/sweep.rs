@@ -88,6 +88,20 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let (points, failed): (Vec<_>, Vec<_>) = results.into_iter().partition(Result::is_ok);
     let points: Vec<BoundaryPoint> = points.into_iter().filter_map(Result::ok).collect();
     let failed: Vec<_> = failed.into_iter().filter_map(Result::err).collect();
+    if points.is_empty() {
+        for e in &failed {
+            eprintln!("  no point for {e}");
+        }
+        if let Some(note) = tool_note(&scenario) {
+            eprintln!("  {note}");
+        }
+        anyhow::bail!(
+            "{}: none of the {} points has an answer (reasons above); nothing was written",
+            file,
+            mus.len()
+        );
+    }
+    let on_slope = scenario.terrain.slope_deg > 0.0;
 
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
@@ -116,7 +130,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     })
     .with_context(|| format!("writing {}", csv_path.display()))?;
     write_json(&args.out.join("slip_boundary.json"), &points)?;
-    let series = |f: fn(&BoundaryPoint) -> Option<f64>| {
+    let series = |f: &dyn Fn(&BoundaryPoint) -> Option<f64>| {
         points
             .iter()
             .filter_map(|p| f(p).map(|y| (p.mu, y)))
@@ -130,16 +144,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     )
     .series(
         "simulated slip force (slips above)",
-        series(|p| (p.failure == Failure::Slip).then_some(p.slip_force_n)),
+        series(&|p| (p.failure == Failure::Slip).then_some(p.slip_force_n)),
     )
     .series(
         "simulated tip-over force (a wheel lifts)",
-        series(|p| (p.failure == Failure::Tip).then_some(p.slip_force_n)),
+        series(&|p| (p.failure == Failure::Tip).then_some(p.slip_force_n)),
     )
-    .series("quasi-static limit", series(|p| p.quasi_static_n))
+    .series("quasi-static limit", series(&|p| p.quasi_static_n))
     .series(
         "μ·m·g (push through the wheel centre)",
-        series(|p| Some(p.mu_weight_n)),
+        series(&|p| (!on_slope).then_some(p.mu_weight_n)),
     )
     .write_png(&png)?;
     // The files are written before anything is printed, so `coresim sweep | head` loses none of them.
@@ -149,7 +163,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         direction.x,
         direction.y,
         direction.z,
-        if scenario.terrain.slope_deg > 0.0 {
+        if on_slope {
             format!(
                 ", on a {}° slope (quasi-static limit includes gravity's pull along the ground)",
                 scenario.terrain.slope_deg
@@ -158,7 +172,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             String::new()
         }
     );
-    println!("    μ   fails at (sim) N     how    quasi-static N   diff     μ·m·g N");
+    if let Some(note) = tool_note(&scenario) {
+        println!("  {note}");
+    }
+    println!(
+        "    μ   fails at (sim) N     how    quasi-static N   diff{}",
+        if on_slope { "" } else { "     μ·m·g N" }
+    );
     for p in &points {
         let (qs, diff) = match p.quasi_static_n {
             Some(q) => (
@@ -167,8 +187,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             ),
             None => (format!("{:>10}", "—"), "       ".to_string()),
         };
+        let mu_weight = if on_slope {
+            String::new()
+        } else {
+            format!("   {:>8.2}", p.mu_weight_n)
+        };
         println!(
-            "  {:.2}   {:>8.2} ± {:<5.2}   {:<5}  {qs}   {diff}   {:>8.2}",
+            "  {:.2}   {:>8.2} ± {:<5.2}   {:<5}  {qs}   {diff}{mu_weight}",
             p.mu,
             p.slip_force_n,
             p.resolution_n,
@@ -176,7 +201,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 Failure::Slip => "slip",
                 Failure::Tip => "TIP",
             },
-            p.mu_weight_n
         );
     }
     println!(
@@ -197,4 +221,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             mus.len()
         ),
     }
+}
+
+/// What the scenario's tool does to the sweep, when it has one: it presses on during every push.
+fn tool_note(scenario: &scenario::Scenario) -> Option<String> {
+    scenario.tool.as_ref().map(|tool| {
+        format!(
+            "the scenario's {} tool presses on during every push: the forces are on top of its load \
+             (`--set tool=None` sweeps the bare rover)",
+            tool.kind().name()
+        )
+    })
 }

@@ -47,7 +47,8 @@ pub struct BoundaryPoint {
     /// Quasi-static slip limit over the simulated wheel loads just below the boundary (gravity's pull
     /// along a slope included), N. Not defined for tip-over.
     pub quasi_static_n: Option<f64>,
-    /// μ·m·g, N: the limit of a push through the centre of the wheels on flat ground.
+    /// μ·m·g, N: the limit of a push through the centre of the wheels on flat ground (on a slope it
+    /// bounds nothing, so `coresim sweep` neither prints nor plots it there).
     pub mu_weight_n: f64,
 }
 

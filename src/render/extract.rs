@@ -137,7 +137,7 @@ impl Extractor {
         let grf_z: f64 = snap.wheels.iter().map(|w| w.force.z).sum();
         let moved = chassis.position - self.start;
         overlay_lines.push(format!(
-            "GRF sum {grf_z:.1} N  (m·g {:.1} N)  moved {:.1} mm",
+            "vertical GRF sum {grf_z:.1} N  (m·g {:.1} N)  moved {:.1} mm",
             model.weight_n(),
             1e3 * moved.truncate().length()
         ));
@@ -227,11 +227,12 @@ fn terrain(model: &Model) -> Terrain {
 }
 
 /// The rock being cored: a box rock as it is; a terrain rock is drawn with the ground; an unbounded
-/// face, or the ideal tool force's imagined rock, as a block rising from the ground in front of a
-/// horizontal tool where the tip starts, or a slab under a vertical one.
+/// face as a block rising from the ground in front of a horizontal tool where the tip starts, or a slab
+/// under a vertical one. A scenario without a rock draws none (an ideal tool force presses on nothing
+/// the rover could run into, so no obstacle is drawn for it).
 fn rock(model: &Model, start: &Snapshot) -> Option<Primitive> {
     match model.rock.as_ref().map(|r| (&r.shape, r.pose)) {
-        Some((RockShape::Terrain(_), _)) => return None,
+        None | Some((RockShape::Terrain(_), _)) => return None,
         Some((RockShape::Box(b), pose)) => {
             let h = b.half_extents;
             let center = pose.transform_point(DVec3::X * h.x);
@@ -244,7 +245,7 @@ fn rock(model: &Model, start: &Snapshot) -> Option<Primitive> {
                 ROCK,
             ));
         }
-        Some((RockShape::Plane(_), _)) | None => {}
+        Some((RockShape::Plane(_), _)) => {}
     }
     let tip = start.tool_tip;
     let axis = start.tool_axis;

@@ -42,6 +42,7 @@ mod min_mass;
 mod no_alloc;
 mod one_road;
 mod physics_core;
+mod printed_lines;
 mod reach;
 mod reliability;
 mod render_alloc;

@@ -1,0 +1,128 @@
+//! Printed lines that must match what happened (issue 18): a sweep with no answer says why and writes
+//! nothing; a sweep keeping the scenario's tool says so; a slope sweep drops μ·m·g; `render --at` draws
+//! the tick it names, with its contact forces, even at t = 0.
+
+use crate::common;
+
+fn text(out: &std::process::Output) -> (String, String) {
+    (
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn a_sweep_where_every_point_fails_gives_each_reason_and_writes_nothing() {
+    // On the 25° slope μ = 0.2 and 0.3 are below tan 25° = 0.466: the rover slides with no push.
+    let dir = common::scratch("sweep_all_failed");
+    let out_dir = dir.join("out");
+    let scenario = common::asset("rocky8_slope25.ron");
+    let out = common::coresim(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--mu",
+        "0.2,0.3",
+        "--iterations",
+        "2",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    let (_, err) = text(&out);
+    assert!(!out.status.success());
+    for mu in ["0.2", "0.3"] {
+        assert!(
+            err.contains(&format!(
+                "no point for μ = {mu}: with a push of 0.00 N the rover slips"
+            )),
+            "{err}"
+        );
+    }
+    assert!(
+        err.contains("none of the 2 points has an answer") && err.contains("nothing was written"),
+        "{err}"
+    );
+    assert!(!err.contains("no finite data points"), "{err}");
+    assert!(
+        !out_dir.join("slip_boundary.json").exists(),
+        "no empty result left behind"
+    );
+}
+
+#[test]
+fn a_sweep_says_the_scenario_s_tool_presses_on_during_every_push() {
+    let dir = common::scratch("sweep_tool_note");
+    let scenario = common::asset("rocky8_core_horizontal_rotary.ron");
+    let out = common::coresim(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--mu",
+        "0.5",
+        "--iterations",
+        "1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let (out_text, err) = text(&out);
+    assert!(
+        format!("{out_text}{err}")
+            .contains("the scenario's rotary-friction tool presses on during every push"),
+        "{out_text}{err}"
+    );
+}
+
+#[test]
+fn a_slope_sweep_leaves_out_mu_m_g_which_bounds_nothing_there() {
+    let dir = common::scratch("sweep_slope_columns");
+    let scenario = common::asset("rocky8_slope25.ron");
+    let out = common::coresim(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--mu",
+        "0.6",
+        "--iterations",
+        "1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let (out_text, err) = text(&out);
+    assert!(out.status.success(), "{out_text}{err}");
+    assert!(out_text.contains("on a 25° slope"), "{out_text}");
+    assert!(!out_text.contains("μ·m·g N"), "{out_text}");
+}
+
+/// The time and the vertical GRF sum `render` prints.
+fn rendered(at: &str, name: &str) -> (f64, f64) {
+    let png = common::scratch(name).join("still.png");
+    let scenario = common::asset("rocky8_flat.ron");
+    let out = common::coresim(&[
+        "render",
+        scenario.to_str().unwrap(),
+        "--at",
+        at,
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    let (out_text, err) = text(&out);
+    assert!(out.status.success(), "{out_text}{err}");
+    let number_after = |key: &str| -> f64 {
+        let rest = &out_text[out_text
+            .find(key)
+            .unwrap_or_else(|| panic!("{key}: {out_text}"))
+            + key.len()..];
+        rest.split_whitespace().next().unwrap().parse().unwrap()
+    };
+    (number_after("at t = "), number_after("vertical GRF sum "))
+}
+
+#[test]
+fn render_at_draws_the_tick_it_names_with_its_ground_reaction_even_at_zero() {
+    let weight_n = common::prepared("rocky8_flat.ron").model.weight_n();
+    for (at, name) in [("0", "render_at_0"), ("0.01", "render_at_10ms")] {
+        let (t, grf) = rendered(at, name);
+        assert_eq!(t, at.parse::<f64>().unwrap(), "--at {at}");
+        assert!(
+            (grf - weight_n).abs() < 0.005 * weight_n,
+            "--at {at}: vertical GRF sum {grf} N vs m·g {weight_n} N (the wheels rest on the ground)"
+        );
+    }
+}
