@@ -39,9 +39,9 @@ pub fn run_coring(
     let coring = monitor.map(|m| m.report(model, state.snapshot.time_s));
     let outcome = match (Outcome::of(&state, divergence.as_ref()), &coring) {
         (Outcome::Holds, Some((c, _))) => match c.preload_n {
-            Some(p) if c.started && p > 0.0 && c.axial_force_n < MIN_PRELOAD_SHARE * p => {
+            Some(p) if c.started && p > 0.0 && c.axial_force_n < Some(MIN_PRELOAD_SHARE * p) => {
                 Outcome::ShortOfPreload {
-                    axial_n: c.axial_force_n,
+                    axial_n: c.axial_force_n.unwrap_or(0.0),
                     preload_n: p,
                 }
             }

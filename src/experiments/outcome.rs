@@ -42,11 +42,7 @@ pub enum ExperimentError {
     Tick(#[from] TickError),
 }
 
-/// Least share of the commanded preload the rock must get, averaged while coring, for a coring run
-/// to hold: below it the tool is not coring at the load its model assumes. At the bundled minimum
-/// masses the rock gets 99–100 % (154.9 of 155 N, 49.5 of 50 N); the singular, nearly straight arm of
-/// `standoff.ron`'s "far" reach gives 23 % on a 20 kg rover that does not slip.
-pub const MIN_PRELOAD_SHARE: f64 = 0.95;
+pub use crate::runtime::MIN_PRELOAD_SHARE;
 
 /// How a run ended.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]

@@ -64,22 +64,36 @@ pub struct CoringSummary {
     /// How long the tool cored (from the hole, `tool_start_s + PRESS_ON_S`, to `time_s`), s.
     pub cored_s: f64,
     /// Mean force of the rock on the tool while coring (from the hole to `time_s`), N, world (0
-    /// without a rock body).
-    pub rock_force_n: [f64; 3],
-    /// Mean sum of the ground reaction forces over the same ticks, N, world.
-    pub grf_sum_n: [f64; 3],
+    /// without a rock body); `null` when coring never started.
+    pub rock_force_n: Option<[f64; 3]>,
+    /// Mean sum of the ground reaction forces over the same ticks, N, world; `null` when coring never
+    /// started.
+    pub grf_sum_n: Option<[f64; 3]>,
     /// Preload the arm's force control commands along the tool axis, N; `null` without force control
     /// (the joint PD, or no rock body).
     pub preload_n: Option<f64>,
-    /// Mean push of the tool on the rock along the hole's axis over the same ticks, N: short of
-    /// `preload_n` when the ground cannot react the preload.
-    pub axial_force_n: f64,
-    /// Effective mass of the tool tip along the tool axis at the hole, kg: `1/(aᵀ·Λ⁻¹·a)`; `null`
-    /// where the arm is singular along its axis (fully extended: the rock then feels the rover).
+    /// Mean push of the tool on the rock along the hole's axis over the same ticks, N; `null` when
+    /// coring never started. Short of `preload_n` for the reason `shortfall` gives.
+    pub axial_force_n: Option<f64>,
+    /// Why the rock got less than [`MIN_PRELOAD_SHARE`] of the preload on average, from what was
+    /// recorded while coring (a joint's limit, a wheel's slip, the abort that cut coring short, a
+    /// singular arm); `null` when it got enough, or when there is no preload or coring never started.
+    pub shortfall: Option<String>,
+    /// Effective mass of the tool tip along the tool axis at the hole, kg: `1/(aᵀ·Λ⁻¹·a)`, the axis
+    /// mass (not Λ's diagonal entry, which holds the other directions fixed); `null` where the arm is
+    /// singular along its axis (fully extended: the rock then feels the rover) or coring never started.
     pub tool_effective_mass_kg: Option<f64>,
-    /// Λ at the tool tip at the hole (arm sub-block, chassis as a fixed base), kg, world, row-major.
-    pub lambda_kg: [[f64; 3]; 3],
+    /// Λ at the tool tip at the hole (arm sub-block, chassis as a fixed base), kg, world, row-major;
+    /// `null` when coring never started (there is no hole to compute it at).
+    pub lambda_kg: Option<[[f64; 3]; 3]>,
 }
+
+/// Least share of the commanded preload the rock must get, averaged while coring, for a coring run
+/// to hold (`experiments::run_coring`) and below which the summary says why it got less
+/// ([`CoringSummary::shortfall`]): below it the tool is not coring at the load its model assumes. At
+/// the bundled minimum masses the rock gets 99–100 % (154.9 of 155 N, 49.5 of 50 N); the singular,
+/// nearly straight arm of `standoff.ron`'s "far" reach gives 23 % on a 20 kg rover that does not slip.
+pub const MIN_PRELOAD_SHARE: f64 = 0.95;
 
 /// `core_quality` in the summary JSON: the tip relative to the hole while coring.
 #[derive(Clone, Copy, Debug, Serialize, PartialEq)]
@@ -102,6 +116,8 @@ pub struct CoringMonitor {
     ended: Option<(f64, Reason, String)>,
     /// The first limit met while coring.
     limit: Option<String>,
+    /// The first wheel that slipped while coring.
+    slipped: Option<usize>,
     lost_ticks: u32,
     n: f64,
     drift2: f64,
@@ -123,6 +139,7 @@ impl CoringMonitor {
             hole: None,
             ended: None,
             limit: None,
+            slipped: None,
             lost_ticks: 0,
             n: 0.0,
             drift2: 0.0,
@@ -160,6 +177,9 @@ impl CoringMonitor {
         let d = snap.tool_tip - hole;
         let drift = (d - hole_axis * d.dot(hole_axis)).length();
         let tilt = axis.angle_between(hole_axis);
+        if self.slipped.is_none() {
+            self.slipped = state.events.slip.map(|e| e.wheel);
+        }
         if let Some((reason, detail)) = self.failure(model, state, drift, tilt) {
             self.ended = Some((t, reason, detail));
             return;
@@ -227,22 +247,35 @@ impl CoringMonitor {
             ),
             None => (Verdict::Held, None, "the hole held".to_string(), end_s),
         };
-        let (mass, lambda) = self.lambda.unwrap_or((None, [[0.0; 3]; 3]));
+        let started = self.hole.is_some();
+        let (mass, lambda) = match self.lambda {
+            Some((m, l)) => (m, Some(l)),
+            None => (None, None),
+        };
+        let preload_n = match &model.controller {
+            ArmController::Osc(o) => o.force.map(|f| f.preload_n),
+            ArmController::JointPd(_) => None,
+        };
+        let axial_force_n = started.then_some(self.axial / n);
+        let shortfall = match (preload_n, axial_force_n) {
+            (Some(p), Some(a)) if p > 0.0 && a < MIN_PRELOAD_SHARE * p => {
+                Some(self.shortfall(model, a, p, mass))
+            }
+            _ => None,
+        };
         (
             CoringSummary {
                 verdict,
                 reason,
                 detail,
                 time_s,
-                started: self.hole.is_some(),
+                started,
                 cored_s: (time_s - self.start_s - PRESS_ON_S).max(0.0),
-                rock_force_n: (self.rock / n).to_array(),
-                grf_sum_n: (self.grf / n).to_array(),
-                preload_n: match &model.controller {
-                    ArmController::Osc(o) => o.force.map(|f| f.preload_n),
-                    ArmController::JointPd(_) => None,
-                },
-                axial_force_n: self.axial / n,
+                rock_force_n: started.then_some((self.rock / n).to_array()),
+                grf_sum_n: started.then_some((self.grf / n).to_array()),
+                preload_n,
+                axial_force_n,
+                shortfall,
                 tool_effective_mass_kg: mass,
                 lambda_kg: lambda,
             },
@@ -253,6 +286,37 @@ impl CoringMonitor {
                 tilt_rms_rad: (self.tilt2 / n).sqrt(),
             },
         )
+    }
+}
+
+impl CoringMonitor {
+    /// Why the rock got `axial_n` of the `preload_n` (N) on average: the recorded cause, in the order
+    /// it explains most — an abort cut coring short; a joint at a limit could not press harder; a wheel
+    /// slipped, so the ground could not react more; the arm is singular along its axis.
+    fn shortfall(
+        &self,
+        model: &Model,
+        axial_n: f64,
+        preload_n: f64,
+        axis_mass: Option<f64>,
+    ) -> String {
+        let got = format!("the rock got {axial_n:.1} N of the {preload_n:.1} N preload");
+        if let Some((t, _, detail)) = &self.ended {
+            return format!("{got} on average until coring was aborted at t = {t:.3} s ({detail})");
+        }
+        if let Some(l) = &self.limit {
+            return format!("{got}: the arm could not press harder ({l})");
+        }
+        if let Some(w) = self.slipped {
+            return format!(
+                "{got}: the ground could not react more (wheel {} slipped while coring)",
+                model.layout.wheel_names[w]
+            );
+        }
+        if axis_mass.is_none() {
+            return format!("{got}: the arm is singular along its axis");
+        }
+        format!("{got}: no limit, slip or abort was recorded while coring")
     }
 }
 

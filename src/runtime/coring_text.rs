@@ -23,9 +23,13 @@ pub fn write(
         )?,
         Verdict::Aborted => writeln!(
             f,
-            "  coring: ABORTED at t = {:.3} s after {:.3} s: {} ({})",
+            "  coring: ABORTED at t = {:.3} s {}: {} ({})",
             c.time_s,
-            c.cored_s,
+            if c.started {
+                format!("after {:.3} s", c.cored_s)
+            } else {
+                "before the tool was pressed on".to_string()
+            },
             c.reason.map_or("", |r| match r {
                 super::Reason::Slip => "slip",
                 super::Reason::Tip => "tip",
@@ -35,27 +39,18 @@ pub fn write(
             c.detail
         )?,
     }
-    let [rx, ry, rz] = c.rock_force_n;
-    let [gx, gy, gz] = c.grf_sum_n;
-    if c.started {
-        writeln!(
+    let (Some([rx, ry, rz]), Some([gx, gy, gz])) = (c.rock_force_n, c.grf_sum_n) else {
+        return writeln!(
             f,
-            "    while coring: rock on tool ({rx:.2}, {ry:.2}, {rz:.2}) N, GRF sum ({gx:.2}, {gy:.2}, {gz:.2}) N"
-        )?;
-    } else {
-        writeln!(
-            f,
-            "    no loads while coring: it ended before the tool was pressed on"
-        )?;
-    }
-    if let Some(p) = c.preload_n
-        && c.axial_force_n < 0.95 * p
-    {
-        writeln!(
-            f,
-            "    the rock got {:.1} N of the {p:.1} N preload: the ground could not react more (the rover slid until the arm could not follow)",
-            c.axial_force_n
-        )?;
+            "    no loads, core quality or Λ while coring: the tool was never pressed on"
+        );
+    };
+    writeln!(
+        f,
+        "    while coring: rock on tool ({rx:.2}, {ry:.2}, {rz:.2}) N, GRF sum ({gx:.2}, {gy:.2}, {gz:.2}) N"
+    )?;
+    if let Some(why) = &c.shortfall {
+        writeln!(f, "    {why}")?;
     }
     writeln!(
         f,
@@ -65,14 +60,21 @@ pub fn write(
         q.tilt_peak_rad,
         q.tilt_rms_rad
     )?;
-    let l = c.lambda_kg;
+    let Some(l) = c.lambda_kg else {
+        return Ok(());
+    };
     let along = match c.tool_effective_mass_kg {
         Some(m) => format!("{m:.3} kg"),
         None => "unbounded (the arm is singular along its axis: the rock feels the rover)".into(),
     };
     writeln!(
         f,
-        "    effective mass at the tool tip along its axis {along}; Λ (kg, world) = [{:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}]",
+        "    effective mass at the tool tip along its axis {along} (1/(aᵀ·Λ⁻¹·a), the mass felt when \
+         only the axis is pushed; Λ's diagonal holds the other directions fixed)"
+    )?;
+    writeln!(
+        f,
+        "    Λ (kg, world) = [{:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}; {:.3} {:.3} {:.3}]",
         l[0][0], l[0][1], l[0][2], l[1][0], l[1][1], l[1][2], l[2][0], l[2][1], l[2][2]
     )
 }

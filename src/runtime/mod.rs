@@ -23,7 +23,7 @@ mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
 pub use control::RunControl;
-pub use coring::{CoreQuality, CoringMonitor, CoringSummary, Reason, Verdict};
+pub use coring::{CoreQuality, CoringMonitor, CoringSummary, MIN_PRELOAD_SHARE, Reason, Verdict};
 pub use device_source::{Device, DeviceReport, DeviceSource};
 pub use diagnosis::{fell_behind, likely_cause};
 pub use force_source::{ForceSource, ScriptedPush};

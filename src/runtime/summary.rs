@@ -69,8 +69,13 @@ pub struct Summary {
     /// Normal load per wheel at the end, N, in `wheels` order.
     pub wheel_normal_n: Vec<f64>,
     pub wheels: Vec<String>,
-    /// Sum of ground reaction forces (of the ground on the wheels) at the end, N, world.
+    /// Sum of ground reaction forces (of the ground on the wheels) at the last tick, N, world.
     pub grf_sum_n: [f64; 3],
+    /// Chassis centre-of-mass speed at the last tick, m/s: above [`MOVING_MPS`] the end-of-run loads
+    /// are those of a moving rover, and the console says so.
+    pub chassis_speed_mps: f64,
+    /// Chassis yaw rate (angular velocity about the world vertical) at the last tick, rad/s.
+    pub yaw_rate_radps: f64,
     /// Whether a wheel slid more than the slip threshold (`events.slip` is set).
     pub slipped: bool,
     /// Whether a wheel left the ground (`events.tip` is set).
@@ -138,6 +143,8 @@ impl Summary {
             wheel_normal_n: s.wheels.iter().map(|w| w.normal_n).collect(),
             wheels: model.layout.wheel_names.clone(),
             grf_sum_n: s.grf_sum().to_array(),
+            chassis_speed_mps: s.chassis_velocity.length(),
+            yaw_rate_radps: s.chassis_angular_velocity.z,
             slipped: state.events.slip.is_some(),
             tipped: state.events.tip.is_some(),
             slip_threshold_m: model.slip_threshold_m,
@@ -184,6 +191,12 @@ impl Summary {
     }
 }
 
+/// Chassis speed above which a run's end is reported as still moving, m/s (1 mm/s: a settled rover
+/// on the bundled ground creeps at µm/s).
+pub const MOVING_MPS: f64 = 1e-3;
+/// Yaw rate above which a run's end is reported as still moving, rad/s.
+pub const MOVING_RADPS: f64 = 1e-3;
+
 fn norm(v: [f64; 3]) -> f64 {
     DVec3::from_array(v).length()
 }
@@ -214,11 +227,19 @@ impl std::fmt::Display for Summary {
             )?;
         }
         let [x, y, z] = self.grf_sum_n;
-        write!(f, "  GRF sum ({x:.2}, {y:.2}, {z:.2}) N")?;
+        write!(f, "  GRF sum at the last tick ({x:.2}, {y:.2}, {z:.2}) N")?;
         if self.weight_n > 0.0 {
             write!(f, "; vertical {:.3} % of m·g", 100.0 * z / self.weight_n)?;
         }
         writeln!(f)?;
+        if self.chassis_speed_mps > MOVING_MPS || self.yaw_rate_radps.abs() > MOVING_RADPS {
+            writeln!(
+                f,
+                "  still moving at the end: chassis {:.3} m/s, yaw rate {:+.3} rad/s (the loads above \
+                 are a moving rover's)",
+                self.chassis_speed_mps, self.yaw_rate_radps
+            )?;
+        }
         let [ax, ay, az] = self.applied_force_n;
         if ax != 0.0 || ay != 0.0 || az != 0.0 {
             writeln!(

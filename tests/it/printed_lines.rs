@@ -126,3 +126,93 @@ fn render_at_draws_the_tick_it_names_with_its_ground_reaction_even_at_zero() {
         );
     }
 }
+
+/// Runs `coresim run` on a bundled scenario with `extra` arguments and a summary; returns the console
+/// (stdout and stderr) and the summary JSON.
+fn run_with_summary(name: &str, scenario: &str, extra: &[&str]) -> (String, serde_json::Value) {
+    let summary = common::scratch(name).join("summary.json");
+    let path = common::asset(scenario);
+    let mut args = vec![
+        "run",
+        path.to_str().unwrap(),
+        "--summary",
+        summary.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    let out = common::coresim(&args);
+    let (o, e) = text(&out);
+    assert!(out.status.success(), "{o}{e}");
+    (format!("{o}{e}"), common::json(&summary))
+}
+
+#[test]
+fn coring_that_tips_before_the_press_on_reports_no_loads_and_nulls() {
+    // At the Honeybee preload the vertical pose lifts the front-left wheel before the tool is on.
+    let (console, s) = run_with_summary(
+        "tips_before_press_on",
+        "rocky8_core_vertical.ron",
+        &["--set", "tool=Some(RotaryFriction((preload_n: 155.0)))"],
+    );
+    assert!(
+        console.contains("coring: ABORTED at t = 0.745 s before the tool was pressed on: tip"),
+        "{console}"
+    );
+    for wrong in ["could not react more", "unbounded", "the rock got"] {
+        assert!(!console.contains(wrong), "`{wrong}` printed:\n{console}");
+    }
+    let c = &s["coring"];
+    assert_eq!(c["started"], false);
+    for key in [
+        "grf_sum_n",
+        "lambda_kg",
+        "rock_force_n",
+        "axial_force_n",
+        "tool_effective_mass_kg",
+    ] {
+        assert!(
+            c[key].is_null(),
+            "coring.{key} = {} for a start that never was",
+            c[key]
+        );
+    }
+}
+
+#[test]
+fn a_shortfall_caused_by_the_shove_is_not_blamed_on_the_ground() {
+    // Without accommodation the sideways shove pushes the bit off the rock: coring is aborted, and the
+    // short preload is that of the aborted period, not a ground that could not react more.
+    let (console, s) = run_with_summary(
+        "shove_shortfall",
+        "rocky8_slip_accommodation.ron",
+        &["--accommodation", "off"],
+    );
+    assert_eq!(s["coring"]["verdict"], "aborted", "{console}");
+    let why = s["coring"]["shortfall"]
+        .as_str()
+        .expect("a shortfall reason");
+    assert!(why.contains("until coring was aborted"), "{why}");
+    assert!(!console.contains("could not react more"), "{console}");
+    assert!(console.contains(why), "{console}");
+}
+
+#[test]
+fn the_end_of_run_lines_say_the_last_tick_and_that_the_rover_still_moves() {
+    let (console, s) = run_with_summary(
+        "still_moving",
+        "rocky8_flat.ron",
+        &["--push=-130,0,0", "--ramp", "5", "--duration", "5"],
+    );
+    assert!(console.contains("GRF sum at the last tick"), "{console}");
+    let speed = s["chassis_speed_mps"].as_f64().unwrap();
+    assert!(
+        speed > 1e-3,
+        "pushed past slip, the rover moves: {speed} m/s"
+    );
+    assert!(
+        console.contains(&format!("still moving at the end: chassis {speed:.3} m/s")),
+        "{console}"
+    );
+    let (rest, s) = run_with_summary("at_rest_end", "rocky8_flat.ron", &["--duration", "1"]);
+    assert!(s["chassis_speed_mps"].as_f64().unwrap() < 1e-3);
+    assert!(!rest.contains("still moving"), "{rest}");
+}

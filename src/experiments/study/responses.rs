@@ -326,7 +326,7 @@ fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
             )
         }
         (_, Some((c, q))) => {
-            axial_force_n = Some(c.axial_force_n);
+            axial_force_n = c.axial_force_n;
             let v = match c.reason {
                 None => "held",
                 Some(Reason::Slip) => "slip",
