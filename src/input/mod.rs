@@ -1,4 +1,4 @@
-//! Force input (issue 13): force programs, haptic devices with a virtual coupling, and the UDP
+//! Force input: force programs, haptic devices with a virtual coupling, and the UDP
 //! device link; pure and allocation-free per tick. Programs are wired (the run script's `pushes`
 //! and `--push`, `coresim inject`, through `runtime::ProgramSource`); the device, the coupling and
 //! the link are wired by `runtime::DeviceSource` (`--device`) like this:
@@ -10,7 +10,8 @@
 //!   with the body's pose from the last snapshot, and writes `ForcePoint` loads (a wheel's contact
 //!   patch as a `ForcePoint::Body` on the wheel).
 //! - [`device`] + [`coupling`]: a runtime source holds a [`device::HapticDevice`] (scripted, the
-//!   UDP link, later the window) and a [`coupling::VirtualCoupling`] compiled from a
+//!   UDP link; the window's drag is its own spring source, `window::drag`) and a
+//!   [`coupling::VirtualCoupling`] compiled from a
 //!   [`coupling::CouplingSpec`] (a scenario field or a file) against the device's limits. Per
 //!   tick, before the step: `hand = device.state(t)`, `terms = coupling.update(t, &hand, point)`
 //!   with the coupled point's world position from the last snapshot, then

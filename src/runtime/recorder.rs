@@ -64,7 +64,8 @@ pub fn csv_header(model: &Model) -> String {
     ] {
         cols.push(c.to_string());
     }
-    // Velocities over the tick (v⁺), appended so older column positions stay.
+    // Velocities over the tick (v⁺). A record is read back only by the version that wrote it: replay
+    // refuses any other header (`runtime::replay`), so column positions carry no promise.
     for c in [
         "chassis_vx_mps",
         "chassis_vy_mps",
