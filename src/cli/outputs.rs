@@ -18,12 +18,13 @@ fn scenario_inputs(plan: OutputPlan, path: &Path) -> OutputPlan {
     }
 }
 
-/// `coresim run`: the scenario and what it reads (and a replayed record) in; record, summary, frames
-/// and video out.
+/// `coresim run`: the scenario and what it reads (and a replayed record) in; record, MCAP log,
+/// summary, frames and video out.
 pub fn run_plan(args: &super::run::Args) -> OutputPlan {
     scenario_inputs(OutputPlan::new(), &args.scenario)
         .input("--replay", args.replay.as_deref())
         .file("--record", args.record.as_deref())
+        .file("--mcap", args.mcap.as_deref())
         .file("--summary", args.summary.as_deref())
         .file("--video", args.video.as_deref())
         .frames("--frames", args.frames.as_deref(), args.overwrite)

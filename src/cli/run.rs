@@ -24,6 +24,10 @@ pub struct Args {
     /// Write every tick to this CSV file.
     #[arg(long)]
     pub record: Option<PathBuf>,
+    /// Write the run as an MCAP log for Foxglove to this file: body transforms (`/tf`), the rover's
+    /// shapes (`/rover`), force arrows (`/forces`), wheel forces, the tool's wrench and wheel events.
+    #[arg(long, value_name = "FILE.mcap")]
+    pub mcap: Option<PathBuf>,
     /// Write the summary as JSON to this file.
     #[arg(long)]
     pub summary: Option<PathBuf>,
@@ -171,6 +175,7 @@ pub fn execute(
                 Pacing::Free
             },
             record: args.record.clone(),
+            mcap: args.mcap.clone(),
             tap_every,
             latest: None,
             progress: Some(progress.clone()),
@@ -257,6 +262,14 @@ pub(super) fn print_outcome(
     }
     if let Some(path) = &args.record {
         println!("  record: {} ({} rows)", path.display(), summary.ticks);
+    }
+    if let Some(path) = &args.mcap {
+        println!(
+            "  mcap: {} ({} ticks on {}; open in Foxglove)",
+            path.display(),
+            summary.ticks,
+            runtime::MCAP_TOPICS.join(", ")
+        );
     }
     if let Some(path) = &args.summary {
         println!("  summary: {}", path.display());

@@ -29,6 +29,11 @@ pub fn run(
         "--device with --window: not supported yet (the window drives its own coupling by the mouse)"
     );
     anyhow::ensure!(
+        args.mcap.is_none(),
+        "--mcap with --window: not supported (a reset, R, starts the run over inside the same log, \
+         so its times would repeat); log without --window"
+    );
+    anyhow::ensure!(
         args.record.is_none(),
         "--record with --window: not supported (a reset, R, starts the run over inside the same \
          record, so its ticks would repeat); record without --window, or take --summary"
@@ -84,6 +89,7 @@ pub fn run(
                 Pacing::Realtime
             },
             record: None, // refused above
+            mcap: None,   // refused above
             tap_every: None,
             latest: Some(latest.clone()),
             progress: None,

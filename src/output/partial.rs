@@ -56,3 +56,10 @@ impl Write for PartialFile {
         self.out.flush()
     }
 }
+
+/// Seeking within the stream (MCAP's writer patches its header): flushes the buffer first.
+impl std::io::Seek for PartialFile {
+    fn seek(&mut self, pos: std::io::SeekFrom) -> std::io::Result<u64> {
+        self.out.seek(pos)
+    }
+}

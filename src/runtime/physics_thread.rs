@@ -13,6 +13,7 @@ use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
 use super::interrupt::StopFlag;
 use super::latest::LatestSnapshot;
+use super::mcap_recorder::McapRecorder;
 use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
 use super::summary::Summary;
@@ -30,6 +31,8 @@ pub struct RunOptions {
     pub pacing: Pacing,
     /// Write every snapshot here as CSV.
     pub record: Option<PathBuf>,
+    /// Write every snapshot here as an MCAP log (`McapRecorder`).
+    pub mcap: Option<PathBuf>,
     /// Also send every `n`-th snapshot (from tick 0) over the returned channel, e.g. for video frames.
     pub tap_every: Option<u64>,
     /// Offer each snapshot to this slot (never blocks the physics).
@@ -56,6 +59,7 @@ impl RunOptions {
             ticks,
             pacing: Pacing::Free,
             record: None,
+            mcap: None,
             tap_every: None,
             latest: None,
             progress: None,
@@ -115,16 +119,21 @@ pub fn run(
     mut sources: Vec<Box<dyn ForceSource>>,
     mut opts: RunOptions,
 ) -> Result<Running, RunError> {
-    let recorder =
-        match &opts.record {
-            Some(path) => Some(CsvRecorder::create(path, model.clone()).map_err(|source| {
-                RunError::Record {
-                    path: path.display().to_string(),
-                    source,
-                }
-            })?),
-            None => None,
-        };
+    fn opened(path: &std::path::Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
+        move |source| RunError::Record {
+            path: path.display().to_string(),
+            source,
+        }
+    }
+    let csv = match &opts.record {
+        Some(path) => Some(CsvRecorder::create(path, model.clone()).map_err(opened(path))?),
+        None => None,
+    };
+    let mcap = match &opts.mcap {
+        Some(path) => Some(McapRecorder::create(path, model.clone()).map_err(opened(path))?),
+        None => None,
+    };
+    let recorder = (csv.is_some() || mcap.is_some()).then_some((csv, mcap));
     let (tap_tx, taps) = match opts.tap_every {
         Some(_) => {
             let (tx, rx) = sync_channel(64);
@@ -139,19 +148,32 @@ pub fn run(
             // RECORD_QUEUE ticks behind: then the physics waits, and nothing is dropped.
             let (rec_tx, writer) = match recorder {
                 None => (None, None),
-                Some(mut rec) => {
+                Some((mut csv, mut mcap)) => {
                     let (tx, rx) = sync_channel::<Snapshot>(RECORD_QUEUE);
+                    let (csv_path, mcap_path) = (opts.record.clone(), opts.mcap.clone());
                     let handle = std::thread::spawn(move || -> Result<(), RunError> {
-                        let fail = |rec: &CsvRecorder, source| RunError::Record {
-                            path: rec.path().display().to_string(),
-                            source,
+                        let fail = |path: &Option<PathBuf>| {
+                            let path = path.as_ref().map(|p| p.display().to_string());
+                            move |source| RunError::Record {
+                                path: path.unwrap_or_default(),
+                                source,
+                            }
                         };
                         for s in rx {
-                            rec.write(&s).map_err(|e| fail(&rec, e))?;
+                            if let Some(rec) = &mut csv {
+                                rec.write(&s).map_err(fail(&csv_path))?;
+                            }
+                            if let Some(rec) = &mut mcap {
+                                rec.write(&s).map_err(fail(&mcap_path))?;
+                            }
                         }
-                        let path = rec.path().display().to_string();
-                        rec.finish()
-                            .map_err(|source| RunError::Record { path, source })
+                        if let Some(rec) = csv {
+                            rec.finish().map_err(fail(&csv_path))?;
+                        }
+                        if let Some(rec) = mcap {
+                            rec.finish().map_err(fail(&mcap_path))?;
+                        }
+                        Ok(())
                     });
                     (Some(tx), Some(handle))
                 }

@@ -37,6 +37,7 @@ mod input_program_source;
 mod input_programs;
 mod input_udp;
 mod input_udp_drive;
+mod mcap_log;
 mod mechanism_limits;
 mod min_mass;
 mod no_alloc;
