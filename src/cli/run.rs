@@ -28,6 +28,15 @@ pub struct Args {
     /// shapes (`/rover`), force arrows (`/forces`), wheel forces, the tool's wrench and wheel events.
     #[arg(long, value_name = "FILE.mcap")]
     pub mcap: Option<PathBuf>,
+    /// Record (--record and --mcap) every N-th tick only, and every tick where a wheel starts or stops
+    /// slipping or touching or a first event is set (a decimated CSV cannot be replayed).
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 1,
+        allow_negative_numbers = true
+    )]
+    pub record_every: i64,
     /// Write the summary as JSON to this file.
     #[arg(long)]
     pub summary: Option<PathBuf>,
@@ -132,6 +141,17 @@ pub fn execute(
         .map_err(|reason| anyhow::anyhow!("--duration {duration}: {reason}"))?;
     let camera: Camera = args.camera.parse()?;
     let size = parse_size(&args.size)?;
+    anyhow::ensure!(
+        args.record_every >= 1,
+        "--record-every {}: must be a whole number of ticks ≥ 1",
+        args.record_every
+    );
+    anyhow::ensure!(
+        args.record_every == 1 || args.record.is_some() || args.mcap.is_some(),
+        "--record-every {}: decimates --record and --mcap, and neither is given",
+        args.record_every
+    );
+    let record_every = args.record_every as u64;
     super::outputs::run_plan(args).prepare()?;
     let stop = runtime::StopFlag::on_signals()?;
     let mut frames = match &args.frames {
@@ -176,6 +196,7 @@ pub fn execute(
             },
             record: args.record.clone(),
             mcap: args.mcap.clone(),
+            record_every,
             tap_every,
             latest: None,
             progress: Some(progress.clone()),
@@ -260,14 +281,20 @@ pub(super) fn print_outcome(
             1e3 * summary.slip_threshold_m
         );
     }
+    let which = match args.record_every {
+        1 => format!("{} ticks", summary.ticks),
+        n => format!(
+            "every {n}th of {} ticks and the ticks where something happened",
+            summary.ticks
+        ),
+    };
     if let Some(path) = &args.record {
-        println!("  record: {} ({} rows)", path.display(), summary.ticks);
+        println!("  record: {} ({which})", path.display());
     }
     if let Some(path) = &args.mcap {
         println!(
-            "  mcap: {} ({} ticks on {}; open in Foxglove)",
+            "  mcap: {} ({which}, on {}; open in Foxglove)",
             path.display(),
-            summary.ticks,
             runtime::MCAP_TOPICS.join(", ")
         );
     }

@@ -90,6 +90,7 @@ pub fn run(
             },
             record: None, // refused above
             mcap: None,   // refused above
+            record_every: 1,
             tap_every: None,
             latest: Some(latest.clone()),
             progress: None,

@@ -5,6 +5,7 @@ mod batch;
 pub mod control;
 mod coring;
 mod coring_text;
+mod decimate;
 mod device_source;
 mod diagnosis;
 mod force_source;

@@ -9,6 +9,7 @@ use std::time::Instant;
 use super::batch::{TickError, tick_once};
 use super::control::{Gate, RunControl};
 use super::coring::CoringMonitor;
+use super::decimate::Decimator;
 use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
 use super::interrupt::StopFlag;
@@ -33,6 +34,9 @@ pub struct RunOptions {
     pub record: Option<PathBuf>,
     /// Write every snapshot here as an MCAP log (`McapRecorder`).
     pub mcap: Option<PathBuf>,
+    /// Record (CSV and MCAP) every `n`-th tick only, and the ticks where something happened
+    /// (`Decimator`); 1 records every tick.
+    pub record_every: u64,
     /// Also send every `n`-th snapshot (from tick 0) over the returned channel, e.g. for video frames.
     pub tap_every: Option<u64>,
     /// Offer each snapshot to this slot (never blocks the physics).
@@ -60,6 +64,7 @@ impl RunOptions {
             pacing: Pacing::Free,
             record: None,
             mcap: None,
+            record_every: 1,
             tap_every: None,
             latest: None,
             progress: None,
@@ -202,6 +207,7 @@ pub fn run(
             let coring_restart = opts.control.as_ref().and_then(|_| opts.coring.clone());
             let _finished = opts.control.as_ref().map(RunControl::finish_guard);
             let mut c_events = state.events;
+            let mut decimator = Decimator::new(opts.record_every, &state);
             while state.tick < end_tick {
                 if opts.stop.as_ref().is_some_and(StopFlag::requested) {
                     break;
@@ -253,6 +259,7 @@ pub fn run(
                 }
                 let snap = &state.snapshot;
                 if let Some(tx) = &rec_tx
+                    && decimator.keep(&state, state.tick == end_tick)
                     && tx.send(*snap).is_err()
                 {
                     break; // the writer failed; its error is reported below

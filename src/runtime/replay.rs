@@ -70,7 +70,8 @@ impl Replay {
                 first_tick = tick;
             } else if tick != first_tick + n as u64 {
                 return Err(row(format!(
-                    "tick {tick} does not follow tick {}",
+                    "tick {tick} does not follow tick {} (a record written with --record-every \
+                     leaves ticks out and cannot be replayed)",
                     first_tick + n as u64 - 1
                 )));
             }

@@ -156,3 +156,41 @@ fn wheel_events_are_logged_where_the_record_s_slip_flags_change() {
         "six ground reactions and the push"
     );
 }
+
+#[test]
+fn record_every_keeps_every_nth_tick_and_the_event_ticks_in_both_logs() {
+    let push = ["--push=-130,0,0", "--ramp", "2", "--duration", "2.5"];
+    let (full_log, _, full) = run("decimate_full", &push);
+    let mut args = push.to_vec();
+    args.extend(["--record-every", "100"]);
+    let (log, _, rows) = run("decimate_100", &args);
+    let tick = |r: &Vec<String>| r[0].parse::<u64>().unwrap();
+    let header = &full[0];
+    let slipping: Vec<usize> = (0..header.len())
+        .filter(|&i| header[i].ends_with("_slipping"))
+        .collect();
+    // The ticks the full record says something changed at: a slip flag flips.
+    let mut changed = vec![false; full.len() - 1];
+    for i in 1..full.len() - 1 {
+        changed[i] = slipping.iter().any(|&c| full[i + 1][c] != full[i][c]);
+    }
+    let kept: Vec<u64> = rows[1..].iter().map(tick).collect();
+    for (i, row) in full[1..].iter().enumerate() {
+        let t = tick(row);
+        if t % 100 == 0 || changed[i] || i == full.len() - 2 {
+            assert!(kept.contains(&t), "tick {t} must be kept");
+        }
+    }
+    assert!(
+        kept.len() < (full.len() - 1) / 10,
+        "{} of {} kept",
+        kept.len(),
+        full.len() - 1
+    );
+    // Kept rows are the full record's rows, byte for byte; the MCAP log has the same ticks and events.
+    for row in &rows[1..] {
+        assert_eq!(row, &full[1 + tick(row) as usize]);
+    }
+    assert_eq!(log["/tf"].len(), kept.len());
+    assert_eq!(log["/events"].len(), full_log["/events"].len());
+}
