@@ -177,6 +177,7 @@ pub fn execute(
             control: None,
             stop: Some(stop.clone()),
             coring: script.coring_monitor(&model),
+            operation: script.operation_monitor(),
             cpu: args.cpu,
             rt_priority: args.rt,
         },

@@ -90,6 +90,7 @@ pub fn run(
             control: Some(control.clone()),
             stop: Some(stop.clone()),
             coring: script.coring_monitor(&model),
+            operation: script.operation_monitor(),
             cpu: args.cpu,
             rt_priority: args.rt,
         },

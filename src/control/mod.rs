@@ -7,6 +7,7 @@
 
 mod joint_pd;
 mod osc;
+pub mod path;
 mod task;
 
 pub use joint_pd::JointPd;

@@ -19,6 +19,7 @@
 //! - torque limits: a joint whose command exceeds its limit applies the limit and drops its implicit
 //!   row and column; `Actuation::saturated` says so (the snapshot reports it).
 
+use super::path::{Goal, Path};
 use super::task::{ArmArray, ArmJoints, MAX_ARM_JOINTS, TaskSpace, outer};
 use super::{Actuation, ControlInput, Controller};
 use crate::math::{DMat3, DVec3, Pose};
@@ -75,6 +76,9 @@ pub struct Osc {
     pub axis_zeta: f64,
     /// Force control along the axis (with a rock); `None`: position control along it too.
     pub force: Option<ForceTask>,
+    /// A scheduled target (a sampling operation's phases): when set it replaces `anchor`, `step` and
+    /// `force`.
+    pub path: Option<Path>,
     /// The arm's joints.
     pub arm: ArmJoints,
     /// Joints in the task; the others are held by the joint servo.
@@ -123,6 +127,21 @@ impl Osc {
         }
     }
 
+    /// The goal at `t_s` with the chassis at `base`: the path's, or the anchor's (with its step).
+    pub fn goal(&self, base: &Pose, t_s: f64) -> Goal {
+        if let Some(path) = &self.path {
+            return path.goal(base, t_s);
+        }
+        let (tip, axis) = self.target(base, t_s);
+        Goal {
+            tip,
+            axis,
+            velocity: DVec3::ZERO,
+            world: matches!(self.anchor, Anchor::World { .. }),
+            force: self.force,
+        }
+    }
+
     /// The task space at the input's state.
     pub fn task_space(&self, input: &ControlInput<'_>) -> TaskSpace {
         let pose = input.kinematics.pose[self.tool_body];
@@ -145,20 +164,22 @@ impl Controller for Osc {
         let pose = kin.pose[self.tool_body];
         let (tip, a) = (pose.transform_point(self.tip), pose.rotation * self.axis);
         let ts = self.task_space(input);
-        let (target, target_axis) = self.target(&kin.pose[0], input.time_s);
+        let goal = self.goal(&kin.pose[0], input.time_s);
+        let (target, target_axis) = (goal.tip, goal.axis);
         // The part of the tip's motion that the chassis carries: part of the error rate when the
         // target is held in the world, not when it moves with the chassis.
-        let (vb, wb) = match self.anchor {
-            Anchor::World { .. } => (0..6).fold((DVec3::ZERO, DVec3::ZERO), |(l, w), c| {
+        let (vb, wb) = if goal.world {
+            (0..6).fold((DVec3::ZERO, DVec3::ZERO), |(l, w), c| {
                 (l + ts.jac.linear[c] * v[c], w + ts.jac.angular[c] * v[c])
-            }),
-            Anchor::Chassis { .. } => (DVec3::ZERO, DVec3::ZERO),
+            })
+        } else {
+            (DVec3::ZERO, DVec3::ZERO)
         };
         let (kp, kd) = (
             self.omega_radps * self.omega_radps,
             2.0 * self.zeta * self.omega_radps,
         );
-        let omega_sel = match self.force {
+        let omega_sel = match goal.force {
             Some(_) => DMat3::IDENTITY - outer(a, a),
             None => DMat3::IDENTITY,
         };
@@ -166,7 +187,11 @@ impl Controller for Osc {
         let e = target - tip;
         let mut f = k_pos * ((e - vb * h) * kp - vb * kd);
         let mut d_task = k_pos * (kd + h * kp);
-        if let Some(force) = &self.force {
+        if goal.velocity != DVec3::ZERO {
+            // A moving target: its velocity over the tick, fed forward through the implicit gains.
+            f += k_pos * (goal.velocity * (kd + h * kp));
+        }
+        if let Some(force) = &goal.force {
             let c = force.damping_ns_per_m;
             f += a * (force.at(input.time_s) - c * a.dot(vb));
             d_task += outer(a, a) * c;

@@ -228,6 +228,7 @@ fn osc(
         axis_omega_radps: 2.0 * std::f64::consts::PI * o.axis_hz,
         axis_zeta: o.axis_damping_ratio,
         force: None,
+        path: None,
         arm: ctx.arm,
         active,
         hold_rad: ctx.targets_rad,

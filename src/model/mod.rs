@@ -235,6 +235,20 @@ impl Model {
     pub fn traction_at(&self, p: DVec3) -> &TractionLaw {
         self.soil_map.at(p).unwrap_or(&self.traction)
     }
+
+    /// Whether the model runs a sampling operation (its controller follows the operation's schedule).
+    pub fn has_operation(&self) -> bool {
+        matches!(&self.controller, ArmController::Osc(o) if o.path.is_some())
+    }
+
+    /// The sampling operation's phase going on at `t_s` (s), by name; `None` without an operation or
+    /// between its phases.
+    pub fn phase_at(&self, t_s: f64) -> Option<&'static str> {
+        match &self.controller {
+            ArmController::Osc(o) => o.path.as_ref()?.label_at(t_s),
+            ArmController::JointPd(_) => None,
+        }
+    }
 }
 
 /// Mass of everything but the chassis of the scenario's rover, kg: the lightest rover that can be built

@@ -134,6 +134,9 @@ impl Extractor {
             .map(|(n, _)| n.as_str())
             .collect();
         let mut overlay_lines = vec![self.title.clone()];
+        if let Some(phase) = model.phase_at(snap.time_s) {
+            overlay_lines.push(format!("phase: {phase}"));
+        }
         let grf_z: f64 = snap.wheels.iter().map(|w| w.force.z).sum();
         let moved = chassis.position - self.start;
         overlay_lines.push(format!(

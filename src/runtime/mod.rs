@@ -10,6 +10,7 @@ mod diagnosis;
 mod force_source;
 mod interrupt;
 mod latest;
+pub mod operation;
 pub mod load_columns;
 pub mod pacing;
 mod physics_thread;

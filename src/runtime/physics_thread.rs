@@ -9,6 +9,7 @@ use std::time::Instant;
 use super::batch::{TickError, tick_once};
 use super::control::{Gate, RunControl};
 use super::coring::CoringMonitor;
+use super::operation::OperationMonitor;
 use super::diagnosis::likely_cause;
 use super::force_source::ForceSource;
 use super::interrupt::StopFlag;
@@ -43,6 +44,9 @@ pub struct RunOptions {
     pub stop: Option<StopFlag>,
     /// Watch the coring and give its verdict in the summary (`RunScript::coring_monitor`).
     pub coring: Option<CoringMonitor>,
+    /// Watch the sampling operation, stop the run when a phase fails, and give its timeline in the
+    /// summary (`RunScript::operation_monitor`).
+    pub operation: Option<OperationMonitor>,
     /// Pin the physics thread to this CPU.
     pub cpu: Option<usize>,
     /// Run the physics thread at this SCHED_FIFO priority (1–99).
@@ -62,6 +66,7 @@ impl RunOptions {
             control: None,
             stop: None,
             coring: None,
+            operation: None,
             cpu: None,
             rt_priority: None,
         }
@@ -178,6 +183,7 @@ pub fn run(
             let restart = opts.control.as_ref().map(|_| state.clone());
             // And the coring monitor's fresh copy, so a reset's verdict is the new run's alone.
             let coring_restart = opts.control.as_ref().and_then(|_| opts.coring.clone());
+            let operation_restart = opts.control.as_ref().and_then(|_| opts.operation.clone());
             let _finished = opts.control.as_ref().map(RunControl::finish_guard);
             let mut c_events = state.events;
             while state.tick < end_tick {
@@ -195,6 +201,11 @@ pub fn run(
                             sources.iter_mut().for_each(|s| s.reset());
                             if let (Some(c), Some(fresh)) = (&mut opts.coring, &coring_restart) {
                                 c.clone_from(fresh);
+                            }
+                            if let (Some(o), Some(fresh)) =
+                                (&mut opts.operation, &operation_restart)
+                            {
+                                o.clone_from(fresh);
                             }
                             if let Some(p) = pacer.as_mut() {
                                 p.restart(Instant::now(), state.tick);
@@ -223,6 +234,10 @@ pub fn run(
                 if let Some(c) = &mut opts.coring {
                     c.observe(&model, &state);
                 }
+                let operation_stopped = opts.operation.as_mut().is_some_and(|o| {
+                    o.observe(&model, &state);
+                    o.stopped()
+                });
                 if let Some(c) = &opts.control
                     && c_events != state.events
                 {
@@ -261,6 +276,9 @@ pub fn run(
                 if let Some(p) = &opts.progress {
                     p.store(state.tick, Ordering::Relaxed);
                 }
+                if operation_stopped {
+                    break; // a phase failed: the operation, and the run, stop with its reason
+                }
             }
             let wall_s = start.elapsed().as_secs_f64();
             drop(rec_tx);
@@ -283,6 +301,10 @@ pub fn run(
             summary.divergence_cause = divergence.as_ref().map(|_| likely_cause(&model, &state));
             if let Some(c) = &opts.coring {
                 summary.add_coring(c.report(&model, state.time_s(&model)));
+            }
+            if let Some(o) = &mut opts.operation {
+                o.finish(&model, &state);
+                summary.operation = Some(o.report(&model, state.time_s(&model)));
             }
             summary.pacing = pacer.map(|p| p.report());
             summary.frames_dropped = frames_dropped;

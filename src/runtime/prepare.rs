@@ -23,7 +23,7 @@ pub struct Prepared {
 /// Compiles and settles `s`; `file` names it in errors.
 pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
     let mut model = compile(s, file)?;
-    let script = RunScript::compile(s, &model, file)?;
+    let mut script = RunScript::compile(s, &model, file)?;
     let settling = compile(&settling_variant(s), file)?;
     let rest = settle(&settling).map_err(|d| {
         Checker { file }.custom(
@@ -33,6 +33,9 @@ pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
         )
     })?;
     anchor_to_start(&mut model, s, file, &rest)?;
+    if let Some(plan) = &mut script.operation {
+        plan.install(&mut model, &rest);
+    }
     let start = State::at(&model, &rest);
     Ok(Prepared {
         model,

@@ -117,6 +117,10 @@ pub fn csv_header(model: &Model) -> String {
         cols.push(format!("{j}_saturated"));
     }
     cols.extend(load_columns::header(model));
+    if model.has_operation() {
+        // The operation's phase (`-` between phases), last: a record without an operation is unchanged.
+        cols.push("phase".to_string());
+    }
     cols.join(",")
 }
 
@@ -220,7 +224,11 @@ impl CsvRecorder {
         }
         self.inputs.clear();
         load_columns::write_fields(&self.model, &s.inputs, &mut self.inputs);
-        writeln!(o, "{}", self.inputs)
+        write!(o, "{}", self.inputs)?;
+        if self.model.has_operation() {
+            write!(o, ",{}", self.model.phase_at(s.time_s).unwrap_or("-"))?;
+        }
+        writeln!(o)
     }
 
     /// Flushes buffered rows to disk and gives the file its final name.

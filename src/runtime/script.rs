@@ -51,6 +51,8 @@ pub struct RunScript {
     pub tool_start_s: f64,
     /// Run length, s.
     pub duration_s: f64,
+    /// The sampling operation (`operation: [..]`); with one, its source carries the tool's loads.
+    pub operation: Option<super::operation::Plan>,
 }
 
 impl RunScript {
@@ -81,7 +83,14 @@ impl RunScript {
         program.loads.extend(compile_loads(
             &s.pushes, file, "pushes", &names, model.dt_s,
         )?);
-        let capacity = MAX_APPLIED - usize::from(s.tool.is_some());
+        let operation = super::operation::Plan::compile(s, model, file)?;
+        // The operation puts up to two loads on a tick (the tool's and the container's).
+        let own = if operation.is_some() {
+            2
+        } else {
+            usize::from(s.tool.is_some())
+        };
+        let capacity = MAX_APPLIED - own;
         if program.loads.len() > capacity {
             return Err(c.custom(
                 "pushes",
@@ -96,13 +105,22 @@ impl RunScript {
             tool: s.tool.clone(),
             tool_start_s: s.tool_start_s,
             duration_s: s.duration_s,
+            operation,
         })
     }
 
-    /// The coring watch of a run with a tool, or with a rock the arm presses on; `None` otherwise.
+    /// The coring watch of a run with a tool, or with a rock the arm presses on; `None` otherwise, and
+    /// for an operation (its own watch judges its coring).
     pub fn coring_monitor(&self, model: &Model) -> Option<super::CoringMonitor> {
-        (self.tool.is_some() || model.rock.is_some())
+        (self.operation.is_none() && (self.tool.is_some() || model.rock.is_some()))
             .then(|| super::CoringMonitor::new(self.tool_start_s))
+    }
+
+    /// The operation's watch, if the run has one.
+    pub fn operation_monitor(&self) -> Option<super::operation::OperationMonitor> {
+        self.operation
+            .as_ref()
+            .map(super::operation::OperationMonitor::new)
     }
 
     /// Ticks in `duration_s` at the model's rate.
@@ -116,7 +134,9 @@ impl RunScript {
         if !self.program.loads.is_empty() {
             out.push(Box::new(ProgramSource(self.program.clone())));
         }
-        if let Some(spec) = &self.tool {
+        if let Some(plan) = &self.operation {
+            out.push(Box::new(super::operation::OperationSource::new(plan)?));
+        } else if let Some(spec) = &self.tool {
             out.push(Box::new(ToolSource::new(spec, self.tool_start_s)?));
         }
         Ok(out)

@@ -105,6 +105,9 @@ pub struct Summary {
     pub coring: Option<CoringSummary>,
     /// The tool tip relative to its hole while coring (`null` for a run that does not core).
     pub core_quality: Option<CoreQuality>,
+    /// The sampling operation's phases (absent for a run without one).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub operation: Option<super::operation::OperationSummary>,
     /// Start lateness of the paced ticks (`--realtime`, `--window`); null for a free-running run.
     pub pacing: Option<super::pacing::PacingReport>,
     /// Frames a paced run did not hand to a renderer that was still busy (ticks are never held back
@@ -169,6 +172,7 @@ impl Summary {
             }),
             coring: None,
             core_quality: None,
+            operation: None,
             pacing: None,
             frames_dropped: 0,
             cpu_pinning: None,
@@ -289,6 +293,9 @@ impl std::fmt::Display for Summary {
         }
         if let (Some(c), Some(q)) = (&self.coring, &self.core_quality) {
             super::coring_text::write(f, c, q)?;
+        }
+        if let Some(o) = &self.operation {
+            o.write(f)?;
         }
         if let Some(d) = &self.diverged {
             writeln!(f, "  DIVERGED: {d}")?;

@@ -8,6 +8,7 @@ mod arm_control;
 mod error;
 pub mod fields;
 mod list;
+pub mod operation;
 mod rover_description;
 mod rover_source;
 pub mod set;
@@ -19,6 +20,7 @@ mod urdf_source;
 
 pub use arm_control::*;
 pub use error::ScenarioError;
+pub use operation::{ContainerSpec, PhaseSpec};
 pub use rover_description::*;
 pub use rover_source::Rover;
 pub use spec::*;

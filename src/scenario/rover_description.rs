@@ -33,6 +33,10 @@ pub struct RoverDescription {
     /// Yaw of the rover about the terrain normal where the scenario stands it, degrees from world +x.
     #[serde(default)]
     pub heading_deg: f64,
+    /// The sample container on the deck (a sampling operation's `Transfer`, `CapRemoval` and `Insert`);
+    /// `None`: Rocky 8's, [`super::ContainerSpec::default`].
+    #[serde(default)]
+    pub sample_container: Option<super::ContainerSpec>,
 }
 
 /// One rigid body.

@@ -53,6 +53,11 @@ pub struct Scenario {
     /// (see `input::program`); e.g. `pushes: [Load(point: Chassis, force: [Step(start_s: 1.0, value:
     /// (-20.0, 0.0, 0.0))])]`.
     pub pushes: Vec<crate::input::program::LoadSpec>,
+    /// A whole sampling operation as timed phases, in the paper's order (see
+    /// [`super::operation`]): `operation: [Approach((..)), PercussionStart((..)), ..]`. Empty: none
+    /// (the run presses on at `tool_start_s` and cores, as without it). With one, the tool's loads come
+    /// from the phases, not from `tool_start_s`.
+    pub operation: Vec<super::PhaseSpec>,
     /// Folder of the file the scenario was read from: files it names (DEMs) are read relative to it.
     /// Not in the file; `scenario::load` sets it.
     #[serde(skip)]
@@ -80,6 +85,7 @@ impl Default for Scenario {
             rock: None,
             limits: super::LimitsSpec::default(),
             pushes: Vec::new(),
+            operation: Vec::new(),
             base_dir: None,
         }
     }
@@ -150,6 +156,8 @@ pub struct RoverSpec {
     pub chassis_size_m: [f64; 3],
     /// Height of the chassis centre above ground, m.
     pub chassis_height_m: f64,
+    /// The sample container on the deck (a sampling operation's `Transfer`, `CapRemoval`, `Insert`).
+    pub sample_container: super::ContainerSpec,
 }
 
 impl Default for RoverSpec {
@@ -169,6 +177,7 @@ impl Default for RoverSpec {
             bogie_pivot_height_m: 0.18,
             chassis_size_m: [0.60, 0.40, 0.15],
             chassis_height_m: 0.32,
+            sample_container: super::ContainerSpec::default(),
         }
     }
 }

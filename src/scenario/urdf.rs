@@ -63,6 +63,7 @@ pub fn read(
         arm: tree.arm(source)?,
         total_mass_kg: source.total_mass_kg,
         heading_deg: source.heading_deg,
+        sample_container: None,
     })
 }
 
