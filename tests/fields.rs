@@ -176,7 +176,7 @@ fn every_schema_field_has_a_row() {
         RotaryPercussiveParams, UltrasonicParams,
     };
     use coresim::scenario::{
-        ArmSpec, ContactSpec, FrictionSpec, LimitsSpec, LinkSpec, OscSpec, PushSpec, RockSpec,
+        ArmSpec, ContactSpec, ContainerSpec, FrictionSpec, LimitsSpec, LinkSpec, OscSpec, PushSpec, RockSpec,
         RoverSpec, TerrainSpec,
     };
     let horizontal = asset("rocky8_core_horizontal.ron");
@@ -184,6 +184,7 @@ fn every_schema_field_has_a_row() {
     complete::<Scenario>(&all, "");
     complete::<TerrainSpec>(&all, "terrain");
     complete::<RoverSpec>(&all, "rover");
+    complete::<ContainerSpec>(&all, "rover.sample_container");
     complete::<ArmSpec>(&all, "arm");
     complete::<LinkSpec>(&all, "arm.tool");
     complete::<OscSpec>(&all, "arm.controller");

@@ -263,7 +263,7 @@ impl Plan {
             if !a.reached() {
                 let why = match a.verdict {
                     Verdict::ThroughDeck => format!(
-                        "the arm reaches it only through the deck ({})",
+                        "is reached only with the arm through the deck ({})",
                         a.deck_hit.unwrap_or_default()
                     ),
                     _ => format!(

@@ -117,4 +117,19 @@ fn family(r: &mut Rows, f: &RoverSpec) {
         POSITIVE,
         "chassis centre above ground",
     );
+    let c = &f.sample_container;
+    r.within("sample_container", |r| {
+        r.value(
+            "mouth_m",
+            &c.mouth_m,
+            Bounds::note("where the arm reaches it along `axis` (checked with an operation)"),
+            "the sample container's mouth on the deck, rover frame",
+        );
+        r.value(
+            "axis",
+            &c.axis,
+            Bounds::note("not zero"),
+            "the container's axis into it, rover frame (normalised)",
+        );
+    });
 }

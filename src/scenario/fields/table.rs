@@ -131,6 +131,11 @@ pub(super) fn scenario(r: &mut Rows, s: &Scenario) {
         "[]",
         "a force program: loads, each a timeline of segments at a point (as `inject --script`)",
     );
+    r.text(
+        "operation",
+        "[]",
+        "a whole sampling operation: timed phases Approach((..)) .. Stow((..)) in the paper's order",
+    );
 }
 
 fn terrain(r: &mut Rows, t: &TerrainSpec) {
