@@ -92,3 +92,25 @@ fn a_tick_coring_a_terrain_rock_does_not_allocate() {
         "allocations during 2000 ticks on a terrain rock"
     );
 }
+
+#[test]
+fn a_whole_sampling_operation_and_its_watch_do_not_allocate() {
+    // Every phase: the scheduled target, the percussive blows, the rotary-percussive model, the
+    // break-off, pull-out, cap and seating loads, and the per-phase watch with its phase changes.
+    let p = common::prepared("rocky8_sample_operation.ron");
+    let mut sources = p.script.sources().expect("the operation's source");
+    let mut watch = p.script.operation_monitor().expect("an operation");
+    let ticks = p.script.ticks(&p.model);
+    let (model, mut state) = (p.model, p.start);
+    let (allocations, ()) = allocations_during(|| {
+        for _ in 0..ticks {
+            coresim::runtime::tick_once(&model, &mut state, &mut sources).expect("tick");
+            watch.observe(&model, &state);
+        }
+    });
+    assert!(!watch.stopped(), "every phase ran while counting");
+    assert_eq!(
+        allocations, 0,
+        "allocations during the {ticks} ticks of the operation"
+    );
+}
