@@ -351,3 +351,24 @@ fn a_run_without_an_operation_has_no_phase_column_and_no_operation() {
     assert!(!record.lines().next().unwrap().contains("phase"));
     assert!(common::json(&summary).get("operation").is_none());
 }
+
+#[test]
+fn an_operations_record_replays_bit_for_bit() {
+    let dir = common::scratch("operation_replay");
+    let (first, again) = (dir.join("first.csv"), dir.join("again.csv"));
+    let scenario = common::asset(BUNDLED);
+    let scenario = scenario.to_str().unwrap();
+    let out = common::coresim(&["run", scenario, "--record", first.to_str().unwrap()]);
+    assert!(out.status.success());
+    let out = common::coresim(&[
+        "run",
+        scenario,
+        "--replay",
+        first.to_str().unwrap(),
+        "--record",
+        again.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("operation: DONE, every phase held"));
+    assert_eq!(std::fs::read(&first).unwrap(), std::fs::read(&again).unwrap());
+}

@@ -50,6 +50,8 @@ impl Replay {
         if lines.next() != Some(csv_header(model).as_str()) {
             return Err(ReplayError::Header { file });
         }
+        // An operation's record ends with its `phase` column, after the inputs.
+        let after = usize::from(model.has_operation());
         let mut ticks = Vec::new();
         let mut first_tick = 0;
         for (n, line) in lines.enumerate() {
@@ -59,7 +61,9 @@ impl Replay {
                 reason,
             };
             let fields: Vec<&str> = line.split(',').collect();
-            let Some(inputs_at) = fields.len().checked_sub(load_columns::input_columns(model))
+            let Some(inputs_at) = fields
+                .len()
+                .checked_sub(load_columns::input_columns(model) + after)
             else {
                 return Err(row("too few columns".into()));
             };
@@ -75,7 +79,7 @@ impl Replay {
                 )));
             }
             let mut inputs = Inputs::default();
-            load_columns::parse_fields(model, &fields[inputs_at..], &mut inputs)
+            load_columns::parse_fields(model, &fields[inputs_at..fields.len() - after], &mut inputs)
                 .map_err(|e| row(e.to_string()))?;
             ticks.push(inputs);
         }
