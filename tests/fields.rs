@@ -176,8 +176,8 @@ fn every_schema_field_has_a_row() {
         RotaryPercussiveParams, UltrasonicParams,
     };
     use coresim::scenario::{
-        ArmSpec, ContactSpec, ContainerSpec, FrictionSpec, LimitsSpec, LinkSpec, OscSpec, PushSpec, RockSpec,
-        RoverSpec, TerrainSpec,
+        ArmSpec, ContactSpec, ContainerSpec, FrictionSpec, LimitsSpec, LinkSpec, OscSpec, PushSpec,
+        RockSpec, RoverSpec, TerrainSpec,
     };
     let horizontal = asset("rocky8_core_horizontal.ron");
     let all = listed(&horizontal, &owned(&EVERYTHING));

@@ -33,7 +33,11 @@ fn operate(p: &Prepared) -> (OperationSummary, State, serde_json::Value) {
     .join()
     .unwrap();
     let json = serde_json::to_value(&out.summary).unwrap();
-    (out.summary.operation.expect("an operation"), out.state, json)
+    (
+        out.summary.operation.expect("an operation"),
+        out.state,
+        json,
+    )
 }
 
 /// Per phase, over its quasi-static part (its last quarter): the mean of ΣGRF + rock + applied + m·g
@@ -130,7 +134,11 @@ fn each_phase_balances_its_external_forces_in_its_quasi_static_part() {
         let err = w.residual.length() / weight;
         println!("{name:<17} balance error {:.4} %", 100.0 * err);
         assert!(w.n > 100.0, "{name}: a quasi-static part");
-        assert!(err < 0.005, "{name}: ΣGRF + rock + applied + m·g = {:?} N", w.residual);
+        assert!(
+            err < 0.005,
+            "{name}: ΣGRF + rock + applied + m·g = {:?} N",
+            w.residual
+        );
     }
 }
 
@@ -150,7 +158,10 @@ fn the_break_off_torque_shows_in_the_grounds_yaw_moment() {
     assert!(axis_z < -0.999, "the bit points down: {:?}", during.axis);
     let expected = torque * axis_z;
     let change = during.yaw - before.yaw;
-    println!("ground yaw moment {:.4} → {:.4} N·m (expected change {expected:.3})", before.yaw, during.yaw);
+    println!(
+        "ground yaw moment {:.4} → {:.4} N·m (expected change {expected:.3})",
+        before.yaw, during.yaw
+    );
     assert!(
         (change - expected).abs() < 0.02 * torque,
         "the ground's yaw moment changed by {change:.4} N·m for a {torque} N·m break-off torque"
@@ -209,13 +220,21 @@ fn a_rover_too_light_for_the_break_off_stops_the_operation_there() {
     assert!(last.detail.contains("slipped"), "{}", last.detail);
     assert!(last.end_s < last.planned_end_s);
     // The run stopped with the operation.
-    assert!(state.snapshot.time_s <= last.end_s + 1e-9, "{}", state.snapshot.time_s);
+    assert!(
+        state.snapshot.time_s <= last.end_s + 1e-9,
+        "{}",
+        state.snapshot.time_s
+    );
     let j = &json["operation"];
     assert_eq!(j["failed_phase"], "break_off");
     assert_eq!(j["reason"], "slip");
     assert_eq!(j["phases"][3]["verdict"], "failed");
     assert_eq!(j["phases"][3]["reason"], "slip");
-    assert_eq!(j["phases"].as_array().unwrap().len(), 4, "the JSON lists the phases that ran");
+    assert_eq!(
+        j["phases"].as_array().unwrap().len(),
+        4,
+        "the JSON lists the phases that ran"
+    );
 }
 
 /// The error a broken copy of the bundled operation gets.
@@ -311,7 +330,11 @@ fn coresim_run_prints_the_timeline_and_records_the_phase() {
         summary.to_str().unwrap(),
     ]);
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{text}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(text.contains("operation: DONE, every phase held"), "{text}");
     for name in PhaseSpec::ORDER {
         assert!(text.contains(&format!("    {name} ")), "{name} in\n{text}");
@@ -326,7 +349,11 @@ fn coresim_run_prints_the_timeline_and_records_the_phase() {
             seen.push(ph);
         }
     }
-    assert_eq!(seen, PhaseSpec::ORDER, "the record's phase column, in order");
+    assert_eq!(
+        seen,
+        PhaseSpec::ORDER,
+        "the record's phase column, in order"
+    );
     let json = common::json(&summary);
     assert_eq!(json["operation"]["phases"][2]["name"], "core");
 }
@@ -368,7 +395,14 @@ fn an_operations_record_replays_bit_for_bit() {
         "--record",
         again.to_str().unwrap(),
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(String::from_utf8_lossy(&out.stdout).contains("operation: DONE, every phase held"));
-    assert_eq!(std::fs::read(&first).unwrap(), std::fs::read(&again).unwrap());
+    assert_eq!(
+        std::fs::read(&first).unwrap(),
+        std::fs::read(&again).unwrap()
+    );
 }

@@ -135,7 +135,10 @@ mod tests {
         assert!((min_jerk(0.5).0 - 0.5).abs() < 1e-12);
         // Its rate integrates to its position.
         let n = 10_000;
-        let area: f64 = (0..n).map(|i| min_jerk((i as f64 + 0.5) / n as f64).1).sum::<f64>() / n as f64;
+        let area: f64 = (0..n)
+            .map(|i| min_jerk((i as f64 + 0.5) / n as f64).1)
+            .sum::<f64>()
+            / n as f64;
         assert!((area - 1.0).abs() < 1e-6);
     }
 }

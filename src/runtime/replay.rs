@@ -79,8 +79,12 @@ impl Replay {
                 )));
             }
             let mut inputs = Inputs::default();
-            load_columns::parse_fields(model, &fields[inputs_at..fields.len() - after], &mut inputs)
-                .map_err(|e| row(e.to_string()))?;
+            load_columns::parse_fields(
+                model,
+                &fields[inputs_at..fields.len() - after],
+                &mut inputs,
+            )
+            .map_err(|e| row(e.to_string()))?;
             ticks.push(inputs);
         }
         Ok(Self { first_tick, ticks })

@@ -209,7 +209,7 @@ mod tests {
         };
         // One blow's impulse, a0·d·2/π, spread over its period, whatever the tick.
         let impulse = 200.0 * 1e-4 * 2.0 / PI;
-        for h in [1e-3, 5e-5] {
+        for h in [1e-3_f64, 5e-5] {
             let n = (0.25 / h).round() as usize;
             let total: f64 = (0..n).map(|i| b.mean(i as f64 * h, h) * h).sum();
             assert!((total - 10.0 * impulse).abs() < 1e-9 * impulse, "{total}");

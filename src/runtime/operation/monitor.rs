@@ -22,7 +22,9 @@ use crate::sim::State;
 /// Why and where a phase failed (worded in the report).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Failure {
-    Tip { wheel: usize },
+    Tip {
+        wheel: usize,
+    },
     Hole {
         drift_m: f64,
         tilt_rad: f64,
@@ -30,8 +32,13 @@ enum Failure {
         slip_wheel: Option<usize>,
         limit: Option<usize>,
     },
-    Depth { depth_m: f64, target_m: f64 },
-    Target { miss_m: f64 },
+    Depth {
+        depth_m: f64,
+        target_m: f64,
+    },
+    Target {
+        miss_m: f64,
+    },
 }
 
 /// One phase's record.
@@ -297,10 +304,7 @@ impl OperationMonitor {
             };
             return self.fail(i, t, (Reason::ShortOfDepth, f));
         }
-        let presses = matches!(
-            phase.kind,
-            Kind::CapRemoval { .. } | Kind::Insert { .. }
-        );
+        let presses = matches!(phase.kind, Kind::CapRemoval { .. } | Kind::Insert { .. });
         if phase.in_hole() {
             return;
         }
@@ -390,7 +394,9 @@ impl OperationMonitor {
                 }),
             });
         }
-        let failed = self.failed.map(|i| (self.phases[i].name, self.watch[i].failure));
+        let failed = self
+            .failed
+            .map(|i| (self.phases[i].name, self.watch[i].failure));
         let verdict = match (failed, self.phases.last()) {
             (Some(_), _) => PhaseVerdict::Failed,
             (None, Some(last)) if end_s < last.end_s => PhaseVerdict::Unfinished,

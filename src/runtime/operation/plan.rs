@@ -24,19 +24,39 @@ pub enum Kind {
         standoff_m: f64,
     },
     /// To `depth_m` (m) at `rate_mps` (m/s).
-    PercussionStart { depth_m: f64, rate_mps: f64 },
+    PercussionStart {
+        depth_m: f64,
+        rate_mps: f64,
+    },
     /// To `depth_m` (m) at `rate_mps` (m/s).
-    Core { depth_m: f64, rate_mps: f64 },
+    Core {
+        depth_m: f64,
+        rate_mps: f64,
+    },
     /// N·m about the axis, N across it.
-    BreakOff { torque_nm: f64, bending_n: f64 },
+    BreakOff {
+        torque_nm: f64,
+        bending_n: f64,
+    },
     /// Pull-out friction, N; how far past the hole's depth the tip withdraws, m.
-    Retract { friction_n: f64, clearance_m: f64 },
+    Retract {
+        friction_n: f64,
+        clearance_m: f64,
+    },
     /// Standoff above the mouth and the lift, m.
-    Transfer { standoff_m: f64, lift_m: f64 },
+    Transfer {
+        standoff_m: f64,
+        lift_m: f64,
+    },
     /// N·m, N.
-    CapRemoval { torque_nm: f64, pull_n: f64 },
+    CapRemoval {
+        torque_nm: f64,
+        pull_n: f64,
+    },
     /// Seating force, N.
-    Insert { seating_n: f64 },
+    Insert {
+        seating_n: f64,
+    },
     Stow,
 }
 
@@ -213,8 +233,9 @@ impl Plan {
                         "the operation's drilling phases need a rock to press on",
                     ));
                 }
-                Some(r) if r.shape.terrain_index().is_none()
-                    && r.placement == RockPlacementSpec::AtToolTip =>
+                Some(r)
+                    if r.shape.terrain_index().is_none()
+                        && r.placement == RockPlacementSpec::AtToolTip =>
                 {
                     return Err(c.custom(
                         "rock.placement",
@@ -232,13 +253,23 @@ impl Plan {
             y_m: (0.0, 0.0),
             top_m: f64::NEG_INFINITY,
         });
-        if let Some((i, Kind::Approach {
-            site_m,
-            axis,
-            standoff_m,
-        })) = phases.iter().map(|p| p.kind).enumerate().find(|(_, k)| matches!(k, Kind::Approach { .. }))
+        if let Some((
+            i,
+            Kind::Approach {
+                site_m,
+                axis,
+                standoff_m,
+            },
+        )) = phases
+            .iter()
+            .map(|p| p.kind)
+            .enumerate()
+            .find(|(_, k)| matches!(k, Kind::Approach { .. }))
         {
-            for (what, p) in [("the core site", site_m), ("the standoff", site_m - axis * standoff_m)] {
+            for (what, p) in [
+                ("the core site", site_m),
+                ("the standoff", site_m - axis * standoff_m),
+            ] {
                 let a = reach::attempt(model, &deck, Variant::Full, p, axis);
                 if a.verdict == Verdict::OutOfReach {
                     return Err(c.custom(
@@ -317,13 +348,17 @@ impl Plan {
         );
         let chassis_body = &model.bodies[crate::model::layout::CHASSIS];
         let (mouth, c_axis) = (self.container.0 - com, self.container.1);
-        self.container_offset = chassis_body.offset.rotation.inverse()
-            * (mouth - chassis_body.offset.position);
+        self.container_offset =
+            chassis_body.offset.rotation.inverse() * (mouth - chassis_body.offset.position);
         let ArmController::Osc(osc) = &mut model.controller else {
             return;
         };
         let damping = osc.force.map_or(2500.0, |f| f.damping_ns_per_m);
-        let press_start = self.phases.iter().find(|p| p.in_hole()).map_or(0.0, |p| p.start_s);
+        let press_start = self
+            .phases
+            .iter()
+            .find(|p| p.in_hole())
+            .map_or(0.0, |p| p.start_s);
         let force = ForceTask {
             preload_n: self.preload_n,
             start_s: press_start,
@@ -377,10 +412,7 @@ impl Plan {
                     });
                     cur = (out, site.1);
                 }
-                Kind::Transfer {
-                    standoff_m,
-                    lift_m,
-                } => {
+                Kind::Transfer { standoff_m, lift_m } => {
                     let to = (mouth - c_axis * standoff_m, c_axis);
                     over(&mut segs, (t0, t1), cur, to, lift_m);
                     cur = to;
@@ -447,7 +479,13 @@ fn pressing(p: &Phase, at: (DVec3, DVec3), force_n: f64, damping: f64) -> Segmen
 
 /// Up by `lift_m` (m), then across (turning the axis) to `lift_m` above `to`, then down to it, over
 /// `window`, in the chassis frame; each leg's time in proportion to its length.
-fn over(segs: &mut Vec<Segment>, window: (f64, f64), from: (DVec3, DVec3), to: (DVec3, DVec3), lift_m: f64) {
+fn over(
+    segs: &mut Vec<Segment>,
+    window: (f64, f64),
+    from: (DVec3, DVec3),
+    to: (DVec3, DVec3),
+    lift_m: f64,
+) {
     let lift = DVec3::Z * lift_m;
     let (up, across) = ((from.0 + lift, from.1), (to.0 + lift, to.1));
     let legs = [up, across, to];
