@@ -31,6 +31,9 @@ use crate::runtime::force_source::ForceSource;
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{ExternalLoad, Inputs, LoadError};
 
+/// Most blows summed one by one in a tick.
+const MAX_BLOWS_PER_TICK: u64 = 1000;
+
 /// Half-sine blows: amplitude N, pulse length s, period s.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Blows {
@@ -48,6 +51,10 @@ impl Blows {
         let d = self.pulse_s;
         let first = ((t - d) / self.period_s).floor().max(0.0) as u64;
         let last = ((t + h) / self.period_s).floor().max(0.0) as u64;
+        if last - first > MAX_BLOWS_PER_TICK {
+            // Blows far denser than ticks: their mean rate (the half-sine model has lost its meaning).
+            return self.amplitude_n * self.pulse_s * 2.0 / PI / self.period_s;
+        }
         let mut sum = 0.0;
         for k in first..=last {
             let tk = k as f64 * self.period_s;

@@ -3,9 +3,10 @@
 //! rotary-percussive coring, core break-off, retract, transfer to the sample container on the deck,
 //! cap removal, sleeve insertion, stow.
 //!
-//! - [`plan`] checks the phases and compiles them: the arm's motion becomes a scheduled target of the
-//!   operational-space controller ([`crate::control::path`]), held in the world while the bit is in
-//!   the hole and in the chassis frame over the deck; positions are those of the settled start.
+//! - [`plan`] compiles the phases, [`checks`] checks their fields; [`schedule`] turns the arm's motion
+//!   into a scheduled target of the operational-space controller ([`crate::control::path`]), held in
+//!   the world while the bit is in the hole and in the chassis frame over the deck, at the settled
+//!   start.
 //! - [`loads`] is the force source: per phase, the tool's loads on the arm (the percussive model's
 //!   blows without rotation, the rotary-percussive model, the break-off torque and bending load, the
 //!   pull-out friction) and, at the container, the cap's and the groove's reactions on the tool with
@@ -23,10 +24,12 @@
 //! rock contact stays at the face (the rock body has no hole geometry); the retract withdraws the tip by
 //! the hole's depth against the pull-out friction.
 
+mod checks;
 mod loads;
 mod monitor;
 mod plan;
 mod report;
+mod schedule;
 
 pub use loads::OperationSource;
 pub use monitor::OperationMonitor;

@@ -379,7 +379,8 @@ impl OperationMonitor {
                     sensor_force_n: (w.sensor_f / n).to_array(),
                     sensor_torque_nm: (w.sensor_t / n).to_array(),
                     ground_yaw_moment_nm: w.yaw / n,
-                    balance_error: (w.residual / n).length() / model.weight_n(),
+                    balance_error: (model.weight_n() > 0.0)
+                        .then(|| (w.residual / n).length() / model.weight_n()),
                     ticks: w.qs,
                 },
                 depth_m: w.depth_end,

@@ -1,15 +1,13 @@
-//! The operation's phases checked and compiled: their order and windows, their parameters, the core
-//! site and the sample container within the arm's reach; then, at the settled start, the arm's motion
-//! as the operational-space controller's scheduled target.
+//! The operation's phases compiled: their order and windows, their parameters ([`super::checks`]),
+//! the core site and the sample container within the arm's reach. [`Plan::install`]
+//! ([`super::schedule`]) then fixes the arm's motion at the settled start.
 
-use super::{LOAD_END, MOVE_END};
-use crate::control::path::{Frame, Label, Path, Segment};
-use crate::control::{ArmController, ForceTask};
+use super::checks;
+use crate::control::ArmController;
 use crate::corer::{RotaryPercussiveParams, ToolSpec};
-use crate::dynamics::{Configuration, Kinematics, MAX_NV, forward};
 use crate::math::DVec3;
 use crate::model::reach::{self, Deck, Variant, Verdict};
-use crate::model::{Checker, Model, PRESS_ON_S};
+use crate::model::{Checker, Model};
 use crate::scenario::{
     ContainerSpec, PhaseSpec, RockPlacementSpec, Rover, Scenario, ScenarioError,
 };
@@ -122,19 +120,6 @@ fn container(s: &Scenario) -> (ContainerSpec, String) {
     }
 }
 
-fn vec3(c: &Checker, field: &str, v: [f64; 3]) -> Result<DVec3, ScenarioError> {
-    for (i, x) in v.iter().enumerate() {
-        c.finite(&format!("{field}[{i}]"), *x)?;
-    }
-    Ok(DVec3::from_array(v))
-}
-
-fn direction(c: &Checker, field: &str, v: [f64; 3]) -> Result<DVec3, ScenarioError> {
-    vec3(c, field, v)?
-        .try_normalize()
-        .ok_or_else(|| c.custom(field, format!("{v:?}"), "must not be zero"))
-}
-
 impl Plan {
     /// The operation of `s` for `model` (compiled, not yet settled); `None` without one. Errors name
     /// `file`, the field (`operation[2].depth_m`) and its value.
@@ -193,7 +178,7 @@ impl Plan {
                 }
             }
             prev = Some((spec.rank(), end_s));
-            let kind = kind(&c, &at, spec)?;
+            let kind = checks::kind(&c, &at, spec)?;
             if let Kind::Approach { site_m, axis, .. } = kind {
                 site = Some((site_m, axis));
             }
@@ -247,7 +232,7 @@ impl Plan {
                 Some(_) => {}
             }
         }
-        let hole_depth_m = check_depths(&c, &phases)?;
+        let hole_depth_m = checks::check_depths(&c, &phases)?;
         let deck = Deck::of(model).unwrap_or(Deck {
             x_m: (0.0, 0.0),
             y_m: (0.0, 0.0),
@@ -287,8 +272,8 @@ impl Plan {
             }
         }
         let (spec, field) = container(s);
-        let mouth = vec3(&c, &format!("{field}.mouth_m"), spec.mouth_m)?;
-        let axis = direction(&c, &format!("{field}.axis"), spec.axis)?;
+        let mouth = checks::vec3(&c, &format!("{field}.mouth_m"), spec.mouth_m)?;
+        let axis = checks::direction(&c, &format!("{field}.axis"), spec.axis)?;
         if phases.iter().any(uses_container) {
             let a = reach::attempt(model, &deck, Variant::Full, mouth, axis);
             if !a.reached() {
@@ -322,195 +307,6 @@ impl Plan {
             container_offset: DVec3::ZERO,
         }))
     }
-
-    /// The phase going on at `t_s`, with its index; `None` before, between and after the phases.
-    pub fn phase_at(&self, t_s: f64) -> Option<(usize, &Phase)> {
-        self.phases
-            .iter()
-            .enumerate()
-            .find(|(_, p)| p.start_s <= t_s && t_s < p.end_s)
-    }
-
-    /// Fixes the plan to the settled start `rest` of `model` and gives the model's operational-space
-    /// controller the operation's scheduled target.
-    pub fn install(&mut self, model: &mut Model, rest: &Configuration) {
-        let base = rest.base;
-        let inv = base.rotation.inverse();
-        let com = model.chassis_com;
-        let to_world = |p: DVec3| base.transform_point(p - com);
-        let to_chassis = |w: DVec3| inv * (w - base.position);
-        let mut kin = Kinematics::default();
-        forward(&model.tree, &base, &rest.q, &[0.0; MAX_NV], &mut kin);
-        let tool = kin.pose[model.tool_dyn_body];
-        let stow = (
-            to_chassis(tool.transform_point(model.tool.tip)),
-            inv * (tool.rotation * model.tool.axis),
-        );
-        let chassis_body = &model.bodies[crate::model::layout::CHASSIS];
-        let (mouth, c_axis) = (self.container.0 - com, self.container.1);
-        self.container_offset =
-            chassis_body.offset.rotation.inverse() * (mouth - chassis_body.offset.position);
-        let ArmController::Osc(osc) = &mut model.controller else {
-            return;
-        };
-        let damping = osc.force.map_or(2500.0, |f| f.damping_ns_per_m);
-        let press_start = self
-            .phases
-            .iter()
-            .find(|p| p.in_hole())
-            .map_or(0.0, |p| p.start_s);
-        let force = ForceTask {
-            preload_n: self.preload_n,
-            start_s: press_start,
-            ramp_s: PRESS_ON_S,
-            damping_ns_per_m: damping,
-        };
-        let mut segs: Vec<Segment> = Vec::new();
-        let mut cur = stow;
-        let mut site = (DVec3::ZERO, DVec3::Z);
-        let chassis = |start_s, end_s, from, to| Segment {
-            start_s,
-            end_s,
-            from,
-            to,
-            frame: Frame::Chassis,
-            force: None,
-        };
-        for p in &self.phases {
-            let (t0, t1) = (p.start_s, p.start_s + MOVE_END * (p.end_s - p.start_s));
-            match p.kind {
-                Kind::Approach {
-                    site_m,
-                    axis,
-                    standoff_m,
-                } => {
-                    let s = (site_m - com, axis);
-                    site = s;
-                    self.site_world = Some((to_world(site_m), base.rotation * axis));
-                    let to = (s.0 - axis * standoff_m, axis);
-                    segs.push(chassis(t0, t1, cur, to));
-                    cur = to;
-                }
-                Kind::PercussionStart { .. } | Kind::Core { .. } | Kind::BreakOff { .. } => {
-                    let w = (base.transform_point(site.0), base.rotation * site.1);
-                    segs.push(Segment {
-                        start_s: t0,
-                        end_s: t0,
-                        from: w,
-                        to: w,
-                        frame: Frame::World,
-                        force: Some(force),
-                    });
-                    cur = site;
-                }
-                Kind::Retract { clearance_m, .. } => {
-                    let out = site.0 - site.1 * (self.hole_depth_m + clearance_m);
-                    let w = |p: DVec3| (base.transform_point(p), base.rotation * site.1);
-                    segs.push(Segment {
-                        frame: Frame::World,
-                        ..chassis(t0, t1, w(site.0), w(out))
-                    });
-                    cur = (out, site.1);
-                }
-                Kind::Transfer { standoff_m, lift_m } => {
-                    let to = (mouth - c_axis * standoff_m, c_axis);
-                    over(&mut segs, (t0, t1), cur, to, lift_m);
-                    cur = to;
-                }
-                Kind::CapRemoval { pull_n, .. } => {
-                    let to = (mouth, c_axis);
-                    segs.push(chassis(t0, t1, cur, to));
-                    segs.push(pressing(p, to, -pull_n, damping));
-                    cur = to;
-                }
-                Kind::Insert { seating_n } => {
-                    let to = (mouth + c_axis * INSERT_DEPTH_M, c_axis);
-                    segs.push(chassis(t0, t1, cur, to));
-                    segs.push(pressing(p, to, seating_n, damping));
-                    cur = to;
-                }
-                Kind::Stow => {
-                    over(&mut segs, (t0, t1), cur, stow, STOW_LIFT_M);
-                    cur = stow;
-                }
-            }
-        }
-        let labels = self
-            .phases
-            .iter()
-            .map(|p| Label {
-                name: p.name,
-                start_s: p.start_s,
-                end_s: p.end_s,
-            })
-            .collect();
-        osc.path = Some(Path {
-            segments: segs,
-            labels,
-        });
-    }
-}
-
-/// How deep the sleeve goes into the tube before it seats, m (an assumption).
-pub const INSERT_DEPTH_M: f64 = 0.01;
-/// How high the tip rises above the higher end when stowing, m.
-const STOW_LIFT_M: f64 = 0.05;
-
-/// Once `p`'s move is done, hold `at` (chassis frame) across the axis and press `force_n` (N; negative:
-/// pull) along it, ramped in with the phase's loads (which it balances: the cap's or the groove's
-/// reaction).
-fn pressing(p: &Phase, at: (DVec3, DVec3), force_n: f64, damping: f64) -> Segment {
-    let len = p.end_s - p.start_s;
-    let t1 = p.start_s + MOVE_END * len;
-    Segment {
-        start_s: t1,
-        end_s: t1,
-        from: at,
-        to: at,
-        frame: Frame::Chassis,
-        force: Some(ForceTask {
-            preload_n: force_n,
-            start_s: t1,
-            ramp_s: (LOAD_END - MOVE_END) * len,
-            damping_ns_per_m: damping,
-        }),
-    }
-}
-
-/// Up by `lift_m` (m), then across (turning the axis) to `lift_m` above `to`, then down to it, over
-/// `window`, in the chassis frame; each leg's time in proportion to its length.
-fn over(
-    segs: &mut Vec<Segment>,
-    window: (f64, f64),
-    from: (DVec3, DVec3),
-    to: (DVec3, DVec3),
-    lift_m: f64,
-) {
-    let lift = DVec3::Z * lift_m;
-    let (up, across) = ((from.0 + lift, from.1), (to.0 + lift, to.1));
-    let legs = [up, across, to];
-    let length = |a: (DVec3, DVec3), b: (DVec3, DVec3)| (b.0 - a.0).length();
-    let total = length(from, up) + length(up, across) + length(across, to);
-    let mut t = window.0;
-    let mut at = from;
-    for next in legs {
-        // Each leg gets its share of the time by its length (all at once where nothing moves).
-        let share = if total > 0.0 {
-            length(at, next) / total
-        } else {
-            1.0 / 3.0
-        };
-        let end = t + share * (window.1 - window.0);
-        segs.push(Segment {
-            start_s: t,
-            end_s: end,
-            from: at,
-            to: next,
-            frame: Frame::Chassis,
-            force: None,
-        });
-        (t, at) = (end, next);
-    }
 }
 
 fn uses_container(p: &Phase) -> bool {
@@ -518,93 +314,4 @@ fn uses_container(p: &Phase) -> bool {
         p.kind,
         Kind::Transfer { .. } | Kind::CapRemoval { .. } | Kind::Insert { .. }
     )
-}
-
-/// A phase's parameters, checked.
-fn kind(c: &Checker, at: &str, spec: &PhaseSpec) -> Result<Kind, ScenarioError> {
-    let f = |name: &str| format!("{at}.{name}");
-    Ok(match spec {
-        PhaseSpec::Approach(p) => Kind::Approach {
-            site_m: vec3(c, &f("site_m"), p.site_m)?,
-            axis: direction(c, &f("direction"), p.direction)?,
-            standoff_m: c.non_negative(&f("standoff_m"), p.standoff_m)?,
-        },
-        PhaseSpec::PercussionStart(p) => Kind::PercussionStart {
-            depth_m: c.positive(&f("depth_m"), p.depth_m)?,
-            rate_mps: c.positive(&f("rate_mps"), p.rate_mps)?,
-        },
-        PhaseSpec::Core(p) => {
-            c.positive(&f("bit_length_m"), p.bit_length_m)?;
-            if p.depth_m > p.bit_length_m {
-                return Err(c.custom(
-                    &f("depth_m"),
-                    crate::number::shown(p.depth_m),
-                    &format!(
-                        "is beyond the bit's length ({at}.bit_length_m = {} m): the bit cannot cut \
-                         a hole deeper than itself",
-                        p.bit_length_m
-                    ),
-                ));
-            }
-            Kind::Core {
-                depth_m: c.positive(&f("depth_m"), p.depth_m)?,
-                rate_mps: c.positive(&f("rate_mps"), p.rate_mps)?,
-            }
-        }
-        PhaseSpec::BreakOff(p) => Kind::BreakOff {
-            torque_nm: c.non_negative(&f("torque_nm"), p.torque_nm)?,
-            bending_n: c.non_negative(&f("bending_n"), p.bending_n)?,
-        },
-        PhaseSpec::Retract(p) => Kind::Retract {
-            friction_n: c.non_negative(&f("friction_n"), p.friction_n)?,
-            clearance_m: c.non_negative(&f("clearance_m"), p.clearance_m)?,
-        },
-        PhaseSpec::Transfer(p) => Kind::Transfer {
-            standoff_m: c.non_negative(&f("standoff_m"), p.standoff_m)?,
-            lift_m: c.non_negative(&f("lift_m"), p.lift_m)?,
-        },
-        PhaseSpec::CapRemoval(p) => Kind::CapRemoval {
-            torque_nm: c.non_negative(&f("torque_nm"), p.torque_nm)?,
-            pull_n: c.non_negative(&f("pull_n"), p.pull_n)?,
-        },
-        PhaseSpec::Insert(p) => Kind::Insert {
-            seating_n: c.non_negative(&f("seating_n"), p.seating_n)?,
-        },
-        PhaseSpec::Stow(_) => Kind::Stow,
-    })
-}
-
-/// The drilling phases' depths increase and fit their windows at their rates; returns the final depth.
-fn check_depths(c: &Checker, phases: &[Phase]) -> Result<f64, ScenarioError> {
-    let mut depth = 0.0;
-    for (i, p) in phases.iter().enumerate() {
-        let Some((to, rate)) = p.drills() else {
-            continue;
-        };
-        let at = format!("operation[{i}]");
-        if to <= depth {
-            return Err(c.custom(
-                &format!("{at}.depth_m"),
-                crate::number::shown(to),
-                &format!("must be deeper than the hole before it ({depth} m)"),
-            ));
-        }
-        // The first drilling phase presses on before it cuts.
-        let press = if depth == 0.0 { PRESS_ON_S } else { 0.0 };
-        let (needs, has) = ((to - depth) / rate, p.end_s - p.start_s - press);
-        if needs > has {
-            return Err(c.custom(
-                &format!("{at}.rate_mps"),
-                crate::number::shown(rate),
-                &format!(
-                    "drills {:.1} mm in {needs:.2} s, longer than the {has:.2} s the phase leaves \
-                     (end_s − start_s{}); raise it or lengthen the phase",
-                    1e3 * (to - depth),
-                    if press > 0.0 { " − the press-on" } else { "" }
-                ),
-            ));
-        }
-        depth = to;
-    }
-    Ok(depth)
 }

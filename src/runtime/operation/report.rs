@@ -64,8 +64,9 @@ pub struct PhaseLoads {
     /// The ground's moment on the rover about the vertical through the core site (the rover's
     /// origin without one), N·m.
     pub ground_yaw_moment_nm: f64,
-    /// |ΣGRF + rock + applied + m·g| / (m·g): the external forces' balance, dimensionless.
-    pub balance_error: f64,
+    /// |ΣGRF + rock + applied + m·g| / (m·g): the external forces' balance, dimensionless (`null`
+    /// without gravity).
+    pub balance_error: Option<f64>,
     /// Ticks averaged.
     pub ticks: u64,
 }
@@ -133,7 +134,7 @@ impl OperationSummary {
         )?;
         writeln!(
             f,
-            "    phase              start     end  verdict  least wheel   traction  balance  depth"
+            "    phase              start     end  verdict  least wheel   traction   balance  depth"
         )?;
         for p in &self.phases {
             let verdict = match p.verdict {
@@ -143,7 +144,7 @@ impl OperationSummary {
             };
             writeln!(
                 f,
-                "    {:<17} {:>6.2} {:>7.2}  {:<7} {:>6.1} N {:<3} {:>7.0} % {:>6.2} % {}",
+                "    {:<17} {:>6.2} {:>7.2}  {:<7} {:>6.1} N {:<3} {:>7.0} % {:>9} {}",
                 p.name,
                 p.start_s,
                 p.end_s,
@@ -151,7 +152,9 @@ impl OperationSummary {
                 p.least_wheel_load_n,
                 p.least_wheel,
                 100.0 * p.peak_traction_use,
-                100.0 * p.loads.balance_error,
+                p.loads
+                    .balance_error
+                    .map_or("-".to_string(), |b| format!("{:.2} %", 100.0 * b)),
                 p.depth_m
                     .map_or("-".to_string(), |d| format!("{:.1} mm", 1e3 * d)),
             )?;
