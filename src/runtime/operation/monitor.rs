@@ -41,28 +41,42 @@ enum Failure {
     },
 }
 
-/// One phase's record.
+/// One phase's record. Sums are over its quasi-static part (`qs` ticks) or its ticks in the hole
+/// (`hole_n`).
 #[derive(Clone, Copy, Debug)]
 struct Watch {
+    /// It has had a tick.
     started: bool,
+    /// Its last tick, s.
     end_s: f64,
+    /// When (s), why and how it failed.
     failure: Option<(f64, Reason, Failure)>,
+    /// Least wheel normal load, N, and its wheel.
     least_n: f64,
     least_wheel: usize,
+    /// Peak |tangential| / traction limit over its wheels, dimensionless.
     peak_use: f64,
+    /// The run's slip event, if it fell in this phase: s, wheel.
     slip: Option<(f64, usize)>,
+    /// When the hole was taken, s.
     contact_s: Option<f64>,
+    /// When the phase's depth was reached, s.
     depth_s: Option<f64>,
+    /// The hole's depth at its end, m.
     depth_end: Option<f64>,
     qs: u64,
+    /// Sums of ΣGRF, the rock's force, the applied loads, the sensor's force (N) and torque (N·m).
     grf: DVec3,
     rock: DVec3,
     applied: DVec3,
     sensor_f: DVec3,
     sensor_t: DVec3,
+    /// Sum of the ground's yaw moment about the site, N·m.
     yaw: f64,
+    /// Sum of ΣGRF + rock + applied + m·g, N.
     residual: DVec3,
     hole_n: f64,
+    /// Sums of the squared drift (m²) and tilt (rad²); their peaks, m and rad.
     drift2: f64,
     drift_peak: f64,
     tilt2: f64,
@@ -101,18 +115,25 @@ impl Watch {
 #[derive(Clone, Debug)]
 pub struct OperationMonitor {
     phases: Vec<Phase>,
+    /// One record per phase, made once.
     watch: Vec<Watch>,
+    /// The tool's preload, N.
     preload_n: f64,
     /// The core site (m) and axis, world.
     site: Option<(DVec3, DVec3)>,
     /// The hole: the tip and axis once pressed on, world.
     hole: Option<(DVec3, DVec3)>,
+    /// When the first hole phase starts pressing, s.
     press_s: f64,
+    /// The hole's depth, m.
     depth_m: f64,
+    /// Ticks in a row off the rock while in the hole.
     lost_ticks: u32,
     /// The first arm joint at a limit while in the hole.
     limit: Option<usize>,
+    /// The run's slip event has been given to a phase.
     slip_seen: bool,
+    /// The phase going on, and the one that failed.
     current: Option<usize>,
     failed: Option<usize>,
 }
