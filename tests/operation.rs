@@ -406,3 +406,40 @@ fn an_operations_record_replays_bit_for_bit() {
         std::fs::read(&again).unwrap()
     );
 }
+
+#[test]
+fn frames_name_the_phase_going_on() {
+    use coresim::render::extract::Extractor;
+    use coresim::render::{Camera, CameraPreset};
+    let p = common::prepared(BUNDLED);
+    let extractor = Extractor::new(&p.model, &p.start.snapshot);
+    let mut seen: Vec<String> = Vec::new();
+    common::run(&p, None, p.script.duration_s, |s| {
+        if s.snapshot.tick % 1000 != 500 {
+            return;
+        }
+        let frame = extractor.frame(&p.model, &s.snapshot, Camera::Preset(CameraPreset::Iso));
+        let line = frame
+            .overlay_lines
+            .iter()
+            .find_map(|l| l.strip_prefix("phase: "))
+            .expect("a frame names the phase")
+            .to_string();
+        if seen.last() != Some(&line) {
+            seen.push(line);
+        }
+    });
+    assert_eq!(
+        seen,
+        PhaseSpec::ORDER,
+        "one frame a second names each phase in turn"
+    );
+    // Without an operation a frame names none.
+    let plain = common::prepared("rocky8_core_vertical.ron");
+    let frame = Extractor::new(&plain.model, &plain.start.snapshot).frame(
+        &plain.model,
+        &plain.start.snapshot,
+        Camera::Preset(CameraPreset::Iso),
+    );
+    assert!(frame.overlay_lines.iter().all(|l| !l.starts_with("phase:")));
+}
