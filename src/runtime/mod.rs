@@ -13,6 +13,7 @@ mod interrupt;
 mod latest;
 pub mod load_columns;
 mod mcap_recorder;
+pub mod operation;
 pub mod pacing;
 mod physics_thread;
 mod prepare;

@@ -176,14 +176,15 @@ fn every_schema_field_has_a_row() {
         RotaryPercussiveParams, UltrasonicParams,
     };
     use coresim::scenario::{
-        ArmSpec, ContactSpec, FrictionSpec, LimitsSpec, LinkSpec, OscSpec, PushSpec, RockSpec,
-        RoverSpec, TerrainSpec,
+        ArmSpec, ContactSpec, ContainerSpec, FrictionSpec, LimitsSpec, LinkSpec, OscSpec, PushSpec,
+        RockSpec, RoverSpec, TerrainSpec,
     };
     let horizontal = asset("rocky8_core_horizontal.ron");
     let all = listed(&horizontal, &owned(&EVERYTHING));
     complete::<Scenario>(&all, "");
     complete::<TerrainSpec>(&all, "terrain");
     complete::<RoverSpec>(&all, "rover");
+    complete::<ContainerSpec>(&all, "rover.sample_container");
     complete::<ArmSpec>(&all, "arm");
     complete::<LinkSpec>(&all, "arm.tool");
     complete::<OscSpec>(&all, "arm.controller");

@@ -42,6 +42,7 @@ mod mechanism_limits;
 mod min_mass;
 mod no_alloc;
 mod one_road;
+mod operation;
 mod physics_core;
 mod printed_lines;
 mod reach;
