@@ -19,17 +19,53 @@ pub struct EventSummary {
     pub applied_force_n: [f64; 3],
     /// Its magnitude, N.
     pub applied_force_magnitude_n: f64,
+    /// Magnitude of the rock's push on the tool at that tick, N: the load the tool was pressing with
+    /// (the preload, or what of it the rover could react) — not an applied force, so not in
+    /// `applied_force_n`. `null` without a rock body.
+    pub tool_force_n: Option<f64>,
 }
 
 impl EventSummary {
-    fn new(e: &Event, model: &Model) -> Self {
+    fn new(e: &Event, model: &Model, tool_force_n: Option<f64>) -> Self {
         Self {
             time_s: e.tick as f64 * model.dt_s,
             tick: e.tick,
             wheel: model.layout.wheel_names[e.wheel].clone(),
             applied_force_n: e.applied_force_n.to_array(),
             applied_force_magnitude_n: e.applied_force_n.length(),
+            tool_force_n: model.rock.as_ref().and(tool_force_n),
         }
+    }
+}
+
+/// The rock's push on the tool (N) at the tick of each first event, caught as the run goes: the
+/// snapshot of that tick is gone by the end.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EventLoads {
+    seen: crate::sim::Events,
+    breakaway: Option<f64>,
+    slip: Option<f64>,
+    tip: Option<f64>,
+}
+
+impl EventLoads {
+    /// Takes in the tick `state` has just published.
+    pub fn observe(&mut self, state: &State) {
+        if state.events == self.seen {
+            return;
+        }
+        let f = state.snapshot.rock.force.length();
+        let ev = &state.events;
+        for (slot, now) in [
+            (&mut self.breakaway, &ev.breakaway),
+            (&mut self.slip, &ev.slip),
+            (&mut self.tip, &ev.tip),
+        ] {
+            if slot.is_none() && now.is_some() {
+                *slot = Some(f);
+            }
+        }
+        self.seen = state.events;
     }
 }
 
@@ -127,17 +163,21 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// The summary of `state` after a run that started with the chassis at `start`.
+    /// The summary of `state` after a run that started with the chassis at `start`, with the tool's
+    /// loads at its events (`loads`, watched over the run).
     pub fn new(
         model: &Model,
         start: &Pose,
         state: &State,
+        loads: &EventLoads,
         wall_s: f64,
         diverged: Option<String>,
     ) -> Self {
         let s = &state.snapshot;
         let sim_time_s = state.time_s(model);
-        let event = |e: &Option<Event>| e.as_ref().map(|e| EventSummary::new(e, model));
+        let event = |e: &Option<Event>, tool: Option<f64>| {
+            e.as_ref().map(|e| EventSummary::new(e, model, tool))
+        };
         Self {
             scenario: model.name.clone(),
             mass_kg: model.mass_kg(),
@@ -152,9 +192,9 @@ impl Summary {
             tipped: state.events.tip.is_some(),
             slip_threshold_m: model.slip_threshold_m,
             events: Events {
-                breakaway: event(&state.events.breakaway),
-                slip: event(&state.events.slip),
-                tip: event(&state.events.tip),
+                breakaway: event(&state.events.breakaway, loads.breakaway),
+                slip: event(&state.events.slip, loads.slip),
+                tip: event(&state.events.tip, loads.tip),
             },
             wheel_slid_m: state.friction.iter().map(|f| f.slid_m).collect(),
             chassis_displacement_m: (state.base.position - start.position).to_array(),
@@ -268,7 +308,10 @@ impl std::fmt::Display for Summary {
             (None, Some(_)) => "TIPPED",
         };
         writeln!(f, "  verdict: {verdict}")?;
-        writeln!(f, "  events (|F| = the applied force at that tick):")?;
+        writeln!(
+            f,
+            "  events (|F| = the applied force at that tick; tool = the rock's push on the tool):"
+        )?;
         let rows = [
             (
                 "first break-away",
@@ -298,8 +341,12 @@ impl std::fmt::Display for Summary {
             match event {
                 Some(e) => writeln!(
                     f,
-                    "    {name:<16}  t = {:.3} s  wheel {:<2}  |F| = {:>7.2} N   {meaning}",
-                    e.time_s, e.wheel, e.applied_force_magnitude_n
+                    "    {name:<16}  t = {:.3} s  wheel {:<2}  |F| = {:>7.2} N{}   {meaning}",
+                    e.time_s,
+                    e.wheel,
+                    e.applied_force_magnitude_n,
+                    e.tool_force_n
+                        .map_or(String::new(), |t| format!("  tool {t:>7.2} N"))
                 )?,
                 None => writeln!(f, "    {name:<16}  none")?,
             }

@@ -466,6 +466,7 @@ const OPTIONAL_KEYS: &[&str] = &[
     "lambda_kg",
     "axial_force_n",
     "shortfall",
+    "tool_force_n",
     "slip",
     "slip_applied_force_n",
     "slip_time_s",

@@ -160,6 +160,15 @@ fn coring_that_tips_before_the_press_on_reports_no_loads_and_nulls() {
     for wrong in ["could not react more", "unbounded", "the rock got"] {
         assert!(!console.contains(wrong), "`{wrong}` printed:\n{console}");
     }
+    // The tip is tool-driven: it names the rock's push on the tool at that tick, part of the 155 N ramp.
+    let tool_n = s["events"]["tip"]["tool_force_n"]
+        .as_f64()
+        .expect("the tool's force at the tip");
+    assert!(tool_n > 10.0 && tool_n < 155.0, "{tool_n} N");
+    assert!(
+        console.contains(&format!("tool {tool_n:>7.2} N")),
+        "{console}"
+    );
     let c = &s["coring"];
     assert_eq!(c["started"], false);
     for key in [

@@ -19,7 +19,15 @@ fn a_zero_gravity_run_compiles_runs_and_summarises_without_a_ratio_to_zero_weigh
     // Nothing presses the rover on the ground: no wheel load, no slip.
     assert!(state.snapshot.wheels.iter().all(|w| w.normal_n == 0.0));
     assert!(state.events.slip.is_none());
-    let text = Summary::new(&model, &model.placement, &state, 0.01, None).to_string();
+    let text = Summary::new(
+        &model,
+        &model.placement,
+        &state,
+        &Default::default(),
+        0.01,
+        None,
+    )
+    .to_string();
     assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
     assert!(!text.contains("% of m·g"), "{text}");
     assert!(!text.contains("the rover tips"), "{text}");
