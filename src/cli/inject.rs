@@ -101,15 +101,17 @@ fn along_axes(rows: &[[f64; 3]; 3]) -> [f64; 3] {
 
 fn print_points(reports: &[PointReport]) {
     println!(
-        "  injection points at the start (effective mass Λ = (J·A⁻¹·Jᵀ)⁻¹, felt along x, y, z):"
+        "  injection points at the start, felt along x, y, z: effective mass Λ = (J·M⁻¹·Jᵀ)⁻¹ with the \
+         joints free; per-tick impedance (J·A⁻¹·Jᵀ)⁻¹, A = M + h·D + h²·K, servo and contacts holding \
+         (kg, but not a mass: it includes their damping and stiffness)"
     );
     for r in reports {
         let [px, py, pz] = r.position_m;
         let [fx, fy, fz] = along_axes(&r.effective_mass_free_kg);
-        let [tx, ty, tz] = along_axes(&r.effective_mass_tick_kg);
+        let [tx, ty, tz] = along_axes(&r.tick_impedance_kg);
         println!("    {} at ({px:.3}, {py:.3}, {pz:.3}) m", r.name);
         println!(
-            "      joints free: {fx:8.3} {fy:8.3} {fz:8.3} kg   one tick, servo and contacts holding: {tx:8.3} {ty:8.3} {tz:8.3} kg"
+            "      mass, joints free: {fx:8.3} {fy:8.3} {fz:8.3} kg   per-tick impedance: {tx:8.3} {ty:8.3} {tz:8.3} kg"
         );
         let normal = |axis: usize| {
             r.grf_per_newton[axis]
@@ -119,8 +121,10 @@ fn print_points(reports: &[PointReport]) {
                 .join(" ")
         };
         println!(
-            "      wheel load change per N ({}): of +z {}; of +x {}",
+            "      wheel load change per N ({}), program off, {} N held {} s from the start: of +z {}; of +x {}",
             r.wheels.join(" "),
+            crate::experiments::injection::PROBE_N,
+            crate::experiments::injection::PROBE_S,
             normal(2),
             normal(0)
         );

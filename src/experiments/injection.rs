@@ -1,7 +1,11 @@
 //! What an injection point presents to a force, at the start of a run (`coresim inject`): the effective
-//! mass `Λ = (J·A⁻¹·Jᵀ)⁻¹` (Khatib 1987; the paper's "masses as perceived at the contact points"), with
-//! every joint free (`A = M`) and as one tick of the step responds (`A = M + h·D + h²·K`, the servo and
-//! the contacts holding), and how a steady force there redistributes onto each wheel's ground reaction.
+//! mass `Λ = (J·M⁻¹·Jᵀ)⁻¹` with every joint free (Khatib 1987; the paper's "masses as perceived at the
+//! contact points"); the per-tick impedance `(J·A⁻¹·Jᵀ)⁻¹` with `A = M + h·D + h²·K`, what one tick of
+//! the step responds with while the servo and the contacts hold — kg, but not a mass: it includes the
+//! damping's `h·D` and the stiffness's `h²·K`, so at the chassis it exceeds the rover's mass; and how a
+//! steady force there redistributes onto each wheel's ground reaction, measured from the start state
+//! with the program's loads off (a probe of [`PROBE_N`] held [`PROBE_S`]), so it is the rover's own,
+//! whatever the program does.
 
 use serde::Serialize;
 
@@ -26,10 +30,12 @@ pub struct PointReport {
     pub position_m: [f64; 3],
     /// Λ with every joint free (no servo, no contacts), kg, world axes (rows).
     pub effective_mass_free_kg: [[f64; 3]; 3],
-    /// Λ as one tick of the step responds (servo and contacts holding), kg, world axes (rows).
-    pub effective_mass_tick_kg: [[f64; 3]; 3],
+    /// The per-tick impedance `(J·A⁻¹·Jᵀ)⁻¹`, `A = M + h·D + h²·K` (servo and contacts holding), kg,
+    /// world axes (rows): force over the velocity change one tick gives, times the tick; not a mass.
+    pub tick_impedance_kg: [[f64; 3]; 3],
     /// Change of each wheel's ground reaction force (N, world) per newton of steady force at the point
-    /// along world x, y and z: `grf_per_newton[axis][wheel]`, wheels in `wheels` order.
+    /// along world x, y and z, from the start with the program's loads off:
+    /// `grf_per_newton[axis][wheel]`, wheels in `wheels` order.
     pub grf_per_newton: [Vec<[f64; 3]>; 3],
     /// The rover's wheel names.
     pub wheels: Vec<String>,
@@ -52,7 +58,10 @@ pub fn point_report(
     let free = effective_mass(&mass_matrix(model, start), nv, &jac).unwrap_or(nan);
     let tick = effective_mass(&tick_matrix(model, start), nv, &jac).unwrap_or(nan);
     let ticks = (PROBE_S * f64::from(model.tick_rate_hz)).round() as u64;
-    let (_, reference) = run_for(prepared, Vec::new(), ticks)?;
+    // The rover's own redistribution: the program's loads off (the tool, part of the set-up, stays).
+    let mut quiet = prepared.clone();
+    quiet.script.program = Default::default();
+    let (_, reference) = run_for(&quiet, Vec::new(), ticks)?;
     let wheels = model.wheels.len();
     let mut grf_per_newton: [Vec<[f64; 3]>; 3] = std::array::from_fn(|_| vec![[0.0; 3]; wheels]);
     for (axis, out) in grf_per_newton.iter_mut().enumerate() {
@@ -63,7 +72,7 @@ pub fn point_report(
             ramp_s: 0.0,
         };
         let probe: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
-        let (_, pushed) = run_for(prepared, probe, ticks)?;
+        let (_, pushed) = run_for(&quiet, probe, ticks)?;
         for w in 0..wheels {
             let d = pushed.snapshot.wheels[w].force - reference.snapshot.wheels[w].force;
             out[w] = (d / PROBE_N).to_array();
@@ -73,7 +82,7 @@ pub fn point_report(
         name: name.to_string(),
         position_m: point_position(model, start, point).to_array(),
         effective_mass_free_kg: rows(free),
-        effective_mass_tick_kg: rows(tick),
+        tick_impedance_kg: rows(tick),
         grf_per_newton,
         wheels: model.layout.wheel_names.clone(),
     })

@@ -228,3 +228,38 @@ fn an_injection_run_twice_gives_byte_identical_records() {
     };
     assert!(record("a.csv") == record("b.csv"));
 }
+
+/// The wheel-load redistribution a point reports is the rover's own, measured from the start with the
+/// program's loads off: a 1 N step from 1.5 s and a 100 N step over [0.5, 1.0) s report the same.
+#[test]
+fn the_redistribution_reported_does_not_depend_on_the_program() {
+    let dir = common::scratch("inject_redistribution");
+    let program = |name: &str, step: &str| {
+        let path = dir.join(name);
+        std::fs::write(
+            &path,
+            format!("Program(loads: [Load(name: \"tip\", point: ToolTip, force: [{step}])])"),
+        )
+        .unwrap();
+        let summary = dir.join(format!("{name}.json"));
+        let out = inject(&path, "2", &summary);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert!(
+            stdout.contains("program off, 10 N held 1 s from the start"),
+            "{stdout}"
+        );
+        assert!(stdout.contains("per-tick impedance"), "{stdout}");
+        json(&summary)["injection_points"][0]["grf_per_newton"].clone()
+    };
+    let small_late = program("late.ron", "Step(start_s: 1.5, value: (-1.0, 0.0, 0.0))");
+    let big_early = program(
+        "early.ron",
+        "Step(start_s: 0.5, end_s: 1.0, value: (-100.0, 0.0, 0.0))",
+    );
+    assert_eq!(small_late, big_early);
+}
