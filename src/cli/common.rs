@@ -76,10 +76,10 @@ pub struct ScenarioOverrides {
     #[arg(long, default_value = "tool")]
     pub push_at: String,
     /// When the pushes start, s.
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     pub push_start: f64,
     /// Ramp the pushes linearly from zero over this long, s (0: a step).
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub ramp: f64,
     /// Slip accommodation of the operational-space controller: on holds the tool tip in the world
     /// (the rock's frame), off holds it to the chassis. Overrides the scenario's choice.
@@ -202,6 +202,11 @@ impl ScenarioOverrides {
         s.push = Some(pushes.swap_remove(0));
         Ok(())
     }
+}
+
+/// Parses a camera (`iso`, ..., or "eye=x,y,z;target=x,y,z[;fov=deg]"); `flag` names it in errors.
+pub fn parse_camera(flag: &str, text: &str) -> anyhow::Result<crate::render::Camera> {
+    text.parse().with_context(|| flag.to_string())
 }
 
 /// Parses "WxH" image sizes.

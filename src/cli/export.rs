@@ -44,6 +44,7 @@ fn run_mjcf(args: MjcfArgs) -> anyhow::Result<()> {
     let file = args.scenario.display().to_string();
     let s = scenario::set::load_with(&args.scenario, &args.set)?;
     let p = runtime::prepare(&s, &file)?;
+    super::outputs::export_plan(&args).check()?;
     let at = Configuration {
         base: p.start.base,
         q: p.start.q,

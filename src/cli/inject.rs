@@ -51,7 +51,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let reports = injection_points(&prepared, &compiled)?;
     println!("coresim inject: {} with {}", s.name, script_file);
     print_points(&reports);
-    super::run::execute(&args.run, prepared, |summary| {
+    super::run::execute(&args.run, prepared, Some(&args.script), |summary| {
         print_timeline(&compiled, summary);
         serde_json::json!({
             "run": summary,

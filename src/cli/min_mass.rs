@@ -11,10 +11,10 @@ pub struct Args {
     /// Scenario file (RON) naming a tool, e.g. assets/scenarios/rocky8_core_horizontal_rotary.ron.
     pub scenario: PathBuf,
     /// Heaviest rover to consider, kg.
-    #[arg(long, default_value_t = 400.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 400.0, allow_hyphen_values = true)]
     pub max: f64,
     /// Stop when the bracket is this narrow, kg.
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     pub resolution: f64,
     /// Also write the answer as JSON here.
     #[arg(long)]

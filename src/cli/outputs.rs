@@ -18,11 +18,21 @@ fn scenario_inputs(plan: OutputPlan, path: &Path) -> OutputPlan {
     }
 }
 
-/// `coresim run`: the scenario and what it reads (and a replayed record) in; record, summary, frames
-/// and video out.
-pub fn run_plan(args: &super::run::Args) -> OutputPlan {
+/// `coresim run` and `inject`: the scenario and what it reads, a replayed record, the force program
+/// (`inject --script`), the device script and its coupling, and the window script in; record, summary,
+/// frames and video out.
+pub fn run_plan(args: &super::run::Args, program: Option<&Path>) -> OutputPlan {
+    let device_script = args
+        .device
+        .as_deref()
+        .and_then(|d| d.strip_prefix("script:"))
+        .map(Path::new);
     scenario_inputs(OutputPlan::new(), &args.scenario)
         .input("--replay", args.replay.as_deref())
+        .input("--script", program)
+        .input("--device", device_script)
+        .input("--coupling", args.coupling.as_deref())
+        .input("--window-script", args.window_script.as_deref())
         .file("--record", args.record.as_deref())
         .file("--summary", args.summary.as_deref())
         .file("--video", args.video.as_deref())
@@ -45,4 +55,18 @@ pub fn reach_plan(args: &super::reach::Args, csv: &Path, json: &Path, png: &Path
         .file("--out", Some(csv))
         .file("--out", Some(json))
         .file("--out", Some(png))
+}
+
+/// `coresim export mjcf`: the scenario and what it reads in, the MJCF file out.
+pub fn export_plan(args: &super::export::MjcfArgs) -> OutputPlan {
+    scenario_inputs(OutputPlan::new(), &args.scenario).file("--output", Some(&args.output))
+}
+
+/// `coresim tool`: the tool spec in; the CSV and the plots named `stem` in `--out` out.
+pub fn tool_plan(spec: Option<&Path>, out: &Path, stem: &str) -> OutputPlan {
+    ["{}.csv", "{}.png", "{}-zoom.png", "{}-impact.png"]
+        .iter()
+        .fold(OutputPlan::new().input("--spec", spec), |plan, name| {
+            plan.file("--out", Some(&out.join(name.replace("{}", stem))))
+        })
 }

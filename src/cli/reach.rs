@@ -34,7 +34,7 @@ pub struct Args {
     #[arg(long, allow_hyphen_values = true)]
     pub y: Option<String>,
     /// Height of the containers' mouths above the deck top, m (default 0.10).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub z: Option<f64>,
     /// Tool axis at the mouth, rover frame, "X,Y,Z" (normalised; default straight down, 0,0,-1).
     #[arg(long, allow_hyphen_values = true)]

@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 
-use super::common::{ScenarioOverrides, load_prepared, parse_size};
-use crate::render::Camera;
+use super::common::{ScenarioOverrides, load_prepared, parse_camera, parse_size};
+
 use crate::render::extract::Extractor;
 use crate::runtime::{Prepared, simulate};
 
@@ -12,7 +12,7 @@ pub struct Args {
     /// Scenario file (RON).
     pub scenario: PathBuf,
     /// Simulated time of the still, s.
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub at: f64,
     /// Output PNG.
     #[arg(long, default_value = "out/frame.png")]
@@ -44,7 +44,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--at {}: must be in [0, {max}] s",
         args.at
     );
-    let camera: Camera = args.camera.parse()?;
+    let camera = parse_camera("--camera", &args.camera)?;
     let (w, h) = parse_size(&args.size)?;
     super::outputs::render_plan(&args).prepare()?;
     let mut renderer = super::frames::open_renderer(w, h)?;

@@ -6,9 +6,9 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
-use super::common::{ScenarioOverrides, load_prepared, parse_size, progress_bar};
+use super::common::{ScenarioOverrides, load_prepared, parse_camera, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
-use crate::render::Camera;
+
 use crate::runtime::{self, Pacing, Prepared, RunOptions, RunOutcome, Summary};
 
 #[derive(Debug, clap::Args)]
@@ -16,7 +16,7 @@ pub struct Args {
     /// Scenario file (RON), e.g. assets/scenarios/rocky8_flat.ron.
     pub scenario: PathBuf,
     /// Simulated time, s (default: the scenario's duration_s).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub duration: Option<f64>,
     /// Pace the physics to the wall clock instead of running as fast as possible.
     #[arg(long)]
@@ -38,7 +38,7 @@ pub struct Args {
     #[arg(long)]
     pub frames: Option<PathBuf>,
     /// Frames per second of simulated time for --frames and --video.
-    #[arg(long, default_value_t = 25, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 25, allow_hyphen_values = true)]
     pub fps: u32,
     /// Also encode the frames into this video with ffmpeg (needs --frames).
     #[arg(long, requires = "frames")]
@@ -59,7 +59,7 @@ pub struct Args {
     #[arg(long, value_name = "FILE.ron", requires = "device")]
     pub coupling: Option<PathBuf>,
     /// Pin the physics thread to this CPU (with --realtime; a clear line when the OS refuses).
-    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub cpu: Option<usize>,
     /// Run the physics thread at this SCHED_FIFO real-time priority, 1–99 (where the OS allows; a
     /// clear line when it does not).
@@ -67,7 +67,7 @@ pub struct Args {
         long,
         value_name = "PRIORITY",
         value_parser = clap::value_parser!(i32).range(1..=99),
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub rt: Option<i32>,
     /// Re-apply the inputs recorded in this CSV (`--record` of an earlier run of the same scenario)
@@ -92,14 +92,16 @@ pub struct Args {
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     let prepared = load_prepared(&args.scenario, &args.set, &args.overrides)?;
-    execute(&args, prepared, |summary| serde_json::json!(summary))
+    execute(&args, prepared, None, |summary| serde_json::json!(summary))
 }
 
 /// Runs `prepared` as `args` say: prints the summary, then calls `report` with it and writes what it
-/// returns as the summary JSON (`--summary`).
+/// returns as the summary JSON (`--summary`). `program` is the force program it runs (`inject
+/// --script`), so no output replaces it.
 pub fn execute(
     args: &Args,
     prepared: Prepared,
+    program: Option<&std::path::Path>,
     report: impl FnOnce(&Summary) -> serde_json::Value,
 ) -> anyhow::Result<()> {
     let Prepared {
@@ -118,7 +120,7 @@ pub fn execute(
             script,
             start,
         };
-        return super::window::run(args, prepared, replay, ramped, report);
+        return super::window::run(args, prepared, program, replay, ramped, report);
     }
     let duration = match &replay {
         Some(r) => args.duration.unwrap_or(r.len() as f64 * model.dt_s),
@@ -126,9 +128,9 @@ pub fn execute(
     };
     let ticks = crate::model::plausibility::run_ticks(duration, model.tick_rate_hz)
         .map_err(|reason| anyhow::anyhow!("--duration {duration}: {reason}"))?;
-    let camera: Camera = args.camera.parse()?;
+    let camera = parse_camera("--camera", &args.camera)?;
     let size = parse_size(&args.size)?;
-    super::outputs::run_plan(args).prepare()?;
+    super::outputs::run_plan(args, program).prepare()?;
     let stop = runtime::StopFlag::on_signals()?;
     let mut frames = match &args.frames {
         Some(dir) => Some(FrameWriter::new(

@@ -26,14 +26,14 @@ pub struct Args {
     pub scenario: PathBuf,
     /// Number of directions, equally spaced: direction k at 360·k/N degrees from +x, counter-clockwise
     /// seen from above (180° pushes the rover backward).
-    #[arg(long, default_value_t = 36, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 36, allow_hyphen_values = true)]
     pub directions: usize,
     /// Bisection steps per direction (each halves the bracket, starting from 1.5 × the ground's traction
     /// under the rover's weight, plus gravity's pull along a slope).
-    #[arg(long, default_value_t = 10, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 10, allow_hyphen_values = true)]
     pub iterations: u32,
     /// Worker threads (default: all cores).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<usize>,
     /// Output folder.
     #[arg(long, default_value = "out/slip_limit")]

@@ -22,7 +22,7 @@ pub struct Args {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Worker threads (default: all cores). The output does not depend on it.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<usize>,
     /// Compute only the I-th of N interleaved shares (1 ≤ I ≤ N), e.g. one Slurm array task;
     /// `coresim merge` joins the shards.

@@ -29,10 +29,10 @@ pub struct Args {
     #[arg(long, default_value = "-1,0,0", allow_hyphen_values = true)]
     pub direction: String,
     /// Bisection steps per point (each halves the bracket, starting from 1.5·μ·m·g).
-    #[arg(long, default_value_t = 10, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 10, allow_hyphen_values = true)]
     pub iterations: u32,
     /// Worker threads (default: all cores).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<usize>,
     /// Output folder.
     #[arg(long, default_value = "out/sweep")]

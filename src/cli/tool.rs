@@ -33,13 +33,13 @@ pub struct Args {
     #[arg(long, value_name = "FILE.ron")]
     pub spec: Option<PathBuf>,
     /// Axial preload, N [default: 155 for the rotary tools, 8 for the ultrasonic one].
-    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub preload: Option<f64>,
     /// Stem speed, rev/min (rotary tools) [default: 200 rotary-friction, 800 rotary-percussive].
-    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub rpm: Option<f64>,
     /// Simulated time, s [default: 0.5 for the rotary tools, 1 for the ultrasonic one].
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub duration: Option<f64>,
     /// Folder for the CSV and the plots.
     #[arg(long, value_name = "DIR", default_value = "out/tool")]
@@ -54,7 +54,7 @@ pub struct Args {
     #[arg(long)]
     pub constant_speed: bool,
     /// Sample interval of the history, µs [default: 20 rotary-friction, 10 otherwise].
-    #[arg(long, value_name = "US", allow_negative_numbers = true)]
+    #[arg(long, value_name = "US", allow_hyphen_values = true)]
     pub sample_us: Option<f64>,
 }
 
@@ -81,6 +81,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .validate()
         .context("--duration and --sample-us together")?;
 
+    let stem = if mounted_run {
+        format!("{}-mount", kind.name())
+    } else {
+        kind.name().to_string()
+    };
+    super::outputs::tool_plan(args.spec.as_deref(), &args.out, &stem).check()?;
     let bar = indicatif::ProgressBar::new(100);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent}%")
@@ -117,11 +123,6 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         );
     }
 
-    let stem = if mounted_run {
-        format!("{}-mount", kind.name())
-    } else {
-        kind.name().to_string()
-    };
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let csv = args.out.join(format!("{stem}.csv"));

@@ -33,22 +33,22 @@ pub struct Args {
     #[arg(long, value_delimiter = ',')]
     pub soil: Vec<String>,
     /// Slope of the slope column, degrees (the paper's Table 2 uses 25).
-    #[arg(long, allow_negative_numbers = true, default_value_t = table2::PAPER_SLOPE_DEG)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = table2::PAPER_SLOPE_DEG)]
     pub slope: f64,
     /// Rover mass, kg.
-    #[arg(long, allow_negative_numbers = true, default_value_t = ROCKY8_MASS_KG)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = ROCKY8_MASS_KG)]
     pub mass: f64,
     /// Gravity for the Mars soils, m/s² (the Earth row always uses 9.81).
-    #[arg(long, allow_negative_numbers = true, default_value_t = MARS_GRAVITY_MPS2)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = MARS_GRAVITY_MPS2)]
     pub gravity: f64,
     /// Contact angle θ, degrees (fixed and SAI contact; the paper's value is not stated, 30 fits).
-    #[arg(long, allow_negative_numbers = true, default_value_t = 30.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 30.0)]
     pub theta: f64,
     /// Contact-angle model.
     #[arg(long, value_enum, default_value_t = ContactModel::Fixed)]
     pub contact: ContactModel,
     /// Expected sinkage depth for `--contact sai`, m.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.01)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.01)]
     pub sinkage: f64,
     /// Print the results as JSON instead of a table.
     #[arg(long)]
@@ -99,7 +99,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     } else {
         args.soil
             .iter()
-            .map(|n| preset(n).map(|p| p.name))
+            .map(|n| {
+                preset(n)
+                    .map(|p| p.name)
+                    .with_context(|| format!("--soil {n:?}"))
+            })
             .collect::<Result<_, _>>()?
     };
     for name in &names {

@@ -13,14 +13,14 @@ use crate::runtime::{Prepared, Replay, Summary};
 pub fn run(
     args: &Args,
     prepared: Prepared,
+    program: Option<&std::path::Path>,
     replay: Option<Replay>,
     ramped: bool,
     report: impl FnOnce(&Summary) -> serde_json::Value,
 ) -> anyhow::Result<()> {
     use std::sync::Arc;
 
-    use super::common::parse_size;
-    use crate::render::Camera;
+    use super::common::{parse_camera, parse_size};
     use crate::runtime::{self, LatestSnapshot, Pacing, RunControl, RunOptions};
     use crate::window::{DragHandle, Session, SessionParts, WindowScript};
 
@@ -46,7 +46,11 @@ pub fn run(
         .as_ref()
         .and_then(|s| s.camera.clone())
         .unwrap_or_else(|| args.camera.clone());
-    let camera: Camera = camera_text.parse()?;
+    let flag = match window_script.as_ref().and_then(|s| s.camera.as_ref()) {
+        Some(_) => "the window script's `camera`",
+        None => "--camera",
+    };
+    let camera = parse_camera(flag, &camera_text)?;
     let size = match window_script.as_ref().and_then(|s| s.size) {
         Some(s) => s,
         None => parse_size(&args.size)?,
@@ -58,7 +62,7 @@ pub fn run(
             .map_err(|reason| anyhow::anyhow!("--duration {d}: {reason}"))?,
         None => u64::MAX / 2,
     };
-    super::outputs::run_plan(args)
+    super::outputs::run_plan(args, program)
         .file("--window-screenshot", args.window_screenshot.as_deref())
         .prepare()?;
     let (drag, drag_source) = DragHandle::new();
@@ -154,6 +158,7 @@ impl crate::render::window::WindowApp for crate::window::Session {
 pub fn run(
     _: &Args,
     _: Prepared,
+    _: Option<&std::path::Path>,
     _: Option<Replay>,
     _: bool,
     _: impl FnOnce(&Summary) -> serde_json::Value,

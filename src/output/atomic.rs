@@ -27,6 +27,40 @@ pub fn temp_path(target: &Path) -> PathBuf {
     target.with_file_name(format!(".{name}.tmp-{}{ext}", std::process::id()))
 }
 
+/// The links from `path` to the file it finally names: `path` first, then each link's target (up to
+/// 40 links).
+fn link_chain(path: &Path) -> Vec<PathBuf> {
+    let mut chain = vec![path.to_path_buf()];
+    while chain.len() <= 40 {
+        let p = &chain[chain.len() - 1];
+        let Ok(to) = std::fs::read_link(p) else {
+            break;
+        };
+        let next = match p.parent() {
+            Some(dir) if to.is_relative() => dir.join(to),
+            _ => to,
+        };
+        chain.push(next);
+    }
+    chain
+}
+
+/// The file a write to `path` should replace: `path` itself, or, where `path` is a symbolic link, the
+/// file it finally points to, so an output written through a link updates its target and keeps the
+/// link.
+pub fn through_links(path: &Path) -> PathBuf {
+    link_chain(path).pop().unwrap_or_else(|| path.to_path_buf())
+}
+
+/// Does `path` lead, through links, into `/proc` or `/dev/fd` (`/dev/stdout` and the like)? Such a
+/// link names one of this process's open streams, not a file a run could replace.
+pub fn names_a_stream(path: &Path) -> bool {
+    link_chain(path)
+        .iter()
+        .skip(1)
+        .any(|p| p.starts_with("/proc") || p.starts_with("/dev/fd"))
+}
+
 /// Creates the parent folder of `path` if it has one.
 pub fn create_parent(path: &Path) -> std::io::Result<()> {
     match path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -36,8 +70,9 @@ pub fn create_parent(path: &Path) -> std::io::Result<()> {
 }
 
 impl AtomicFile {
-    /// Opens a temporary file beside `target` (creating the folder).
+    /// Opens a temporary file beside `target` (creating the folder); a link is written through.
     pub fn create(target: &Path) -> std::io::Result<Self> {
+        let target = &through_links(target);
         create_parent(target)?;
         let temp = temp_path(target);
         let out = BufWriter::new(File::create(&temp)?);

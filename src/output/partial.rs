@@ -21,8 +21,10 @@ pub struct PartialFile {
 }
 
 impl PartialFile {
-    /// Creates (or truncates) `NAME.partial`, creating the folder.
+    /// Creates (or truncates) `NAME.partial`, creating the folder; where `NAME` is a link, the stream
+    /// goes beside its target and replaces the target.
     pub fn create(target: &Path) -> std::io::Result<Self> {
+        let target = &super::atomic::through_links(target);
         super::atomic::create_parent(target)?;
         let partial = partial_path(target);
         let out = BufWriter::new(File::create(&partial)?);

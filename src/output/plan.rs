@@ -5,6 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
+use super::atomic::{names_a_stream, through_links};
 use super::partial::partial_path;
 
 /// Why a command's outputs were refused. Each names the argument and the path.
@@ -28,6 +29,13 @@ pub enum OutputError {
     },
     #[error("{flag} {path}: exists and is not a regular file; leave {flag} out to write nothing")]
     NotAFile { flag: String, path: String },
+    #[error(
+        "{flag} {path}: a link to one of this process's streams, not a file; name a file (or redirect \
+         the shell's output)"
+    )]
+    Stream { flag: String, path: String },
+    #[error("{flag} {path}: ends in a slash, which names a folder; give a file name")]
+    FolderName { flag: String, path: String },
     #[error("{flag} {path}: is a file, not a folder")]
     NotAFolder { flag: String, path: String },
     #[error("{flag} {path}: cannot write there ({reason})")]
@@ -64,8 +72,9 @@ pub struct OutputPlan {
     entries: Vec<Entry>,
 }
 
-/// What the file system calls `path`, as far as it exists: the canonical parent plus the name for a
-/// file not yet written, so `out/../out/a.csv`, `./out/a.csv` and a symlinked folder compare equal.
+/// What the file system calls `path`, as far as it exists: each existing prefix canonical, the rest
+/// (not yet created) resolved component by component, so `out/../out/a.csv`, `./out/a.csv`,
+/// `new/../a.csv` and a symlinked folder compare equal.
 fn identity(path: &Path) -> PathBuf {
     let absolute = std::env::current_dir()
         .map(|d| d.join(path))
@@ -73,10 +82,22 @@ fn identity(path: &Path) -> PathBuf {
     if let Ok(p) = absolute.canonicalize() {
         return p;
     }
-    match (absolute.parent(), absolute.file_name()) {
-        (Some(dir), Some(name)) => identity(dir).join(name),
-        _ => absolute,
+    let mut known = PathBuf::new();
+    for part in absolute.components() {
+        match part {
+            std::path::Component::ParentDir => {
+                known.pop();
+            }
+            std::path::Component::CurDir => {}
+            other => {
+                known.push(other);
+                if let Ok(p) = known.canonicalize() {
+                    known = p;
+                }
+            }
+        }
     }
+    known
 }
 
 fn display(p: &Path) -> String {
@@ -181,7 +202,20 @@ impl OutputPlan {
     }
 
     fn check_file(&self, e: &Entry) -> Result<(), OutputError> {
-        for p in [e.path.clone(), partial_path(&e.path)] {
+        if e.path.as_os_str().as_encoded_bytes().ends_with(b"/") {
+            return Err(OutputError::FolderName {
+                flag: e.flag.clone(),
+                path: display(&e.path),
+            });
+        }
+        if names_a_stream(&e.path) {
+            return Err(OutputError::Stream {
+                flag: e.flag.clone(),
+                path: display(&e.path),
+            });
+        }
+        let target = through_links(&e.path);
+        for p in [target.clone(), partial_path(&target)] {
             if let Ok(meta) = std::fs::metadata(&p)
                 && !meta.is_file()
             {
@@ -191,11 +225,11 @@ impl OutputPlan {
                 });
             }
         }
-        let dir = match e.path.parent() {
+        let dir = match target.parent() {
             Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        probe(&e.flag, &e.path, &dir, &e.path)
+        probe(&e.flag, &e.path, &dir, &target)
     }
 
     fn check_folder(&self, e: &Entry, overwrite: bool) -> Result<(), OutputError> {
@@ -246,7 +280,10 @@ impl OutputPlan {
     pub fn clear_stale(&self) -> Result<(), OutputError> {
         for e in self.outputs() {
             let stale: Vec<PathBuf> = match e.role {
-                Role::File => vec![e.path.clone(), partial_path(&e.path)],
+                Role::File => {
+                    let target = through_links(&e.path);
+                    vec![partial_path(&target), target]
+                }
                 Role::Folder { .. } if e.path.is_dir() => self
                     .folder_entries(e)?
                     .into_iter()

@@ -71,7 +71,7 @@ pub enum RenderError {
         reason: &'static str,
     },
     /// A camera string did not parse (`iso|side|top|follow|world` or `eye=x,y,z;target=x,y,z[;fov=deg]`).
-    #[error("camera `{input}`: {reason}")]
+    #[error("{input:?}: {reason}")]
     ParseCamera { input: String, reason: &'static str },
     /// Mapping the staging buffer failed.
     #[error("reading the rendered image back from the GPU: {message}")]

@@ -1,6 +1,7 @@
 //! Replay: the inputs of a recorded run (`--record`), re-applied tick by tick, reproduce its record bit
 //! for bit — whatever applied them: a script, the coring tool, a live device.
 
+use std::io::BufRead;
 use std::path::Path;
 
 use super::force_source::ForceSource;
@@ -23,6 +24,10 @@ pub enum ReplayError {
         "{file}: not a coresim record of this version (its header differs from `coresim run --record`'s)"
     )]
     Header { file: String },
+    #[error("{file}: {reason}; --replay takes a record written by `coresim run --record`")]
+    NotARecord { file: String, reason: String },
+    #[error("{file}: holds the header and no rows: there is nothing to replay")]
+    Empty { file: String },
     #[error("{file}:{line}: {reason}")]
     Row {
         file: String,
@@ -30,6 +35,10 @@ pub enum ReplayError {
         reason: String,
     },
 }
+
+/// Largest record replayed, bytes (checked before reading): 256 MiB holds about 10⁵ ticks of Rocky 8's
+/// record (100 s at 1 kHz), far more than a replay needs, and its inputs fit in memory.
+pub const MAX_REPLAY_BYTES: u64 = 256 << 20;
 
 /// The inputs of every tick of a record.
 #[derive(Clone, Debug)]
@@ -42,17 +51,36 @@ impl Replay {
     /// Reads the record at `path` for `model` (whose bodies its load points name).
     pub fn load(path: &Path, model: &Model) -> Result<Self, ReplayError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ReplayError::Io {
+        let io = |source| ReplayError::Io {
             file: file.clone(),
             source,
-        })?;
-        let mut lines = text.lines();
-        if lines.next() != Some(csv_header(model).as_str()) {
-            return Err(ReplayError::Header { file });
+        };
+        let meta = std::fs::metadata(path).map_err(io)?;
+        if !meta.is_file() {
+            return Err(ReplayError::NotARecord {
+                file: file.clone(),
+                reason: "not a regular file (a folder, FIFO or device)".into(),
+            });
+        }
+        if meta.len() > MAX_REPLAY_BYTES {
+            return Err(ReplayError::NotARecord {
+                file: file.clone(),
+                reason: format!(
+                    "{} bytes, more than the {MAX_REPLAY_BYTES} a replay reads",
+                    meta.len()
+                ),
+            });
+        }
+        let reader = std::io::BufReader::new(std::fs::File::open(path).map_err(io)?);
+        let mut lines = reader.lines();
+        let header = lines.next().transpose().map_err(io)?;
+        if header.as_deref() != Some(csv_header(model).as_str()) {
+            return Err(ReplayError::Header { file: file.clone() });
         }
         let mut ticks = Vec::new();
         let mut first_tick = 0;
         for (n, line) in lines.enumerate() {
+            let line = line.map_err(io)?;
             let row = |reason: String| ReplayError::Row {
                 file: file.clone(),
                 line: n + 2,
@@ -78,6 +106,9 @@ impl Replay {
             load_columns::parse_fields(model, &fields[inputs_at..], &mut inputs)
                 .map_err(|e| row(e.to_string()))?;
             ticks.push(inputs);
+        }
+        if ticks.is_empty() {
+            return Err(ReplayError::Empty { file: file.clone() });
         }
         Ok(Self { first_tick, ticks })
     }

@@ -9,6 +9,8 @@ pub enum ScenarioError {
         #[source]
         source: std::io::Error,
     },
+    #[error("{file}: a folder, FIFO or socket, not a file; give a RON text file")]
+    NotAFile { file: String },
     #[error("{file}: larger than {limit} bytes; a scenario is a short RON text file")]
     TooLarge { file: String, limit: u64 },
     #[error("{file}:{line}:{column}: {message}")]

@@ -35,6 +35,15 @@ use std::path::Path;
 /// such as `/dev/zero` or a wrong file is refused instead of filling memory.
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
 
+/// Is `path` a folder, FIFO or socket? Opening a FIFO with no writer blocks forever, so a file the
+/// simulator reads is checked with this first (a device such as `/dev/zero` is read up to a size limit).
+pub fn would_block(path: &Path) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    std::fs::metadata(path)
+        .map(|m| m.is_dir() || m.file_type().is_fifo() || m.file_type().is_socket())
+        .unwrap_or(false)
+}
+
 /// Reads a RON file of any kind (scenario, tool, program, trajectory) as text, at most
 /// [`MAX_FILE_BYTES`]: a device such as `/dev/zero` or a wrong file is refused, not read into memory.
 pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
@@ -44,6 +53,9 @@ pub fn read_text(path: &Path) -> Result<String, ScenarioError> {
         file: file.clone(),
         source,
     };
+    if would_block(path) {
+        return Err(ScenarioError::NotAFile { file });
+    }
     let mut bytes = Vec::new();
     std::fs::File::open(path)
         .map_err(io)?

@@ -97,6 +97,9 @@ pub fn read_csv(path: &Path, scale: f64) -> Result<Grid, DemError> {
         file: file.clone(),
         message,
     };
+    if crate::scenario::would_block(path) {
+        return Err(fail("a folder, FIFO or socket, not a file".into()));
+    }
     let mut bytes = Vec::new();
     std::fs::File::open(path)
         .and_then(|f| f.take(MAX_CSV_BYTES + 1).read_to_end(&mut bytes))
