@@ -607,14 +607,15 @@ fn a_headless_render_prints_no_driver_noise() {
 
 #[test]
 fn a_divergence_names_the_applied_force_against_the_weight() {
-    // A diverging run's hint named no cause ("check applied forces and contact stiffness").
+    // A diverging run's hint named no cause ("check applied forces and contact stiffness"). (Issue
+    // 19 bounds every applied force at 1e5 N, so the push is the bound itself, which still diverges.)
     let scenario = common::asset("rocky8_flat.ron");
     let out = coresim(&[
         "run",
         s(&scenario),
         "--duration",
         "0.2",
-        "--push=-1e9,0,0",
+        "--push=-1e5,0,0",
         "--push-start",
         "0",
     ]);
@@ -623,8 +624,8 @@ fn a_divergence_names_the_applied_force_against_the_weight() {
         &[
             "diverged",
             "likely cause",
-            "1000000000 N",
-            "4.367e6×",
+            "100000 N",
+            "436.7×",
             "228.97 N",
             "push.force_n",
         ],

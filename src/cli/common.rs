@@ -38,6 +38,24 @@ pub fn parse_vec3(flag: &str, text: &str) -> anyhow::Result<DVec3> {
     Ok(DVec3::from_array(v))
 }
 
+/// Most worker threads a command starts per CPU core: more only queue for the same cores (and 10⁸
+/// threads never start).
+pub const MAX_THREADS_PER_CORE: usize = 4;
+
+/// The `--threads` a command runs with: `given`, at least 1 and at most [`MAX_THREADS_PER_CORE`] per
+/// core of this machine, or one per core when not given.
+pub fn threads(given: Option<usize>) -> anyhow::Result<usize> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let most = MAX_THREADS_PER_CORE * cores;
+    match given {
+        None => Ok(cores),
+        Some(n) if (1..=most).contains(&n) => Ok(n),
+        Some(n) => anyhow::bail!(
+            "--threads {n}: must be 1 to {most} ({MAX_THREADS_PER_CORE} per core, {cores} cores here)"
+        ),
+    }
+}
+
 /// A progress bar on stderr, hidden when stderr is not a terminal.
 pub fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::with_draw_target(
@@ -187,9 +205,16 @@ impl ScenarioOverrides {
                     push_point("--push-at", &self.push_at, wheels)?,
                 ),
             };
+            let force = parse_vec3("--push", vector)?;
+            anyhow::ensure!(
+                force.length() <= crate::input::program::MAX_FORCE_N,
+                "--push {text:?}: magnitude {} N exceeds the bound {:e} N on every applied force",
+                crate::number::shown(force.length()),
+                crate::input::program::MAX_FORCE_N
+            );
             pushes.push(PushSpec {
                 point,
-                force_n: parse_vec3("--push", vector)?.to_array(),
+                force_n: force.to_array(),
                 start_s: self.push_start,
                 ramp_s: self.ramp,
             });

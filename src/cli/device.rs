@@ -28,6 +28,11 @@ pub fn device_source(
     } else if device.starts_with("udp:") {
         let addr = parse_device(device)?;
         let link = UdpLink::bind(addr, LinkTiming::default())?;
+        // Port 0 asks for any free port: the device driver needs to be told which.
+        let bound = link
+            .local_addr()
+            .map_or_else(|_| addr.to_string(), |a| a.to_string());
+        eprintln!("--device: listening on udp:{bound}");
         (Device::Udp(Box::new(link)), DeviceLimits::default())
     } else {
         anyhow::bail!(

@@ -32,7 +32,7 @@ pub struct Args {
     /// under the rover's weight, plus gravity's pull along a slope).
     #[arg(long, default_value_t = 10, allow_hyphen_values = true)]
     pub iterations: u32,
-    /// Worker threads (default: all cores).
+    /// Worker threads (default: all cores; at most 4 per core).
     #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<usize>,
     /// Output folder.
@@ -77,13 +77,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--iterations {}: must be 1 to {MAX_ITERATIONS}",
         args.iterations
     );
-    anyhow::ensure!(args.threads != Some(0), "--threads 0: must be at least 1");
+    let threads = super::common::threads(args.threads)?;
     let file = args.scenario.display().to_string();
     let scenario = scenario::set::load_with(&args.scenario, &args.set)?;
     let p = prepare(&scenario, &file)?;
-    let threads = args
-        .threads
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let bar = progress_bar(args.directions as u64, "searching directions");
     let top_n = search_top_n(&p)?;
     let results = polar_limit(&p, top_n, args.directions, args.iterations, threads, || {

@@ -21,7 +21,7 @@ pub struct Args {
     /// there are kept.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Worker threads (default: all cores). The output does not depend on it.
+    /// Worker threads (default: all cores; at most 4 per core). The output does not depend on it.
     #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<usize>,
     /// Compute only the I-th of N interleaved shares (1 ≤ I ≤ N), e.g. one Slurm array task;
@@ -36,11 +36,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     let plan = Plan::load(&args.plan, &args.set)?;
-    let threads = match args.threads {
-        Some(0) => anyhow::bail!("--threads 0: must be at least 1"),
-        Some(n) => n,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-    };
+    let threads = super::common::threads(args.threads)?;
     let out = args.out.clone().unwrap_or_else(|| {
         let stem = args
             .plan

@@ -11,6 +11,9 @@ use crate::experiments::slip_boundary::{BoundaryPoint, Failure, sweep};
 use crate::plot::LinePlot;
 use crate::scenario;
 
+/// Most bisection steps: 40 halvings narrow the bracket below 1e-12 of its top, past any physics.
+const MAX_ITERATIONS: u32 = 40;
+
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Scenario file (RON); its arm pose, mass and slope are kept, its friction is swept (a soil is
@@ -31,7 +34,7 @@ pub struct Args {
     /// Bisection steps per point (each halves the bracket, starting from 1.5·μ·m·g).
     #[arg(long, default_value_t = 10, allow_hyphen_values = true)]
     pub iterations: u32,
-    /// Worker threads (default: all cores).
+    /// Worker threads (default: all cores; at most 4 per core).
     #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<usize>,
     /// Output folder.
@@ -56,9 +59,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 .parse()
                 .with_context(|| format!("--mu {:?}: {m:?} is not a number", args.mu))?;
             anyhow::ensure!(
-                v.is_finite() && v > 0.0,
-                "--mu {:?}: {v} must be > 0",
-                args.mu
+                v.is_finite() && v > 0.0 && v <= crate::model::MAX_MU,
+                "--mu {:?}: {} must be in (0, {}]",
+                args.mu,
+                crate::number::shown(v),
+                crate::model::MAX_MU
             );
             Ok(v)
         })
@@ -69,11 +74,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "--direction {:?}: must be horizontal and non-zero",
         args.direction
     );
-    anyhow::ensure!(args.iterations > 0, "--iterations must be > 0");
+    anyhow::ensure!(
+        (1..=MAX_ITERATIONS).contains(&args.iterations),
+        "--iterations {}: must be 1 to {MAX_ITERATIONS}",
+        args.iterations
+    );
     let direction = direction.normalize();
-    let threads = args
-        .threads
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let threads = super::common::threads(args.threads)?;
     let bar = progress_bar(mus.len() as u64, "sweeping friction");
     let results = sweep(
         &scenario,

@@ -162,6 +162,27 @@ impl CouplingTerms {
         }
     }
 
+    /// These terms with the force they push the rover with, `k·(x_a − x) + c·v_a` for the point at
+    /// `point_m` (m, world), at most `max_n` (N): the stretch and the proxy velocity scaled down
+    /// together where it is more. The remaining `−c·v` only damps the point's own motion. The flag
+    /// says whether they were clipped.
+    pub fn clipped_to(self, max_n: f64, point_m: DVec3) -> (Self, bool) {
+        let stretch = self.anchor_m - point_m;
+        let push =
+            stretch * self.stiffness_n_per_m + self.anchor_velocity_mps * self.damping_ns_per_m;
+        let size = push.length();
+        if size <= max_n {
+            return (self, false);
+        }
+        let scale = max_n / size;
+        let clipped = Self {
+            anchor_m: point_m + stretch * scale,
+            anchor_velocity_mps: self.anchor_velocity_mps * scale,
+            ..self
+        };
+        (clipped, true)
+    }
+
     /// The explicit force on the rover, N, world, for the point at `point_m` (m) moving at
     /// `point_velocity_mps` (m/s): `k·(x_a − x) + c·(v_a − v)`.
     pub fn force(&self, point_m: DVec3, point_velocity_mps: DVec3) -> DVec3 {

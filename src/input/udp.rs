@@ -61,7 +61,8 @@ pub struct LinkCounters {
     pub short: u64,
     /// Not starting with `CSD1`.
     pub wrong_magic: u64,
-    /// Longer than the format, or carrying a non-finite number.
+    /// Longer than the format, carrying a non-finite number, or a position or velocity beyond
+    /// `wire::MAX_DEVICE_POSITION_M` / `MAX_DEVICE_SPEED_MPS`.
     pub malformed: u64,
     /// Sequence older than or equal to the newest accepted.
     pub stale: u64,
@@ -212,7 +213,9 @@ impl UdpLink {
             match DeviceDatagram::decode(&self.buffer[..len]) {
                 Err(WireError::Short(_)) => self.counters.short += 1,
                 Err(WireError::WrongMagic) => self.counters.wrong_magic += 1,
-                Err(WireError::Long(_) | WireError::NonFinite) => self.counters.malformed += 1,
+                Err(WireError::Long(_) | WireError::NonFinite | WireError::OutOfRange) => {
+                    self.counters.malformed += 1
+                }
                 Ok(d) => {
                     // After a timeout any sequence is welcome (a restarted device counts from 0).
                     let floor = self.newest.filter(|_| !self.silent || fresh);

@@ -24,7 +24,8 @@
 //! | 48 | f64 × 3 | coupled point position, m, world |
 //! | 72 | f64 × 3 | sum of ground reaction forces, N, world |
 //!
-//! A datagram of another length, with another magic, or with a non-finite number is refused.
+//! A datagram of another length, with another magic, with a non-finite number, or with a position or
+//! velocity beyond [`MAX_DEVICE_POSITION_M`] / [`MAX_DEVICE_SPEED_MPS`] is refused.
 
 use crate::math::DVec3;
 
@@ -86,7 +87,17 @@ pub enum WireError {
     Long(usize),
     #[error("datagram carries a non-finite number")]
     NonFinite,
+    #[error("datagram's position or velocity is beyond what a hand-held device reaches")]
+    OutOfRange,
 }
+
+/// Farthest a device's reported position may lie from its workspace origin, m: hand-held haptic
+/// devices reach about 0.2 m; beyond 0.5 m the number is a fault, and at the default 5× workspace
+/// scale it would stretch the coupling spring metres.
+pub const MAX_DEVICE_POSITION_M: f64 = 0.5;
+
+/// Fastest a device's reported velocity may be, m/s: a hand moves under 3 m/s.
+pub const MAX_DEVICE_SPEED_MPS: f64 = 10.0;
 
 fn put_u32(b: &mut [u8], at: usize, v: u32) {
     b[at..at + 4].copy_from_slice(&v.to_le_bytes());
@@ -151,10 +162,15 @@ impl DeviceDatagram {
             position_m: get_vec(b, 24),
             velocity_mps: get_vec(b, 48),
         };
-        if d.device_time_s.is_finite() && d.position_m.is_finite() && d.velocity_mps.is_finite() {
-            Ok(d)
-        } else {
+        if !(d.device_time_s.is_finite() && d.position_m.is_finite() && d.velocity_mps.is_finite())
+        {
             Err(WireError::NonFinite)
+        } else if d.position_m.length() > MAX_DEVICE_POSITION_M
+            || d.velocity_mps.length() > MAX_DEVICE_SPEED_MPS
+        {
+            Err(WireError::OutOfRange)
+        } else {
+            Ok(d)
         }
     }
 

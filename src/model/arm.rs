@@ -109,7 +109,12 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
         })),
         ControllerSpec::Osc(o) => {
             let preload = match (o.preload_n, &s.tool) {
-                (Some(p), _) => c.non_negative("arm.controller.preload_n", p)?,
+                (Some(p), _) => c.in_range(
+                    "arm.controller.preload_n",
+                    p,
+                    0.0,
+                    crate::corer::MAX_PRELOAD_N,
+                )?,
                 (None, Some(tool)) => tool.preload_n(),
                 (None, None) => 0.0,
             };

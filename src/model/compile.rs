@@ -8,6 +8,7 @@ use super::description::compile_description;
 use super::family::compile_family;
 use super::ik::{self, IkArm};
 use super::layout::{Layout, MAX_ARM_JOINTS};
+use super::plausibility::{MAX_KD_NMS_PER_RAD, MAX_KP_NM_PER_RAD, MAX_MU};
 use super::terrain::{Footprint, build_terrain, place_on};
 use super::validate::Checker;
 use super::{Contact, ForcePoint, Friction, Model, SoilMap, SoilRegion, TractionLaw};
@@ -67,13 +68,23 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             &format!("arm.joint_targets_deg[{i}]"),
             a.joint_targets_deg[i],
         )?;
-        c.non_negative(&format!("arm.kp_nm_per_rad[{i}]"), a.kp_nm_per_rad[i])?;
-        c.non_negative(&format!("arm.kd_nms_per_rad[{i}]"), a.kd_nms_per_rad[i])?;
+        c.in_range(
+            &format!("arm.kp_nm_per_rad[{i}]"),
+            a.kp_nm_per_rad[i],
+            0.0,
+            MAX_KP_NM_PER_RAD,
+        )?;
+        c.in_range(
+            &format!("arm.kd_nms_per_rad[{i}]"),
+            a.kd_nms_per_rad[i],
+            0.0,
+            MAX_KD_NMS_PER_RAD,
+        )?;
         c.positive(&format!("arm.torque_limit_nm[{i}]"), a.torque_limit_nm[i])?;
     }
 
     let f = &s.friction;
-    c.non_negative("friction.static_mu", f.static_mu)?;
+    c.in_range("friction.static_mu", f.static_mu, 0.0, MAX_MU)?;
     c.in_range("friction.dynamic_mu", f.dynamic_mu, 0.0, f.static_mu)?;
     c.non_negative("friction.viscous_ns_per_m", f.viscous_ns_per_m)?;
     c.positive("friction.grip_n_per_m", f.grip_n_per_m)?;

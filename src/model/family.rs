@@ -10,6 +10,7 @@
 
 use super::layout::{ArmJoints, Layout, MAX_ARM_JOINTS, MIN_ARM_JOINTS};
 use super::mass_props::MassProps;
+use super::plausibility::MAX_ROVER_LENGTH_M;
 use super::validate::Checker;
 use super::{Body, BodyRole, ToolBody, VisualShape, Wheel};
 use crate::dynamics::{DynBody, Tree};
@@ -62,15 +63,35 @@ pub fn compile_family(
     c.positive("rover.wheel_radius_m", r.wheel_radius_m)?;
     c.positive("rover.wheel_width_m", r.wheel_width_m)?;
     c.positive("rover.wheel_mass_kg", r.wheel_mass_kg)?;
-    c.positive("rover.wheel_spacing_m", r.wheel_spacing_m)?;
-    c.positive("rover.track_half_m", r.track_half_m)?;
+    c.positive_at_most(
+        "rover.wheel_spacing_m",
+        r.wheel_spacing_m,
+        MAX_ROVER_LENGTH_M,
+    )?;
+    c.positive_at_most("rover.track_half_m", r.track_half_m, MAX_ROVER_LENGTH_M)?;
     c.positive("rover.rocker_mass_kg", r.rocker_mass_kg)?;
     c.positive("rover.bogie_mass_kg", r.bogie_mass_kg)?;
-    c.positive("rover.rocker_pivot_height_m", r.rocker_pivot_height_m)?;
-    c.positive("rover.bogie_pivot_height_m", r.bogie_pivot_height_m)?;
-    c.positive("rover.chassis_height_m", r.chassis_height_m)?;
+    c.positive_at_most(
+        "rover.rocker_pivot_height_m",
+        r.rocker_pivot_height_m,
+        MAX_ROVER_LENGTH_M,
+    )?;
+    c.positive_at_most(
+        "rover.bogie_pivot_height_m",
+        r.bogie_pivot_height_m,
+        MAX_ROVER_LENGTH_M,
+    )?;
+    c.positive_at_most(
+        "rover.chassis_height_m",
+        r.chassis_height_m,
+        MAX_ROVER_LENGTH_M,
+    )?;
     for (i, v) in r.chassis_size_m.iter().enumerate() {
-        c.positive(&format!("rover.chassis_size_m[{i}]"), *v)?;
+        c.positive_at_most(
+            &format!("rover.chassis_size_m[{i}]"),
+            *v,
+            MAX_ROVER_LENGTH_M,
+        )?;
     }
     if r.track_half_m <= 0.5 * r.wheel_width_m + 0.025 {
         return Err(c.custom(
@@ -99,9 +120,9 @@ pub fn compile_family(
         } else {
             "arm.tool".to_string()
         };
-        c.positive(&format!("{name}.length_m"), l.length_m)?;
+        c.positive_at_most(&format!("{name}.length_m"), l.length_m, MAX_ROVER_LENGTH_M)?;
         c.positive(&format!("{name}.mass_kg"), l.mass_kg)?;
-        c.positive(&format!("{name}.radius_m"), l.radius_m)?;
+        c.positive_at_most(&format!("{name}.radius_m"), l.radius_m, MAX_ROVER_LENGTH_M)?;
     }
     let chassis_mass = r.total_mass_kg - family_non_chassis_mass_kg(r, a);
     if chassis_mass <= 0.0 {

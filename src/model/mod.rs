@@ -22,6 +22,7 @@ pub use layout::Layout;
 
 pub use family::wheel_names as family_wheel_names;
 pub use limits::Limits;
+pub use plausibility::MAX_MU;
 pub use rock::{Rock, RockShape, RockTouch};
 pub use soil_map::{SoilMap, SoilRegion};
 pub use terrain::{Surface, Terrain};

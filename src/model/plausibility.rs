@@ -13,6 +13,9 @@
 //! | `rover.wheel_radius_m` | in [[`MIN_WHEEL_RADIUS_M`], [`MAX_WHEEL_RADIUS_M`]] | planetary rover wheels |
 //! | `contact.stiffness_n_per_m` | static sinkage ≤ [`MAX_SINKAGE_FRACTION`] · wheel radius | a point spring, not a buried wheel |
 //! | `arm.joint_targets_deg[i]` | in [−[`MAX_JOINT_TARGET_DEG`], [`MAX_JOINT_TARGET_DEG`]] | one turn covers every pose |
+//! | `friction.static_mu`, `sweep --mu` | ≤ [`MAX_MU`] | no ground grips ten times its load |
+//! | `arm.kp_nm_per_rad[i]`, `arm.kd_nms_per_rad[i]` | ≤ [`MAX_KP_NM_PER_RAD`], [`MAX_KD_NMS_PER_RAD`] | far above any servo the tick integrates on the arm's light links |
+//! | the family's lengths (`rover.wheel_spacing_m`, `track_half_m`, pivot and chassis heights, `chassis_size_m`, `arm.links[i]` and `arm.tool` lengths and radii) | ≤ [`MAX_ROVER_LENGTH_M`] | a rover, not a building |
 //!
 //! The coring tool's own bounds (rpm, sub-steps, mount stability) are in `corer::validate`.
 
@@ -49,6 +52,22 @@ pub const MAX_SINKAGE_FRACTION: f64 = 0.25;
 
 /// Largest joint set-point magnitude, degrees: one turn either way reaches every pose.
 pub const MAX_JOINT_TARGET_DEG: f64 = 180.0;
+
+/// Largest friction coefficient μ, static or dynamic, dimensionless (Mars soils ≈ 0.4–0.8; rubber on
+/// dry rock ≈ 1).
+pub const MAX_MU: f64 = 10.0;
+
+/// Largest proportional gain of an arm joint, N·m/rad: 125× Rocky 8's stiffest (8000). Above it a
+/// 1 ms tick cannot integrate the servo on any of the arm's links.
+pub const MAX_KP_NM_PER_RAD: f64 = 1.0e6;
+
+/// Largest derivative gain of an arm joint, N·m·s/rad: 625× Rocky 8's largest (160).
+pub const MAX_KD_NMS_PER_RAD: f64 = 1.0e5;
+
+/// Longest length of the rocker-bogie family (wheel spacing, half-track, pivot and chassis heights,
+/// chassis sides, arm link and tool lengths and radii), m: Rocky 8's are under 0.6 m, Curiosity's
+/// under 3 m.
+pub const MAX_ROVER_LENGTH_M: f64 = 5.0;
 
 /// Ticks in `duration_s` at `tick_rate_hz`, refusing a run longer than [`MAX_DURATION_S`] or shorter
 /// than one tick. `Err` holds the reason, for the caller to attach to its field or argument.

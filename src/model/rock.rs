@@ -30,6 +30,9 @@ pub struct RockTouch {
     pub normal: DVec3,
 }
 
+/// Deepest the tool tip may start inside the rock, m: on the face, within a millimetre.
+pub const MAX_START_DEPTH_M: f64 = 1e-3;
+
 /// The rock body and its contact law.
 #[derive(Clone, Debug)]
 pub struct Rock {
@@ -93,7 +96,8 @@ impl Rock {
             }
         };
         if let RockShape::Terrain(_) = shape {
-            return Ok(Self::with_law(shape, Pose::IDENTITY, spec));
+            let rock = Self::with_law(shape, Pose::IDENTITY, spec);
+            return rock.tip_outside(c, terrain, tip, "rock.shape");
         }
         let (point, normal) = match &spec.placement {
             RockPlacementSpec::AtToolTip => (tip, -axis),
@@ -118,7 +122,31 @@ impl Rock {
             }
         };
         let pose = Pose::new(point, DQuat::from_rotation_arc(DVec3::X, -normal));
-        Ok(Self::with_law(shape, pose, spec))
+        Self::with_law(shape, pose, spec).tip_outside(c, terrain, tip, "rock.placement")
+    }
+
+    /// The rock, if the tool tip starts outside it or on its surface (within
+    /// [`MAX_START_DEPTH_M`]); a tip starting deeper would be thrown out by the contact spring in one
+    /// tick, flinging the rover. `field` is the one that placed the rock.
+    fn tip_outside(
+        self,
+        c: &Checker,
+        terrain: &Terrain,
+        tip: DVec3,
+        field: &str,
+    ) -> Result<Self, ScenarioError> {
+        match self.touch(terrain, tip) {
+            Some(t) if t.depth_m > MAX_START_DEPTH_M => Err(c.custom(
+                field,
+                format!("tool tip {:.4} m inside", t.depth_m),
+                &format!(
+                    "the tool tip must start outside the rock or on its face (at most {} m \
+                     in); place the face at or beyond the tip",
+                    crate::number::shown(MAX_START_DEPTH_M)
+                ),
+            )),
+            _ => Ok(self),
+        }
     }
 
     fn with_law(shape: RockShape, pose: Pose, spec: &RockSpec) -> Self {

@@ -43,6 +43,20 @@ impl Checker<'_> {
         }
     }
 
+    /// `v` in `(0, hi]`.
+    pub fn positive_at_most(&self, field: &str, v: f64, hi: f64) -> Result<f64, ScenarioError> {
+        self.finite(field, v)?;
+        if v > 0.0 && v <= hi {
+            Ok(v)
+        } else {
+            Err(self.fail(
+                field,
+                v,
+                &format!("must be in (0, {}]", crate::number::shown(hi)),
+            ))
+        }
+    }
+
     pub fn in_range(&self, field: &str, v: f64, lo: f64, hi: f64) -> Result<f64, ScenarioError> {
         self.finite(field, v)?;
         if (lo..=hi).contains(&v) {

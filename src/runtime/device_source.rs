@@ -46,9 +46,19 @@ pub struct DeviceReport {
     pub rover_force_at_peak_n: [f64; 3],
     /// Ticks whose device force was clipped to the device's limit.
     pub saturated_ticks: u64,
+    /// Ticks whose coupling push on the rover was clipped to [`MAX_COUPLING_N_PER_KG`] times the
+    /// rover's mass (a device reporting a far-off handle cannot fling the rover). The clip holds at the
+    /// tick's start; the implicit step adds what the point moves within the tick (≈ 10 % in a 5 m
+    /// stretch of Rocky 8's tool tip).
+    pub rover_clipped_ticks: u64,
     /// The UDP link's datagram counts (null for a scripted device).
     pub link: Option<LinkCounters>,
 }
+
+/// Largest force the coupling pushes the rover with, per kg of rover, N/kg: 10 N/kg is about the
+/// rover's Earth weight (Rocky 8: 620 N, 2.7× its Mars weight), far past what wheels hold, short of
+/// what flings it.
+pub const MAX_COUPLING_N_PER_KG: f64 = 10.0;
 
 /// The device, its coupling and the rover point it pulls, as a force source.
 pub struct DeviceSource {
@@ -163,6 +173,8 @@ impl ForceSource for DeviceSource {
             Some(state) => self.coupling.update(time_s, &state, point_m),
             None => CouplingTerms::INACTIVE,
         };
+        let (terms, clipped) = terms.clipped_to(MAX_COUPLING_N_PER_KG * model.mass_kg(), point_m);
+        self.local.rover_clipped_ticks += u64::from(clipped);
         self.coupled = terms.stiffness_n_per_m > 0.0 || terms.damping_ns_per_m > 0.0;
         if !self.coupled {
             return Ok(());

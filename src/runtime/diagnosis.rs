@@ -36,12 +36,21 @@ pub fn likely_cause(model: &Model, state: &State) -> String {
         .map(|a| magnitude(a.wrench.force))
         .sum();
     let weight = model.weight_n();
+    let coupled: f64 = s.spring_forces.iter().map(|f| magnitude(*f)).sum();
+    if applied > FORCE_TO_WEIGHT * weight && coupled >= 0.5 * applied {
+        return format!(
+            "the device coupling's force on the rover, {} N, is {}× the rover's weight m·g = {weight:.2} \
+             N: lower the coupling's `stiffness_n_per_m` or `workspace_scale` (--coupling)",
+            shown(coupled),
+            shown((coupled / weight * 10.0).round() / 10.0)
+        );
+    }
     if applied > FORCE_TO_WEIGHT * weight {
         return format!(
             "the applied force, {} N, is {}× the rover's weight m·g = {weight:.2} N: lower `push.force_n` \
              (--push) or the tool's `preload_n`",
             shown(applied),
-            shown(applied / weight)
+            shown((applied / weight * 10.0).round() / 10.0)
         );
     }
     let share_kg = model.mass_kg() / model.wheels.len() as f64;

@@ -10,6 +10,7 @@
 
 use std::fmt::Write as _;
 
+use crate::input::program::{MAX_FORCE_N, MAX_OFFSET_M, MAX_TORQUE_NM};
 use crate::math::DVec3;
 use crate::model::{ForcePoint, Model};
 use crate::sim::{ExternalLoad, Inputs, LoadError, MAX_APPLIED, MAX_SPRINGS, Spring};
@@ -72,9 +73,13 @@ pub fn parse_point(model: &Model, text: &str) -> Option<ForcePoint> {
         "body" => {
             let name = parts.next()?;
             let body = model.bodies.iter().position(|b| b.name == name)?;
-            let mut v = [0.0; 3];
+            let mut v = [0.0_f64; 3];
             for x in &mut v {
                 *x = parts.next()?.parse().ok()?;
+            }
+            // A NaN or absurd offset is not a point on the body (`input::program::MAX_OFFSET_M`).
+            if !v.iter().all(|x| x.abs() <= MAX_OFFSET_M) {
+                return None;
             }
             ForcePoint::Body {
                 body,
@@ -158,10 +163,24 @@ pub fn parse_fields(model: &Model, fields: &[&str], inputs: &mut Inputs) -> Resu
             continue;
         }
         let point = parse_point(model, fields[i]).ok_or_else(|| bad(i, "not a load point"))?;
+        let force = vec3(i + 1)?;
+        let torque = vec3(i + 4)?;
+        if !(force.length() <= MAX_FORCE_N) {
+            return Err(bad(
+                i + 1,
+                "a force beyond 1e5 N (the bound on every applied force)",
+            ));
+        }
+        if !(torque.length() <= MAX_TORQUE_NM) {
+            return Err(bad(
+                i + 4,
+                "a torque beyond 1e4 N·m (the bound on every applied torque)",
+            ));
+        }
         inputs.push(ExternalLoad {
             point,
-            force: vec3(i + 1)?,
-            torque: vec3(i + 4)?,
+            force,
+            torque,
         })?;
     }
     for slot in 0..MAX_SPRINGS {

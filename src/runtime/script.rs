@@ -7,7 +7,7 @@ use super::program_source::ProgramSource;
 use super::tool_source::ToolSource;
 use crate::corer::{ToolParamError, ToolSpec};
 use crate::input::program::LoadPoint;
-use crate::input::program::{PointNames, Program, body_names, compile_loads};
+use crate::input::program::{MAX_FORCE_N, PointNames, Program, body_names, compile_loads};
 use crate::math::DVec3;
 use crate::model::{Checker, ForcePoint, Model, force_point};
 use crate::scenario::{PushSpec, Scenario, ScenarioError};
@@ -126,6 +126,17 @@ impl RunScript {
 fn compile_push(c: &Checker, model: &Model, p: &PushSpec) -> Result<Push, ScenarioError> {
     for (i, v) in p.force_n.iter().enumerate() {
         c.finite(&format!("push.force_n[{i}]"), *v)?;
+    }
+    let force = DVec3::from_array(p.force_n);
+    if force.length() > MAX_FORCE_N {
+        return Err(c.custom(
+            "push.force_n",
+            format!("{:?}", p.force_n.map(crate::number::shown)),
+            &format!(
+                "magnitude {} N exceeds the bound {MAX_FORCE_N:e} N (the bound on every applied force)",
+                crate::number::shown(force.length())
+            ),
+        ));
     }
     Ok(Push {
         point: force_point(c, &model.layout, "push.point", &p.point)?,

@@ -308,8 +308,12 @@ impl std::fmt::Display for Summary {
         if let Some(d) = &self.device {
             writeln!(
                 f,
-                "  device: coupled {} ticks; peak force on the rover {:.2} N, on the device {:.2} N ({} ticks at its limit)",
-                d.coupled_ticks, d.peak_rover_force_n, d.peak_device_force_n, d.saturated_ticks
+                "  device: coupled {} ticks; peak force on the rover {:.2} N ({} ticks clipped to its bound), on the device {:.2} N ({} ticks at its limit)",
+                d.coupled_ticks,
+                d.peak_rover_force_n,
+                d.rover_clipped_ticks,
+                d.peak_device_force_n,
+                d.saturated_ticks
             )?;
             if let Some(l) = &d.link {
                 writeln!(

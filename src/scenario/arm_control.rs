@@ -26,8 +26,8 @@ pub struct OscSpec {
     pub axis_hz: f64,
     /// Damping ratio of the tool-axis direction task, dimensionless.
     pub axis_damping_ratio: f64,
-    /// Preload the arm pushes the rock with along the tool axis, N; `None`: the tool's preload (0 with
-    /// no tool). Only used when the scenario has a rock.
+    /// Preload the arm pushes the rock with along the tool axis, N, in [0, 1e4] (`corer::MAX_PRELOAD_N`);
+    /// `None`: the tool's preload (0 with no tool). Only used when the scenario has a rock.
     pub preload_n: Option<f64>,
     /// Damping along the tool axis while force-controlled, N·s/m: sets the approach speed
     /// (preload / damping) and damps the force loop.

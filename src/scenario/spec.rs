@@ -134,21 +134,21 @@ pub struct RoverSpec {
     /// Mass of one wheel with its drive and steering motors, kg.
     pub wheel_mass_kg: f64,
     /// Distance from the rover's middle (the middle wheels, on six) to the front and to the rear
-    /// wheels, m.
+    /// wheels, m; in (0, 5] (`model::plausibility::MAX_ROVER_LENGTH_M`, as every family length).
     pub wheel_spacing_m: f64,
-    /// Lateral distance from the rover centre line to each wheel's mid-plane, m.
+    /// Lateral distance from the rover centre line to each wheel's mid-plane, m; in (0, 5].
     pub track_half_m: f64,
     /// Mass of one rocker, kg.
     pub rocker_mass_kg: f64,
     /// Mass of one bogie, kg (six wheels only).
     pub bogie_mass_kg: f64,
-    /// Height of the rocker pivots (on the chassis sides) above ground, m.
+    /// Height of the rocker pivots (on the chassis sides) above ground, m; in (0, 5].
     pub rocker_pivot_height_m: f64,
-    /// Height of the bogie pivots above ground, m (six wheels only).
+    /// Height of the bogie pivots above ground, m (six wheels only); in (0, 5].
     pub bogie_pivot_height_m: f64,
-    /// Chassis box size (length, width, height), m.
+    /// Chassis box size (length, width, height), m; each in (0, 5].
     pub chassis_size_m: [f64; 3],
-    /// Height of the chassis centre above ground, m.
+    /// Height of the chassis centre above ground, m; in (0, 5].
     pub chassis_height_m: f64,
 }
 
@@ -177,11 +177,11 @@ impl Default for RoverSpec {
 #[derive(Clone, Copy, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LinkSpec {
-    /// Length from this joint to the next, m.
+    /// Length from this joint to the next, m; in (0, 5].
     pub length_m: f64,
     /// Mass, kg.
     pub mass_kg: f64,
-    /// Radius used for inertia and drawing, m.
+    /// Radius used for inertia and drawing, m; in (0, 5].
     pub radius_m: f64,
 }
 
@@ -202,10 +202,10 @@ pub struct ArmSpec {
     /// Joint set-points, degrees.
     #[serde(deserialize_with = "super::list::list")]
     pub joint_targets_deg: Vec<f64>,
-    /// Proportional gains, N·m/rad. Defaults keep a 155 N preload at full reach within ≈ 1 cm.
+    /// Proportional gains, N·m/rad, each in [0, 1e6] (`model::plausibility::MAX_KP_NM_PER_RAD`). Defaults keep a 155 N preload at full reach within ≈ 1 cm.
     #[serde(deserialize_with = "super::list::list")]
     pub kp_nm_per_rad: Vec<f64>,
-    /// Derivative gains, N·m·s/rad. Defaults damp each joint at a ratio of ≈ 0.6 for the arm's inertia.
+    /// Derivative gains, N·m·s/rad, each in [0, 1e5] (`MAX_KD_NMS_PER_RAD`). Defaults damp each joint at a ratio of ≈ 0.6 for the arm's inertia.
     #[serde(deserialize_with = "super::list::list")]
     pub kd_nms_per_rad: Vec<f64>,
     /// Actuator torque limits, N·m (symmetric). Defaults hold a 155 N preload at full reach.
@@ -251,7 +251,8 @@ impl Default for ArmSpec {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FrictionSpec {
-    /// Static (break-away) coefficient: sticking holds while |F_t| ≤ μ_s·N. Dimensionless.
+    /// Static (break-away) coefficient: sticking holds while |F_t| ≤ μ_s·N. Dimensionless, in
+    /// [0, 10] (`model::plausibility::MAX_MU`).
     pub static_mu: f64,
     /// Dynamic (sliding) coefficient: a sliding contact carries μ_d·N. Dimensionless, ≤ static_mu.
     pub dynamic_mu: f64,
@@ -310,7 +311,8 @@ pub enum PointSpec {
 #[serde(deny_unknown_fields)]
 pub struct PushSpec {
     pub point: PointSpec,
-    /// Final force, N, world frame.
+    /// Final force, N, world frame; magnitude at most 1e5 N (`input::program::MAX_FORCE_N`, the bound on
+    /// every applied force).
     pub force_n: [f64; 3],
     /// Start time, s.
     #[serde(default)]

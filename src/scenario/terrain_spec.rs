@@ -16,7 +16,7 @@ pub struct TerrainSpec {
     /// The ground's shape: `Plane` (infinite, through the origin) or `HeightField((...))`.
     pub surface: SurfaceSpec,
     /// Convex rocks lying on the ground; each wheel rests on whichever of ground and rocks it sinks
-    /// into deepest.
+    /// into deepest. At most 32 (`model::terrain::MAX_ROCKS`).
     pub rocks: Vec<TerrainRockSpec>,
     /// Soil by region: each wheel's traction uses the first region whose polygon holds its contact
     /// point, and the scenario's `soil` (or the Coulomb `friction`) elsewhere.
@@ -103,7 +103,7 @@ pub struct GeneratedSpec {
     /// Spectral exponent β: the amplitude of a wave of length λ goes as λ^β (β = 1: a self-similar
     /// surface, slopes equal at every scale), dimensionless.
     pub spectral_exponent: f64,
-    /// Bowl-shaped craters with a raised rim.
+    /// Bowl-shaped craters with a raised rim; at most 64 (`model::terrain::MAX_CRATERS`).
     pub craters: Vec<CraterSpec>,
     /// Seed of the roughness's random phases and directions.
     pub seed: u64,

@@ -11,6 +11,7 @@ use super::rock::Rock;
 use super::{Surface, Terrain, downhill_of, plane_axes};
 use crate::math::{DMat3, DQuat, DVec2, DVec3, Pose};
 use crate::model::validate::Checker;
+use crate::number::shown;
 use crate::scenario::{
     DemSource, GeneratedSpec, HeightFieldSpec, Scenario, ScenarioError, SurfaceSpec,
     TerrainRockShape,
@@ -34,6 +35,13 @@ pub fn build_terrain(s: &Scenario, c: &Checker) -> Result<Terrain, ScenarioError
             ));
         }
         terrain.surface = Surface::Height(Arc::new(height_map(s, h, c)?));
+    }
+    if t.rocks.len() > MAX_ROCKS {
+        return Err(c.custom(
+            "terrain.rocks",
+            format!("{} rocks", t.rocks.len()),
+            &format!("at most {MAX_ROCKS}: every wheel tests every rock each tick"),
+        ));
     }
     for (i, r) in t.rocks.iter().enumerate() {
         terrain.rocks.push(rock(&terrain, r, i, c)?);
@@ -81,8 +89,15 @@ fn height_map(s: &Scenario, h: &HeightFieldSpec, c: &Checker) -> Result<HeightMa
         }
     };
     check_finite(&grid, c)?;
+    check_slopes(&grid, h.cell_m, c)?;
     Ok(HeightMap::new(&grid, h.cell_m, center))
 }
+
+/// Most rocks on the ground (`terrain.rocks`): every wheel's contact tests each rock every tick.
+pub const MAX_ROCKS: usize = 32;
+
+/// Most craters of a generated surface: each is summed into every cell (1000 took 43 s to set up).
+pub const MAX_CRATERS: usize = 64;
 
 fn check_generated(g: &GeneratedSpec, c: &Checker) -> Result<(), ScenarioError> {
     const FIELD: &str = "terrain.surface.HeightField.source.Generated";
@@ -114,6 +129,13 @@ fn check_generated(g: &GeneratedSpec, c: &Checker) -> Result<(), ScenarioError> 
         -4.0,
         4.0,
     )?;
+    if g.craters.len() > MAX_CRATERS {
+        return Err(c.custom(
+            &format!("{FIELD}.craters"),
+            format!("{} craters", g.craters.len()),
+            &format!("at most {MAX_CRATERS}: each one is summed into every cell of the grid"),
+        ));
+    }
     for (i, k) in g.craters.iter().enumerate() {
         c.finite(&format!("{FIELD}.craters[{i}].center_m[0]"), k.center_m[0])?;
         c.finite(&format!("{FIELD}.craters[{i}].center_m[1]"), k.center_m[1])?;
@@ -136,6 +158,40 @@ fn check_finite(g: &Grid, c: &Checker) -> Result<(), ScenarioError> {
             ),
         )),
     }
+}
+
+/// Steepest ground between two neighbouring samples of a heightfield, degrees: as a plane's
+/// `terrain.slope_deg`, beyond it no rover stands and the wheel contacts mean nothing.
+pub const MAX_HEIGHTFIELD_SLOPE_DEG: f64 = 60.0;
+
+/// Refuses a heightfield steeper than [`MAX_HEIGHTFIELD_SLOPE_DEG`] between neighbouring samples.
+fn check_slopes(g: &Grid, cell_m: f64, c: &Checker) -> Result<(), ScenarioError> {
+    let most = MAX_HEIGHTFIELD_SLOPE_DEG.to_radians().tan() * cell_m;
+    let at = |ix: usize, iy: usize| g.heights_m[ix + iy * g.nx];
+    for iy in 0..g.ny {
+        for ix in 0..g.nx {
+            let neighbours = [(ix + 1, iy), (ix, iy + 1)];
+            for (jx, jy) in neighbours
+                .into_iter()
+                .filter(|&(x, y)| x < g.nx && y < g.ny)
+            {
+                let rise = (at(jx, jy) - at(ix, iy)).abs();
+                if rise > most {
+                    return Err(c.custom(
+                        "terrain.surface.HeightField",
+                        format!("{} m rise over cell_m = {} m", shown(rise), shown(cell_m)),
+                        &format!(
+                            "between samples ({ix}, {iy}) and ({jx}, {jy}) the ground slopes {:.1}°, \
+                             steeper than the {MAX_HEIGHTFIELD_SLOPE_DEG}° a plane may tilt; lower the \
+                             height scale or raise cell_m",
+                            (rise / cell_m).atan().to_degrees()
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 fn rock(

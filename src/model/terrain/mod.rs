@@ -10,7 +10,7 @@ mod generate;
 mod heightmap;
 mod rock;
 
-pub use build::{Footprint, build_terrain, place_on};
+pub use build::{Footprint, MAX_CRATERS, MAX_ROCKS, build_terrain, place_on};
 pub use heightmap::{Grid, HeightMap, SurfacePoint};
 pub use rock::{Rock, RockPlane};
 

@@ -3,6 +3,7 @@
 
 use super::table::POSITIVE;
 use super::{Bounds, Rows};
+use crate::model::plausibility::MAX_ROVER_LENGTH_M;
 use crate::scenario::{ArmSpec, ControllerSpec, LinkSpec, OscSpec};
 
 pub(super) fn arm(r: &mut Rows, a: &ArmSpec) {
@@ -18,13 +19,13 @@ pub(super) fn arm(r: &mut Rows, a: &ArmSpec) {
             "[{}]",
             a.links.iter().map(link).collect::<Vec<_>>().join(", ")
         ),
-        Bounds::note("3 to 7 links; each length_m, mass_kg, radius_m > 0"),
+        Bounds::note("3 to 7 links; each length_m, radius_m in (0, 5]; mass_kg > 0"),
         "link after each joint (m, kg, m): yaw turret, pitches, roll flange",
     );
     r.row(
         "tool",
         link(&a.tool),
-        Bounds::note("each > 0"),
+        Bounds::note("length_m, radius_m in (0, 5]; mass_kg > 0"),
         "the coring tool body along the tool axis (m, kg, m)",
     );
     // A link has no defaults: its fields are set one by one only where the text has the link.
@@ -33,7 +34,7 @@ pub(super) fn arm(r: &mut Rows, a: &ArmSpec) {
             r.value(
                 "length_m",
                 &a.tool.length_m,
-                POSITIVE,
+                POSITIVE.at_most(MAX_ROVER_LENGTH_M),
                 "coring tool body length along the tool axis",
             );
             r.value(
@@ -45,7 +46,7 @@ pub(super) fn arm(r: &mut Rows, a: &ArmSpec) {
             r.value(
                 "radius_m",
                 &a.tool.radius_m,
-                POSITIVE,
+                POSITIVE.at_most(MAX_ROVER_LENGTH_M),
                 "coring tool body radius (inertia, drawing)",
             );
         });
@@ -59,13 +60,13 @@ pub(super) fn arm(r: &mut Rows, a: &ArmSpec) {
     r.value(
         "kp_nm_per_rad",
         &a.kp_nm_per_rad,
-        Bounds::note("one per link; each >= 0"),
+        Bounds::note("one per link; each in [0, 1e6]"),
         "proportional gains",
     );
     r.value(
         "kd_nms_per_rad",
         &a.kd_nms_per_rad,
-        Bounds::note("one per link; each >= 0"),
+        Bounds::note("one per link; each in [0, 1e5]"),
         "derivative gains",
     );
     r.value(
@@ -134,7 +135,7 @@ fn osc(r: &mut Rows, o: &OscSpec) {
     r.value(
         "preload_n",
         &o.preload_n,
-        Bounds::note("Some(x): x >= 0"),
+        Bounds::note("Some(x): x in [0, 10000]"),
         "preload pushed along the tool axis (None: the tool's); with a rock only",
     );
     r.value(

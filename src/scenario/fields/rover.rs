@@ -2,7 +2,9 @@
 
 use super::table::POSITIVE;
 use super::{Bounds, Rows};
-use crate::model::plausibility::{MAX_TOTAL_MASS_KG, MAX_WHEEL_RADIUS_M, MIN_WHEEL_RADIUS_M};
+use crate::model::plausibility::{
+    MAX_ROVER_LENGTH_M, MAX_TOTAL_MASS_KG, MAX_WHEEL_RADIUS_M, MIN_WHEEL_RADIUS_M,
+};
 use crate::scenario::{Rover, RoverSpec};
 
 pub(super) fn rover(r: &mut Rows, rover: &Rover) {
@@ -77,13 +79,15 @@ fn family(r: &mut Rows, f: &RoverSpec) {
     r.value(
         "wheel_spacing_m",
         &f.wheel_spacing_m,
-        POSITIVE,
+        POSITIVE.at_most(MAX_ROVER_LENGTH_M),
         "from the rover's middle to the front and to the rear wheels",
     );
     r.value(
         "track_half_m",
         &f.track_half_m,
-        POSITIVE.and("more than wheel_width_m/2 + 0.025 (room for the rocker)"),
+        POSITIVE
+            .at_most(MAX_ROVER_LENGTH_M)
+            .and("more than wheel_width_m/2 + 0.025 (room for the rocker)"),
         "from the centre line to each wheel's mid-plane",
     );
     r.value("rocker_mass_kg", &f.rocker_mass_kg, POSITIVE, "one rocker");
@@ -96,25 +100,25 @@ fn family(r: &mut Rows, f: &RoverSpec) {
     r.value(
         "rocker_pivot_height_m",
         &f.rocker_pivot_height_m,
-        POSITIVE,
+        POSITIVE.at_most(MAX_ROVER_LENGTH_M),
         "rocker pivots above ground",
     );
     r.value(
         "bogie_pivot_height_m",
         &f.bogie_pivot_height_m,
-        POSITIVE,
+        POSITIVE.at_most(MAX_ROVER_LENGTH_M),
         "bogie pivots above ground (six wheels only)",
     );
     r.value(
         "chassis_size_m",
         &f.chassis_size_m,
-        Bounds::note("each > 0"),
+        Bounds::note("each in (0, 5]"),
         "chassis box (length, width, height)",
     );
     r.value(
         "chassis_height_m",
         &f.chassis_height_m,
-        POSITIVE,
+        POSITIVE.at_most(MAX_ROVER_LENGTH_M),
         "chassis centre above ground",
     );
 }

@@ -5,7 +5,7 @@
 use super::arm::arm;
 use super::rover::rover;
 use super::{Bounds, Rows};
-use crate::model::plausibility::{MAX_DURATION_S, MAX_GRAVITY_MPS2, MAX_TICK_RATE_HZ};
+use crate::model::plausibility::{MAX_DURATION_S, MAX_GRAVITY_MPS2, MAX_MU, MAX_TICK_RATE_HZ};
 use crate::scenario::{ContactSpec, FrictionSpec, LimitsSpec, PushSpec, Scenario, TerrainSpec};
 
 pub(super) const POSITIVE: Bounds = Bounds::positive();
@@ -151,7 +151,13 @@ fn terrain(r: &mut Rows, t: &TerrainSpec) {
         "Plane",
         "the ground's shape: Plane or HeightField((source: .., cell_m: ..))",
     );
-    r.text("rocks", "[]", "convex rocks lying on the ground");
+    let rocks = r.in_text("rocks").unwrap_or("[]").to_string();
+    r.row(
+        "rocks",
+        super::one_line(&rocks),
+        Bounds::note("at most 32"),
+        "convex rocks lying on the ground",
+    );
     r.text(
         "soil_regions",
         "[]",
@@ -163,7 +169,7 @@ fn friction(r: &mut Rows, f: &FrictionSpec) {
     r.value(
         "static_mu",
         &f.static_mu,
-        NON_NEGATIVE,
+        Bounds::within(0.0, MAX_MU),
         "static (break-away) coefficient",
     );
     r.value(
@@ -216,7 +222,7 @@ fn push(r: &mut Rows, p: &PushSpec) {
     r.value(
         "force_n",
         &p.force_n,
-        Bounds::NONE,
+        Bounds::note("magnitude <= 1e5 N"),
         "final force, world frame",
     );
     r.value("start_s", &p.start_s, NON_NEGATIVE, "when the ramp starts");
