@@ -176,9 +176,11 @@ fn spawn_long_run(record: &Path, summary: &Path) -> Child {
 }
 
 #[test]
-fn a_killed_run_leaves_no_finished_looking_record_and_no_older_summary() {
+fn a_killed_run_leaves_the_previous_record_and_summary_whole_and_its_rows_in_the_partial() {
     // Killing a run (SIGKILL) left a CSV ending in a torn row beside the summary JSON of an *earlier*
-    // run at the same path.
+    // run at the same path. Issue 19: the stale-output rule then removed the previous record and
+    // summary when a run started, so after a SIGKILL nothing of the last good run survived; now the
+    // new outputs replace them only when the run ends.
     let dir = common::scratch("rel_sigkill");
     let (record, summary) = (dir.join("run.csv"), dir.join("summary.json"));
     let scenario = common::asset("rocky8_flat.ron");
@@ -194,19 +196,25 @@ fn a_killed_run_leaves_no_finished_looking_record_and_no_older_summary() {
     ]);
     assert!(earlier.status.success(), "{}", stderr(&earlier));
     assert!(record.exists() && summary.exists());
+    let (last_record, last_summary) = (
+        std::fs::read(&record).unwrap(),
+        std::fs::read(&summary).unwrap(),
+    );
 
     let mut child = spawn_long_run(&record, &summary);
     let partial = dir.join("run.csv.partial");
     wait_for_rows(&partial, Some(&mut child));
     child.kill().unwrap();
     child.wait().unwrap();
-    assert!(
-        !summary.exists(),
-        "the earlier run's summary was removed at start"
+    assert_eq!(
+        std::fs::read(&summary).unwrap(),
+        last_summary,
+        "the earlier run's summary survives, whole"
     );
-    assert!(
-        !record.exists(),
-        "no record under the final name: the run never finished"
+    assert_eq!(
+        std::fs::read(&record).unwrap(),
+        last_record,
+        "the earlier run's record survives, whole: the killed run never finished"
     );
     assert!(partial.exists(), "the rows so far are in run.csv.partial");
 }

@@ -218,11 +218,16 @@ pub fn execute(
             writer.dir().display(),
             args.fps
         );
-        if let Some(video) = &args.video
-            && !outcome.summary.interrupted
-        {
-            encode_video(writer.dir(), args.fps, video)?;
-            println!("  video: {}", video.display());
+        match &args.video {
+            Some(video) if !outcome.summary.interrupted => {
+                encode_video(writer.dir(), args.fps, video)?;
+                println!("  video: {}", video.display());
+            }
+            // An earlier run's video must not stay beside this run's frames.
+            Some(video) => {
+                let _ = std::fs::remove_file(crate::output::atomic::through_links(video));
+            }
+            None => {}
         }
     }
     run_result(outcome, &stop)
@@ -240,8 +245,12 @@ pub(super) fn print_outcome(
     ramped: bool,
     extra: &[String],
 ) -> anyhow::Result<()> {
-    if let Some(path) = &args.summary {
-        super::common::write_json(path, json)?;
+    if let Some(path) = &args.summary
+        && let Err(e) = super::common::write_json(path, json)
+    {
+        // The record is this run's: an earlier run's summary must not stay beside it.
+        let _ = std::fs::remove_file(crate::output::atomic::through_links(path));
+        return Err(e);
     }
     println!("{summary}");
     for line in extra {

@@ -88,10 +88,16 @@ impl AtomicFile {
         let Some(out) = self.out.take() else {
             return Ok(());
         };
-        let file = out.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
-        drop(file);
-        std::fs::rename(&self.temp, &self.target)
+        let done = out
+            .into_inner()
+            .map_err(|e| e.into_error())
+            .and_then(|file| file.sync_all())
+            .and_then(|()| std::fs::rename(&self.temp, &self.target));
+        if done.is_err() {
+            // A full disk fails the flush or the sync: the temporary file must not stay behind.
+            let _ = std::fs::remove_file(&self.temp);
+        }
+        done
     }
 }
 

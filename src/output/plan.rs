@@ -1,7 +1,8 @@
 //! The output paths of one command, checked together before any work starts: no output is an input or
 //! another output, every output folder is writable, a frames folder is empty unless `--overwrite`, and
-//! files left at the output paths by an earlier run are removed so that an older summary never sits
-//! beside a newer record.
+//! the partial files and frames an earlier run left are removed. The earlier run's files stay until
+//! this run replaces them as it ends (`cli::run` removes any it could not replace), so an older
+//! summary never sits beside a newer record and a killed run leaves the last good outputs.
 
 use std::path::{Path, PathBuf};
 
@@ -273,17 +274,16 @@ impl OutputPlan {
         Ok(names)
     }
 
-    /// Removes what an earlier run left at the output paths: each output file and its `.partial`, and
-    /// the frames in an overwritten frames folder (other files there are kept). Call after [`check`].
+    /// Removes what an earlier run left at the output paths that this run would not replace whole: each
+    /// output file's `.partial`, and the frames in an overwritten frames folder (other files there are
+    /// kept). The output files themselves stay until the run replaces them when it ends, so a run
+    /// killed outright leaves the last good ones. Call after [`check`].
     ///
     /// [`check`]: OutputPlan::check
     pub fn clear_stale(&self) -> Result<(), OutputError> {
         for e in self.outputs() {
             let stale: Vec<PathBuf> = match e.role {
-                Role::File => {
-                    let target = through_links(&e.path);
-                    vec![partial_path(&target), target]
-                }
+                Role::File => vec![partial_path(&through_links(&e.path))],
                 Role::Folder { .. } if e.path.is_dir() => self
                     .folder_entries(e)?
                     .into_iter()
