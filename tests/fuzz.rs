@@ -3,6 +3,8 @@
 //! `assets/rovers/` given inline) — numbers replaced by extreme values,
 //! fields injected, bytes deleted or inserted — and the command-line arguments of `run`, `render`,
 //! `tool` and `traction`; each case runs the real `coresim` binary under a per-case time limit.
+//! Issue 19 added the other inputs, mutated the same way: force programs (`inject --script`), device
+//! scripts, couplings, tool specs, replayed records and CSV DEMs (a refusal of one names that file).
 //!
 //! Every case must show: no panic, no hang, no non-finite number in any file it wrote, no output lost
 //! (a requested record or summary missing after a run that ran, or a `.partial` or temporary file left
@@ -137,7 +139,59 @@ enum Cmd {
         gravity: String,
         theta: String,
     },
+    /// A command reading a second input, `in.*` in the case folder: a mutated copy of one of
+    /// [`InputKind`]'s bundled files (issue 19: every input kind, not only scenarios).
+    Input {
+        kind: InputKind,
+        base: Index,
+        edits: Vec<Edit>,
+        duration: &'static str,
+    },
 }
+
+/// The other inputs a command reads, each with the command that reads it.
+#[derive(Clone, Copy, Debug)]
+enum InputKind {
+    /// `inject s.ron --script in.ron` (assets/programs).
+    Program,
+    /// `run s.ron --device script:in.ron` (assets/devices).
+    DeviceScript,
+    /// `run s.ron --device script:PUSH_TOOL --coupling in.ron`.
+    Coupling,
+    /// `tool --spec in.ron` (assets/tools).
+    ToolSpec,
+    /// `run rocky8_flat.ron --replay in.csv`: a record of it, mutated.
+    Replay,
+    /// A scenario on the heightfield `in.csv` (a CSV DEM), mutated.
+    Dem,
+}
+
+const INPUT_KINDS: [InputKind; 6] = [
+    InputKind::Program,
+    InputKind::DeviceScript,
+    InputKind::Coupling,
+    InputKind::ToolSpec,
+    InputKind::Replay,
+    InputKind::Dem,
+];
+
+/// A 12×12 CSV DEM, gently sloped, for [`InputKind::Dem`].
+fn dem_text() -> String {
+    (0..12)
+        .map(|r| {
+            (0..12)
+                .map(|c| format!("{:.3}", 0.01 * f64::from(r + c)))
+                .collect::<Vec<_>>()
+                .join(",")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n"
+}
+
+/// The scenario an [`InputKind::Dem`] case runs: Rocky 8 on `in.csv`.
+const DEM_SCENARIO: &str = "Scenario(terrain: (surface: HeightField((source: Csv(path: \"in.csv\", height_scale: 1.0), \
+     cell_m: 0.2))))";
 
 /// Durations: mostly short valid runs (a valid long one would only cost time), and bad ones.
 fn duration() -> impl Strategy<Value = &'static str> {
@@ -222,7 +276,19 @@ fn cmd() -> impl Strategy<Value = Cmd> {
                 theta,
             }
         });
-    prop_oneof![14 => run, 1 => render, 2 => tool, 2 => traction]
+    let input = (
+        select(INPUT_KINDS.to_vec()),
+        any::<Index>(),
+        proptest::collection::vec(edit(), 0..3),
+        duration(),
+    )
+        .prop_map(|(kind, base, edits, duration)| Cmd::Input {
+            kind,
+            base,
+            edits,
+            duration,
+        });
+    prop_oneof![14 => run, 1 => render, 2 => tool, 2 => traction, 6 => input]
 }
 
 #[derive(Clone, Debug)]
@@ -384,6 +450,47 @@ fn args_of(cmd: &Cmd, dir: &Path, scenario: &Path) -> Vec<String> {
                 push(&[&format!("--preload={l}")]);
             }
         }
+        Cmd::Input { kind, duration, .. } => {
+            let input = p(input_name(*kind));
+            match kind {
+                InputKind::Program => {
+                    push(&["inject", &file, "--script", &input, "--duration", duration])
+                }
+                InputKind::DeviceScript => push(&[
+                    "run",
+                    &file,
+                    "--duration",
+                    duration,
+                    "--device",
+                    &format!("script:{input}"),
+                ]),
+                InputKind::Coupling => push(&[
+                    "run",
+                    &file,
+                    "--duration",
+                    duration,
+                    "--device",
+                    &format!("script:{}", asset_file("devices/push_tool.ron")),
+                    "--coupling",
+                    &input,
+                ]),
+                InputKind::ToolSpec => push(&[
+                    "tool",
+                    "--spec",
+                    &input,
+                    "--duration=0.01",
+                    "--out",
+                    &p("tool"),
+                ]),
+                InputKind::Replay => push(&[
+                    "run",
+                    &common::asset("rocky8_flat.ron").display().to_string(),
+                    "--replay",
+                    &input,
+                ]),
+                InputKind::Dem => push(&["run", &file, "--duration", duration]),
+            }
+        }
         Cmd::Traction {
             slope,
             mass,
@@ -400,6 +507,57 @@ fn args_of(cmd: &Cmd, dir: &Path, scenario: &Path) -> Vec<String> {
         ]),
     }
     a
+}
+
+/// The name of an [`InputKind`]'s file in the case folder.
+fn input_name(kind: InputKind) -> &'static str {
+    match kind {
+        InputKind::Replay | InputKind::Dem => "in.csv",
+        _ => "in.ron",
+    }
+}
+
+/// A bundled file's path, `assets/REL`.
+fn asset_file(rel: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets")
+        .join(rel)
+        .display()
+        .to_string()
+}
+
+/// Every bundled file of an input kind (name, text), and the texts made for those with none.
+fn input_bases(kind: InputKind, record: &str) -> Vec<(String, String)> {
+    let folder = |rel: &str| -> Vec<(String, String)> {
+        let mut v: Vec<(String, String)> = std::fs::read_dir(asset_file(rel))
+            .unwrap()
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+            .map(|p| {
+                let name = p.file_name().unwrap().to_string_lossy().into_owned();
+                (name, std::fs::read_to_string(&p).unwrap())
+            })
+            .collect();
+        v.sort();
+        v
+    };
+    match kind {
+        InputKind::Program => folder("programs"),
+        InputKind::DeviceScript => folder("devices"),
+        InputKind::ToolSpec => folder("tools"),
+        InputKind::Coupling => vec![
+            ("default coupling".into(), "Coupling()".into()),
+            (
+                "chassis coupling".into(),
+                "Coupling(point: Chassis, workspace_scale: 5.0, stiffness_n_per_m: 2000.0, \
+                 damping_ns_per_m: 10.0, force_scale: 0.1)"
+                    .into(),
+            ),
+        ],
+        InputKind::Replay => vec![("a record of rocky8_flat".into(), record.to_string())],
+        InputKind::Dem => vec![("a sloped 12×12 DEM".into(), dem_text())],
+    }
 }
 
 /// Every file under `dir` (recursively).
@@ -546,7 +704,7 @@ fn clap_positional(text: &str) -> Option<&str> {
 /// A refusal names what it refuses (after [`without_clap_boilerplate`]): a `--flag` that is among the
 /// arguments given (ours or clap's), a backticked field, clap's name of a positional argument, or the
 /// scenario's `file:line:col`.
-fn names_something(err: &str, args: &[String], scenario: &str) -> bool {
+fn names_something(err: &str, args: &[String], scenario: &str, input: Option<&str>) -> bool {
     let err = without_clap_boilerplate(err);
     let given: Vec<&str> = args
         .iter()
@@ -559,7 +717,10 @@ fn names_something(err: &str, args: &[String], scenario: &str) -> bool {
         let mut parts = err[i + m.len()..].splitn(3, ':');
         number(parts.next()) && number(parts.next())
     });
+    // A refusal of the second input names that file, with the line where it has one.
+    let input_named = input.is_some_and(|i| err.contains(&format!("{i}:")));
     flags_in(&err).iter().any(|f| given.contains(f))
+        || input_named
         || backticked_field(&err).is_some()
         || clap_positional(&err).is_some()
         || location
@@ -581,7 +742,7 @@ fn a_refusal_names_a_given_flag_a_field_a_positional_or_a_location_not_clap_boil
     let clap = |message: &str| {
         format!("error: {message}\n\nUsage: coresim run [OPTIONS] <SCENARIO>\n\n{CLAP_TRY_HELP}\n")
     };
-    let names = |err: &str| names_something(err, &args, "s.ron");
+    let names = |err: &str| names_something(err, &args, "s.ron", None);
     // What clap adds to every usage error names nothing: `--help`, the usage's `<SCENARIO>`.
     assert!(!names(&clap(
         "unexpected argument '-1' found\n\n  tip: to pass '-1' as a value, use '-- -1'"
@@ -615,6 +776,7 @@ fn a_refusal_names_a_given_flag_a_field_a_positional_or_a_location_not_clap_boil
 fn run_case(
     case: &Case,
     bases: &[(String, String)],
+    inputs: &[Vec<(String, String)>],
     root: &Path,
     tally: &Tally,
 ) -> Result<(), TestCaseError> {
@@ -630,8 +792,31 @@ fn run_case(
     std::fs::create_dir_all(&dir).unwrap();
     let scenario = dir.join("s.ron");
     std::fs::write(&scenario, &text).unwrap();
+    let input = match &case.cmd {
+        Cmd::Input {
+            kind, base, edits, ..
+        } => {
+            let kinds = &inputs[*kind as usize];
+            let (name, base) = &kinds[base.index(kinds.len())];
+            let text = edits.iter().fold(base.clone(), |t, e| apply(&t, e));
+            let path = dir.join(input_name(*kind));
+            std::fs::write(&path, text).unwrap();
+            if let InputKind::Dem = kind {
+                std::fs::write(&scenario, DEM_SCENARIO).unwrap();
+            }
+            Some((name.clone(), path))
+        }
+        _ => None,
+    };
     let args = args_of(&case.cmd, &dir, &scenario);
-    let what = format!("{base_name} + {:?}: coresim {}", case.edits, args.join(" "));
+    let what = format!(
+        "{base_name} + {:?}{}: coresim {}",
+        case.edits,
+        input
+            .as_ref()
+            .map_or(String::new(), |(n, _)| format!(", input {n}")),
+        args.join(" ")
+    );
 
     let child = Command::new(env!("CARGO_BIN_EXE_coresim"))
         .args(&args)
@@ -652,7 +837,10 @@ fn run_case(
         count(&tally.panics);
         return Err(TestCaseError::fail(format!("panic: {what}\n{err}")));
     }
-    let written: Vec<PathBuf> = files(&dir).into_iter().filter(|p| *p != scenario).collect();
+    let written: Vec<PathBuf> = files(&dir)
+        .into_iter()
+        .filter(|p| *p != scenario && input.as_ref().is_none_or(|(_, i)| p != i))
+        .collect();
     for f in &written {
         if f.extension().is_some_and(|e| e == "png") {
             continue;
@@ -699,7 +887,15 @@ fn run_case(
     }
     if out.status.success() {
         count(&tally.accepted);
-    } else if names_something(&err, &args, &scenario.display().to_string()) {
+    } else if names_something(
+        &err,
+        &args,
+        &scenario.display().to_string(),
+        input
+            .as_ref()
+            .map(|(_, p)| p.display().to_string())
+            .as_deref(),
+    ) {
         count(&tally.clear);
     } else {
         count(&tally.unclear);
@@ -761,7 +957,32 @@ fn mutated_scenarios_and_arguments_never_panic_hang_lie_or_lose_files() {
     );
     let tally = Tally::default();
     let start = Instant::now();
-    let result = runner.run(&case(), |c| run_case(&c, &bases, &root, &tally));
+    let record = root.join("flat.csv");
+    let made = Command::new(env!("CARGO_BIN_EXE_coresim"))
+        .args([
+            "run",
+            &common::asset("rocky8_flat.ron").display().to_string(),
+        ])
+        .args([
+            "--duration",
+            "0.02",
+            "--record",
+            &record.display().to_string(),
+        ])
+        .stdout(Stdio::null())
+        .status()
+        .expect("coresim starts");
+    assert!(made.success(), "the record to replay is written");
+    let record = std::fs::read_to_string(&record).unwrap();
+    let inputs: Vec<Vec<(String, String)>> = INPUT_KINDS
+        .iter()
+        .map(|k| input_bases(*k, &record))
+        .collect();
+    assert!(
+        inputs.iter().all(|b| !b.is_empty()),
+        "every input kind has a base"
+    );
+    let result = runner.run(&case(), |c| run_case(&c, &bases, &inputs, &root, &tally));
     let n = |c: &AtomicUsize| c.load(Ordering::Relaxed);
     eprintln!(
         "fuzz (seed {seed}, {:.1} s): | cases tried | accepted | clear errors | unclear errors | panics \

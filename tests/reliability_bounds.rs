@@ -378,3 +378,30 @@ fn udp_port_zero_prints_its_port_and_absurd_datagrams_are_counted_malformed() {
     assert!(link["malformed"].as_u64().unwrap() > 50, "{link}");
     assert_eq!(link["accepted"].as_u64().unwrap(), 0, "{link}");
 }
+
+#[test]
+fn a_rover_that_cannot_stand_names_a_field_not_model() {
+    // Settling failures named the field `(model)`. (A wheel's mass placed 1.8e19 m away: found by the
+    // fuzz test.)
+    let dir = common::scratch("rel19_settling_field");
+    let rover = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/rovers/rocky8.ron"),
+    )
+    .unwrap();
+    let wheel = "center_m: (0.0, 0.0, 0.0), axis: (0.0, 1.0, 0.0), radius_m: 0.1, length_m: 0.123";
+    assert!(
+        rover.contains(wheel),
+        "the description has the wheel's mass"
+    );
+    let far = rover.replacen(
+        wheel,
+        "center_m: (0.0, 0.0, 18446744073709551616), axis: (0.0, 1.0, 0.0), radius_m: 0.1, \
+         length_m: 0.123",
+        1,
+    );
+    let scenario = dir.join("s.ron");
+    std::fs::write(&scenario, format!("Scenario(rover: {far})")).unwrap();
+    let out = coresim(&["run", s(&scenario), "--duration", "0.1"]);
+    assert_refused(&out, &["field `rover`", "cannot stand"]);
+    assert!(!stderr(&out).contains("(model)"), "{}", stderr(&out));
+}

@@ -120,6 +120,16 @@ impl TraceOptions {
                 "must be finite and at least 1 ns",
             ));
         }
+        if self.duration_s < 2.0 * self.sample_s {
+            return Err(bad(
+                "duration_s",
+                self.duration_s,
+                &format!(
+                    "is shorter than two samples ({} s each): there would be nothing to plot",
+                    crate::number::shown(self.sample_s)
+                ),
+            ));
+        }
         if self.duration_s / self.sample_s > 2.0e7 {
             return Err(bad(
                 "duration_s",

@@ -165,13 +165,13 @@ pub fn parse_fields(model: &Model, fields: &[&str], inputs: &mut Inputs) -> Resu
         let point = parse_point(model, fields[i]).ok_or_else(|| bad(i, "not a load point"))?;
         let force = vec3(i + 1)?;
         let torque = vec3(i + 4)?;
-        if !(force.length() <= MAX_FORCE_N) {
+        if !force.is_finite() || force.length() > MAX_FORCE_N {
             return Err(bad(
                 i + 1,
                 "a force beyond 1e5 N (the bound on every applied force)",
             ));
         }
-        if !(torque.length() <= MAX_TORQUE_NM) {
+        if !torque.is_finite() || torque.length() > MAX_TORQUE_NM {
             return Err(bad(
                 i + 4,
                 "a torque beyond 1e4 N·m (the bound on every applied torque)",

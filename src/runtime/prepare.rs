@@ -7,7 +7,7 @@ use std::path::Path;
 use super::script::RunScript;
 use crate::model::{Checker, Model, anchor_to_start, compile};
 use crate::scenario::{self, ControllerSpec, Scenario, ScenarioError};
-use crate::sim::{SETTLE_DAMPING_NS_PER_M, State, settle};
+use crate::sim::{Divergence, SETTLE_DAMPING_NS_PER_M, State, settle};
 
 /// A scenario made ready to run.
 #[derive(Clone, Debug)]
@@ -27,7 +27,7 @@ pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
     let settling = compile(&settling_variant(s), file)?;
     let rest = settle(&settling).map_err(|d| {
         Checker { file }.custom(
-            "(model)",
+            settling_suspect(&d, &settling),
             "the rover at rest",
             &format!("cannot stand: {d}"),
         )
@@ -39,6 +39,18 @@ pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
         script,
         start,
     })
+}
+
+/// The field a failed settling points to: the rover (its masses and inertias) when the mass matrix
+/// broke down, else the stiffer of the wheel springs (nothing else acts while the rover settles).
+fn settling_suspect(d: &Divergence, settling: &Model) -> &'static str {
+    if d.what.contains("pivot") {
+        "rover"
+    } else if settling.friction.grip_n_per_m > settling.contact.stiffness_n_per_m {
+        "friction.grip_n_per_m"
+    } else {
+        "contact.stiffness_n_per_m"
+    }
 }
 
 /// Loads, compiles and settles a scenario file.
