@@ -322,8 +322,9 @@ fn a_scripted_handle_far_away_cannot_fling_the_rover() {
 
 #[test]
 fn udp_port_zero_prints_its_port_and_absurd_datagrams_are_counted_malformed() {
-    // `udp:127.0.0.1:0` bound a port it never printed; a velocity of 1e300 or a position of 1 m
-    // diverged the simulation.
+    // `udp:127.0.0.1:0` bound a port it never printed; a velocity of 1e300 or an absurd position
+    // diverged the simulation (1 m, within the largest devices' reach, is clipped on the rover side:
+    // see `a_scripted_handle_far_away_cannot_fling_the_rover`; 3 m is malformed).
     let dir = common::scratch("rel19_udp_absurd");
     let summary: PathBuf = dir.join("summary.json");
     let mut child = Command::new(env!("CARGO_BIN_EXE_coresim"))
@@ -356,7 +357,7 @@ fn udp_port_zero_prints_its_port_and_absurd_datagrams_are_counted_malformed() {
     let mut sequence = 1;
     while start.elapsed() < Duration::from_millis(700) {
         for (position_m, velocity_mps) in [
-            (DVec3::new(1.0, 0.0, 0.0), DVec3::ZERO),
+            (DVec3::new(3.0, 0.0, 0.0), DVec3::ZERO),
             (DVec3::ZERO, DVec3::new(1e300, 0.0, 0.0)),
         ] {
             let d = DeviceDatagram {

@@ -91,10 +91,11 @@ pub enum WireError {
     OutOfRange,
 }
 
-/// Farthest a device's reported position may lie from its workspace origin, m: hand-held haptic
-/// devices reach about 0.2 m; beyond 0.5 m the number is a fault, and at the default 5× workspace
-/// scale it would stretch the coupling spring metres.
-pub const MAX_DEVICE_POSITION_M: f64 = 0.5;
+/// Farthest a device's reported position may lie from its workspace origin, m: desktop haptic
+/// devices reach about 0.2 m and the largest grounded ones about 1 m; beyond it the number is a
+/// fault (at the default 5× workspace scale it would stretch the coupling spring metres; the
+/// coupling's clip on the rover force bounds what lies within).
+pub const MAX_DEVICE_POSITION_M: f64 = 1.0;
 
 /// Fastest a device's reported velocity may be, m/s: a hand moves under 3 m/s.
 pub const MAX_DEVICE_SPEED_MPS: f64 = 10.0;

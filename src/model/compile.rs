@@ -84,6 +84,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     }
 
     let f = &s.friction;
+    c.non_negative("friction.static_mu", f.static_mu)?;
     c.in_range("friction.static_mu", f.static_mu, 0.0, MAX_MU)?;
     c.in_range("friction.dynamic_mu", f.dynamic_mu, 0.0, f.static_mu)?;
     c.non_negative("friction.viscous_ns_per_m", f.viscous_ns_per_m)?;

@@ -95,9 +95,10 @@ impl Rock {
                 RockShape::Terrain(*index)
             }
         };
+        // A terrain rock lies where the terrain has it; the tool tip may rest in it at the set-points
+        // (the settled arm is held by it), so only a placed face or box is checked against the tip.
         if let RockShape::Terrain(_) = shape {
-            let rock = Self::with_law(shape, Pose::IDENTITY, spec);
-            return rock.tip_outside(c, terrain, tip, "rock.shape");
+            return Ok(Self::with_law(shape, Pose::IDENTITY, spec));
         }
         let (point, normal) = match &spec.placement {
             RockPlacementSpec::AtToolTip => (tip, -axis),

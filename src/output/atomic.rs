@@ -52,12 +52,12 @@ pub fn through_links(path: &Path) -> PathBuf {
     link_chain(path).pop().unwrap_or_else(|| path.to_path_buf())
 }
 
-/// Does `path` lead, through links, into `/proc` or `/dev/fd` (`/dev/stdout` and the like)? Such a
-/// link names one of this process's open streams, not a file a run could replace.
+/// Is `path`, or a link on the way to its file, in `/proc` or `/dev/fd` (`/dev/stdout`,
+/// `/proc/self/fd/1`)? Such a path names one of this process's open streams, not a file a run could
+/// replace.
 pub fn names_a_stream(path: &Path) -> bool {
     link_chain(path)
         .iter()
-        .skip(1)
         .any(|p| p.starts_with("/proc") || p.starts_with("/dev/fd"))
 }
 
