@@ -36,8 +36,8 @@ pub enum ReplayError {
     },
 }
 
-/// Largest record replayed, bytes (checked before reading): 256 MiB holds about 10⁵ ticks of Rocky 8's
-/// record (100 s at 1 kHz), far more than a replay needs, and its inputs fit in memory.
+/// Largest record replayed, bytes (checked before reading): 256 MiB holds about 85 000 ticks of Rocky
+/// 8's record (≈ 3.1 kB a row: 85 s at 1 kHz), and their inputs fit in memory.
 pub const MAX_REPLAY_BYTES: u64 = 256 << 20;
 
 /// The inputs of every tick of a record.
