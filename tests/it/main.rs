@@ -47,6 +47,8 @@ mod physics_core;
 mod printed_lines;
 mod reach;
 mod reliability;
+mod reliability_bounds;
+mod reliability_outputs;
 mod render_alloc;
 mod render_shaders;
 mod render_sim_snapshots;
