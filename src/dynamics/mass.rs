@@ -3,7 +3,8 @@
 use super::kinematics::Kinematics;
 use super::linalg::{Mat, Vector};
 use super::tree::{MAX_CHAIN_COLS, Tree};
-use crate::math::DVec3;
+use super::tree::MAX_BODIES;
+use crate::math::{DMat3, DVec3};
 
 /// Linear- and angular-velocity Jacobian of a point fixed to a body, stored sparsely: only the
 /// columns that can be non-zero (the chassis' six and the joints on the body's path from the root), in
@@ -113,11 +114,119 @@ impl BodyJacobian {
             }
         }
     }
+
+    /// Adds `Jᵀ·K·J` to `a`, `K` a stiffness or damping `k_normal` along the unit world direction `n`
+    /// and `k_tangent` in every direction across it (`K = k_t·1 + (k_n − k_t)·n·nᵀ`): a contact's
+    /// normal law and its friction in one symmetric update.
+    pub fn add_contact(&self, n: DVec3, k_normal: f64, k_tangent: f64, a: &mut Mat) {
+        let count = self.n_cols;
+        let extra = k_normal - k_tangent;
+        let mut along = [0.0; MAX_CHAIN_COLS];
+        for s in 0..count {
+            along[s] = self.linear[s].dot(n);
+        }
+        for r in 0..count {
+            let (cr, lr, er) = (self.cols[r], self.linear[r], extra * along[r]);
+            for c in 0..=r {
+                let x = k_tangent * lr.dot(self.linear[c]) + er * along[c];
+                let cc = self.cols[c];
+                a[cr][cc] += x;
+                if c != r {
+                    a[cc][cr] += x;
+                }
+            }
+        }
+    }
+}
+
+/// One body's, or one subtree's, inertia and loads about a common world point (the chassis origin):
+/// what the composite-rigid-body pass sums from the leaves to the root.
+#[derive(Clone, Copy, Debug, Default)]
+struct Composite {
+    /// Mass, kg.
+    mass_kg: f64,
+    /// First moment of mass about the point, kg·m.
+    moment_kg_m: DVec3,
+    /// Rotational inertia about the point, world axes, kg·m².
+    inertia: DMat3,
+    /// Bias wrench (velocity-product inertial force minus gravity) and its moment about the point,
+    /// N and N·m.
+    bias_force: DVec3,
+    bias_torque: DVec3,
+    /// Gravity and its moment about the point, N and N·m.
+    gravity_force: DVec3,
+    gravity_torque: DVec3,
+}
+
+impl Composite {
+    /// Body `i` on its own, about world point `r0`.
+    fn body(tree: &Tree, kin: &Kinematics, gravity: DVec3, i: usize, r0: DVec3) -> Self {
+        let m = tree.bodies[i].mass_kg;
+        let c = kin.com[i];
+        let inertia = kin.inertia[i];
+        let w = kin.omega[i];
+        let r = c - kin.pose[i].position;
+        let alpha = kin.alpha_bias[i];
+        let a_com = kin.a_origin_bias[i] + alpha.cross(r) + w.cross(w.cross(r));
+        let f_bias = a_com * m - gravity * m;
+        let t_bias = inertia * alpha + w.cross(inertia * w);
+        let f_g = gravity * m;
+        let d = c - r0;
+        // Parallel axes: I + m·(|d|²·1 − d·dᵀ).
+        let dd = d.dot(d);
+        let shift = DMat3::from_cols(
+            DVec3::new(dd - d.x * d.x, -d.y * d.x, -d.z * d.x),
+            DVec3::new(-d.x * d.y, dd - d.y * d.y, -d.z * d.y),
+            DVec3::new(-d.x * d.z, -d.y * d.z, dd - d.z * d.z),
+        );
+        Self {
+            mass_kg: m,
+            moment_kg_m: d * m,
+            inertia: inertia + shift * m,
+            bias_force: f_bias,
+            bias_torque: t_bias + d.cross(f_bias),
+            gravity_force: f_g,
+            gravity_torque: d.cross(f_g),
+        }
+    }
+
+    fn add(&mut self, o: &Self) {
+        self.mass_kg += o.mass_kg;
+        self.moment_kg_m += o.moment_kg_m;
+        self.inertia += o.inertia;
+        self.bias_force += o.bias_force;
+        self.bias_torque += o.bias_torque;
+        self.gravity_force += o.gravity_force;
+        self.gravity_torque += o.gravity_torque;
+    }
+
+    /// The momentum (torque about the point, force) of the subtree moving with spatial velocity
+    /// `(ω, u)`, `u` the velocity of the body point at the reference point: `(I·ω + h × u, m·u + ω × h)`.
+    fn momentum(&self, omega: DVec3, u: DVec3) -> (DVec3, DVec3) {
+        let h = self.moment_kg_m;
+        (
+            self.inertia * omega + h.cross(u),
+            u * self.mass_kg + omega.cross(h),
+        )
+    }
+}
+
+/// A joint's motion: the world axis (times its coupling sign) and the velocity of the body point at
+/// the chassis origin `r0` per unit rate, `s × (r0 − p)`.
+fn joint_motion(kin: &Kinematics, b: usize, r0: DVec3) -> (DVec3, DVec3) {
+    let s = kin.axis[b];
+    (s, s.cross(r0 - kin.pose[b].position))
 }
 
 /// Assembles the mass matrix `m` and the bias force `bias` (velocity products minus gravity, so that
 /// `M·v̇ = Q − bias`), and the generalised gravity force `gravity_force` (N or N·m per coordinate), over
 /// the tree's leading `nv` entries (the rest of each array is left as it was: zero).
+///
+/// Composite rigid bodies (Featherstone, *Rigid Body Dynamics Algorithms*, §6.2), every quantity in
+/// world axes about the chassis origin: one pass from the leaves sums each subtree's inertia and loads,
+/// then each joint's column is its subtree's momentum under the joint's motion, projected on the
+/// joints above it — O(bodies × depth) rather than the O(bodies × depth²) of summing `Jᵀ·M·J` body by
+/// body. A coupled coordinate (the differential) sums the columns of the joints it drives.
 pub fn assemble(
     tree: &Tree,
     kin: &Kinematics,
@@ -132,32 +241,58 @@ pub fn assemble(
     }
     bias[..nv].fill(0.0);
     gravity_force[..nv].fill(0.0);
-    for i in 0..tree.bodies.len() {
-        let b = &tree.bodies[i];
-        let c = kin.com[i];
-        let j = BodyJacobian::at(tree, kin, i, c);
-        let inertia = kin.inertia[i];
-        let w = kin.omega[i];
-        let r = c - kin.pose[i].position;
-        let alpha = kin.alpha_bias[i];
-        let a_com = kin.a_origin_bias[i] + alpha.cross(r) + w.cross(w.cross(r));
-        let f_bias = a_com * b.mass_kg;
-        let t_bias = inertia * alpha + w.cross(inertia * w);
-        let f_g = gravity * b.mass_kg;
-        let n = j.n_cols;
-        let mut i_ang = [DVec3::ZERO; MAX_CHAIN_COLS];
-        for s in 0..n {
-            let col = j.cols[s];
-            i_ang[s] = inertia * j.angular[s];
-            bias[col] += j.linear[s].dot(f_bias - f_g) + j.angular[s].dot(t_bias);
-            gravity_force[col] += j.linear[s].dot(f_g);
+    let n = tree.bodies.len();
+    let r0 = kin.pose[0].position;
+    let mut sub = [Composite::default(); MAX_BODIES];
+    for (i, s) in sub.iter_mut().enumerate().take(n) {
+        *s = Composite::body(tree, kin, gravity, i, r0);
+    }
+    for i in (1..n).rev() {
+        if let Some(p) = tree.bodies[i].parent {
+            let child = sub[i];
+            sub[p].add(&child);
         }
-        for r in 0..n {
-            let row = &mut m[j.cols[r]];
-            for c in 0..n {
-                row[j.cols[c]] +=
-                    b.mass_kg * j.linear[r].dot(j.linear[c]) + j.angular[r].dot(i_ang[c]);
+    }
+    for i in 1..n {
+        let Some((dof, _)) = tree.bodies[i].dof else {
+            continue;
+        };
+        let col = 6 + dof;
+        let c = &sub[i];
+        let (s, u) = joint_motion(kin, i, r0);
+        let (torque, force) = c.momentum(s, u);
+        bias[col] += s.dot(c.bias_torque) + u.dot(c.bias_force);
+        gravity_force[col] += s.dot(c.gravity_torque) + u.dot(c.gravity_force);
+        for k in 0..3 {
+            m[k][col] += force[k];
+            m[col][k] += force[k];
+            m[3 + k][col] += torque[k];
+            m[col][3 + k] += torque[k];
+        }
+        for &j in &tree.chain[i] {
+            let (sj, uj) = joint_motion(kin, j, r0);
+            let cj = 6 + tree.bodies[j].dof.map_or(0, |d| d.0);
+            let x = sj.dot(torque) + uj.dot(force);
+            m[cj][col] += x;
+            if j != i {
+                m[col][cj] += x;
             }
         }
+    }
+    let root = &sub[0];
+    for k in 0..3 {
+        let e = DVec3::AXES[k];
+        m[k][k] = root.mass_kg;
+        let (lin_t, _) = root.momentum(DVec3::ZERO, e);
+        let (ang_t, ang_f) = root.momentum(e, DVec3::ZERO);
+        for r in 0..3 {
+            m[3 + r][k] = lin_t[r];
+            m[r][3 + k] = ang_f[r];
+            m[3 + r][3 + k] = ang_t[r];
+        }
+        bias[k] = root.bias_force[k];
+        bias[3 + k] = root.bias_torque[k];
+        gravity_force[k] = root.gravity_force[k];
+        gravity_force[3 + k] = root.gravity_torque[k];
     }
 }

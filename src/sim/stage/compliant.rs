@@ -67,16 +67,13 @@ impl Compliant {
             DVec3::ZERO,
             force,
         );
-        work.jac.add_directional(n, h_s * (c + h_s * k), system);
         let (ct, kt) = if fr.sliding {
             (self.law.viscous_ns_per_m, 0.0)
         } else {
             (self.law.grip_damping_ns_per_m, self.law.grip_n_per_m)
         };
-        let (t1, t2) = n.any_orthonormal_pair();
-        for d in [t1, t2] {
-            work.jac.add_directional(d, h_s * (ct + h_s * kt), system);
-        }
+        work.jac
+            .add_contact(n, h_s * (c + h_s * k), h_s * (ct + h_s * kt), system);
     }
 
     /// The contact's force at `v_new` (`v⁺`), advancing the friction state over the tick `h_s` (s).
