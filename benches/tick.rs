@@ -1,5 +1,5 @@
 //! Cost of one 1 ms physics tick of the default scenario (target ≤ 30 µs on one core), at rest and
-//! while a push slides the rover; the four-wheel rover at rest; with the tool in the loop; and under the
+//! while a push slides the rover; the four-wheel rover and the rough ground at rest; with the tool in the loop; and under the
 //! operational-space controller on the rock face (target ≤ 10 µs).
 
 mod common;
@@ -30,6 +30,17 @@ fn bench(c: &mut Criterion) {
     let mut four_state = four_start;
     c.bench_function("tick/rest_4wheel", |b| {
         b.iter(|| tick_once(black_box(&four), &mut four_state, &mut none).expect("tick"))
+    });
+
+    // The rough ground at rest: the heightfield under every wheel and the arm's points, six rocks.
+    let Prepared {
+        model: rough,
+        start: rough_start,
+        ..
+    } = bundled("rocky8_rough.ron");
+    let mut rough_state = rough_start;
+    c.bench_function("tick/rough", |b| {
+        b.iter(|| tick_once(black_box(&rough), &mut rough_state, &mut none).expect("tick"))
     });
 
     let push = Push {

@@ -20,6 +20,21 @@ import numpy as np
 SETTLE_DAMPING = 200.0  # N*s/m on the chassis' translations, N*m*s/rad on its rotations and joints.
 
 
+def settled(m, settle_s, hold_s):
+    """MjData of `m` settled as coresim settles (frictionless, damped), then held `hold_s` at rest
+    with the file's friction and no damping; `m` is left as the file describes it."""
+    d = mujoco.MjData(m)
+    friction = m.geom_friction[:, 0].copy()
+    damping = m.dof_damping.copy()
+    m.geom_friction[:, 0] = 0.0
+    m.dof_damping[:] = SETTLE_DAMPING
+    mujoco.mj_step(m, d, nstep=round(settle_s / m.opt.timestep))
+    m.geom_friction[:, 0] = friction
+    m.dof_damping[:] = damping
+    mujoco.mj_step(m, d, nstep=round(hold_s / m.opt.timestep))
+    return d
+
+
 def wheel_contacts(m, d):
     """{wheel geom name: (normal force N, penetration m, stiffness N/m)} of the contacts with the ground."""
     ground = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "ground")
@@ -48,16 +63,7 @@ def main():
         m = mujoco.MjModel.from_xml_path(a.xml)
     except ValueError as e:
         sys.exit(f"{a.xml}: MuJoCo cannot load it: {e}")
-    d = mujoco.MjData(m)
-    friction = m.geom_friction[:, 0].copy()
-    m.geom_friction[:, 0] = 0.0
-    m.dof_damping[:] = SETTLE_DAMPING
-    for _ in range(round(a.settle_s / m.opt.timestep)):
-        mujoco.mj_step(m, d)
-    m.geom_friction[:, 0] = friction
-    m.dof_damping[:] = 0.0
-    for _ in range(round(a.hold_s / m.opt.timestep)):
-        mujoco.mj_step(m, d)
+    d = settled(m, a.settle_s, a.hold_s)
     contacts = wheel_contacts(m, d)
     print(
         json.dumps(

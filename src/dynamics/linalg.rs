@@ -23,21 +23,21 @@ pub fn cholesky_solve<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], n
 /// `L` (`a = L·Lᵀ`). Returns false if that block is not positive definite.
 pub fn cholesky_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> bool {
     for j in 0..n {
-        let mut d = a[j][j];
-        for k in 0..j {
-            d -= a[j][k] * a[j][k];
-        }
+        let (row_j, below) = a[j..n].split_first_mut().expect("j < n");
+        let (done, diagonal) = row_j.split_at_mut(j);
+        let d = done.iter().fold(diagonal[0], |d, x| d - x * x);
         if d <= 0.0 || !d.is_finite() {
             return false;
         }
         let d = d.sqrt();
-        a[j][j] = d;
-        for i in j + 1..n {
-            let mut s = a[i][j];
-            for k in 0..j {
-                s -= a[i][k] * a[j][k];
-            }
-            a[i][j] = s / d;
+        diagonal[0] = d;
+        let done = &*done;
+        for row_i in below {
+            let s = row_i[..j]
+                .iter()
+                .zip(done)
+                .fold(row_i[j], |s, (x, y)| s - x * y);
+            row_i[j] = s / d;
         }
     }
     true
@@ -47,18 +47,20 @@ pub fn cholesky_factor<const N: usize>(a: &mut [[f64; N]; N], n: usize) -> bool 
 /// `l`'s lower triangle.
 pub fn cholesky_substitute<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N], n: usize) {
     for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[i][k] * b[k];
-        }
-        b[i] = s / l[i][i];
+        let (done, rest) = b.split_at_mut(i);
+        let s = l[i][..i]
+            .iter()
+            .zip(&*done)
+            .fold(rest[0], |s, (x, y)| s - x * y);
+        rest[0] = s / l[i][i];
     }
     for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= l[k][i] * b[k];
-        }
-        b[i] = s / l[i][i];
+        let (head, done) = b.split_at_mut(i + 1);
+        let s = l[i + 1..n]
+            .iter()
+            .zip(&done[..n - i - 1])
+            .fold(head[i], |s, (row, y)| s - row[i] * y);
+        head[i] = s / l[i][i];
     }
 }
 

@@ -244,8 +244,10 @@ pub fn assemble(
     let n = tree.bodies.len();
     let r0 = kin.pose[0].position;
     let mut sub = [Composite::default(); MAX_BODIES];
-    for (i, s) in sub.iter_mut().enumerate().take(n) {
-        *s = Composite::body(tree, kin, gravity, i, r0);
+    let mut motion = [(DVec3::ZERO, DVec3::ZERO); MAX_BODIES];
+    for i in 0..n {
+        sub[i] = Composite::body(tree, kin, gravity, i, r0);
+        motion[i] = joint_motion(kin, i, r0);
     }
     for i in (1..n).rev() {
         if let Some(p) = tree.bodies[i].parent {
@@ -259,7 +261,7 @@ pub fn assemble(
         };
         let col = 6 + dof;
         let c = &sub[i];
-        let (s, u) = joint_motion(kin, i, r0);
+        let (s, u) = motion[i];
         let (torque, force) = c.momentum(s, u);
         bias[col] += s.dot(c.bias_torque) + u.dot(c.bias_force);
         gravity_force[col] += s.dot(c.gravity_torque) + u.dot(c.gravity_force);
@@ -270,7 +272,7 @@ pub fn assemble(
             m[col][3 + k] += torque[k];
         }
         for &j in &tree.chain[i] {
-            let (sj, uj) = joint_motion(kin, j, r0);
+            let (sj, uj) = motion[j];
             let cj = 6 + tree.bodies[j].dof.map_or(0, |d| d.0);
             let x = sj.dot(torque) + uj.dot(force);
             m[cj][col] += x;
