@@ -8,7 +8,7 @@
 use glam::DVec2;
 
 use crate::math::{DVec3, Pose};
-use crate::runtime::{ForceSource, Prepared, TickError, simulate};
+use crate::runtime::{ForceSource, Prepared, TickError, tick_once};
 use crate::scenario::ScenarioError;
 use crate::sim::{Divergence, State};
 
@@ -148,7 +148,7 @@ pub fn run_for(
     let mut state = prepared.start.clone();
     let mut sources = prepared.script.sources()?;
     sources.extend(extra);
-    let divergence = stretch(prepared, &mut state, &mut sources, ticks)?;
+    let divergence = stretch(prepared, &mut state, &mut sources, ticks, false)?;
     Ok((Outcome::of(&state, divergence.as_ref()), state))
 }
 
@@ -161,20 +161,47 @@ pub fn run_to_rest(
     extra: Vec<Box<dyn ForceSource>>,
     ticks: u64,
 ) -> Result<(Outcome, State), ExperimentError> {
+    rest_run(prepared, extra, ticks, false)
+}
+
+/// [`run_to_rest`]'s outcome alone, the run stopped at the first slip or tip: that event decides the
+/// outcome (a tip before the slip tips, a slip first slips, whatever follows), so the outcome is the
+/// same and a failing run costs only its ticks up to the event (a bisection's half of its runs).
+pub fn outcome_to_rest(
+    prepared: &Prepared,
+    extra: Vec<Box<dyn ForceSource>>,
+    ticks: u64,
+) -> Result<Outcome, ExperimentError> {
+    rest_run(prepared, extra, ticks, true).map(|(o, _)| o)
+}
+
+/// [`run_to_rest`], stopping at the first slip or tip if `stop_at_event`.
+fn rest_run(
+    prepared: &Prepared,
+    extra: Vec<Box<dyn ForceSource>>,
+    ticks: u64,
+    stop_at_event: bool,
+) -> Result<(Outcome, State), ExperimentError> {
     let model = &prepared.model;
     let rate_hz = f64::from(model.tick_rate_hz);
     let window = ((REST_WINDOW_S * rate_hz).round() as u64).min(ticks);
     let mut state = prepared.start.clone();
     let mut sources = prepared.script.sources()?;
     sources.extend(extra);
-    let mut divergence = stretch(prepared, &mut state, &mut sources, ticks - window)?;
+    let mut divergence = stretch(
+        prepared,
+        &mut state,
+        &mut sources,
+        ticks - window,
+        stop_at_event,
+    )?;
     let (e1, e2) = (model.terrain.downhill, model.terrain.across);
     let (mut previous, mut extended) = (f64::INFINITY, 0);
     let most = (REST_MAX_EXTENSION_S * rate_hz).round() as u64;
     loop {
         let mark = RestMark::of(&state);
-        if divergence.is_none() {
-            divergence = stretch(prepared, &mut state, &mut sources, window)?;
+        if divergence.is_none() && !(stop_at_event && decided(&state)) {
+            divergence = stretch(prepared, &mut state, &mut sources, window, stop_at_event)?;
         }
         let outcome = Outcome::of(&state, divergence.as_ref());
         if !outcome.holds() || window == 0 {
@@ -191,16 +218,29 @@ pub fn run_to_rest(
     }
 }
 
-/// `ticks` more ticks of `state` under `sources`; a divergence stops them and is returned.
+/// Whether a slip or a tip has happened: the outcome no longer depends on what follows.
+fn decided(state: &State) -> bool {
+    state.events.slip.is_some() || state.events.tip.is_some()
+}
+
+/// `ticks` more ticks of `state` under `sources` (fewer if `stop_at_event` and a slip or tip comes
+/// first); a divergence stops them and is returned.
 fn stretch(
     prepared: &Prepared,
     state: &mut State,
     sources: &mut [Box<dyn ForceSource>],
     ticks: u64,
+    stop_at_event: bool,
 ) -> Result<Option<Divergence>, ExperimentError> {
-    match simulate(&prepared.model, state, sources, ticks, |_| {}) {
-        Ok(()) => Ok(None),
-        Err(TickError::Diverged(d)) => Ok(Some(d)),
-        Err(e) => Err(e.into()),
+    for _ in 0..ticks {
+        match tick_once(&prepared.model, state, sources) {
+            Ok(()) => {}
+            Err(TickError::Diverged(d)) => return Ok(Some(d)),
+            Err(e) => return Err(e.into()),
+        }
+        if stop_at_event && decided(state) {
+            break;
+        }
     }
+    Ok(None)
 }

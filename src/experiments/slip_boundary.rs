@@ -7,7 +7,7 @@
 
 use glam::DVec2;
 
-use super::outcome::{ExperimentError, Outcome, run_to_rest};
+use super::outcome::{ExperimentError, Outcome, outcome_to_rest, run_to_rest};
 use super::pool::map_in_order;
 use crate::dynamics::{Kinematics, center_of_mass, forward};
 use crate::math::DVec3;
@@ -107,10 +107,22 @@ pub fn pushed(
     direction: DVec3,
     force_n: f64,
 ) -> Result<(Outcome, crate::sim::State), ExperimentError> {
-    let extra: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push(direction, force_n)))];
-    let ticks = ((PUSH_START_S + PUSH_RAMP_S + PUSH_HOLD_S) * f64::from(p.model.tick_rate_hz))
-        .round() as u64;
-    run_to_rest(p, extra, ticks)
+    run_to_rest(p, push_source(direction, force_n), push_ticks(p))
+}
+
+/// [`pushed`]'s outcome alone: a run that slips or tips stops there ([`outcome_to_rest`]).
+fn pushed_outcome(p: &Prepared, direction: DVec3, force_n: f64) -> Result<Outcome, ExperimentError> {
+    outcome_to_rest(p, push_source(direction, force_n), push_ticks(p))
+}
+
+/// The ramped-and-held push of `force_n` (N) along `direction` at the tool tip.
+fn push_source(direction: DVec3, force_n: f64) -> Vec<Box<dyn ForceSource>> {
+    vec![Box::new(ScriptedPush(push(direction, force_n)))]
+}
+
+/// Ticks of a push run before its rest check.
+fn push_ticks(p: &Prepared) -> u64 {
+    ((PUSH_START_S + PUSH_RAMP_S + PUSH_HOLD_S) * f64::from(p.model.tick_rate_hz)).round() as u64
 }
 
 /// The quasi-static slip limit for a push along `direction` at the tool tip, over the wheel loads and
@@ -170,7 +182,7 @@ pub fn held_force(
     top_n: f64,
     iterations: u32,
 ) -> Result<(f64, f64, Failure), SearchError> {
-    let run = |f: f64| pushed(p, direction, f).map(|(o, _)| o);
+    let run = |f: f64| pushed_outcome(p, direction, f);
     let failed = |force_n: f64, o: &Outcome| SearchError::Failed {
         force_n,
         outcome: o.describe(),
