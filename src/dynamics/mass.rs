@@ -120,21 +120,20 @@ impl BodyJacobian {
     /// normal law and its friction in one symmetric update.
     pub fn add_contact(&self, n: DVec3, k_normal: f64, k_tangent: f64, a: &mut Mat) {
         let count = self.n_cols;
+        let (lin, cols) = (&self.linear[..count], &self.cols[..count]);
         let extra = k_normal - k_tangent;
-        let mut along = [0.0; MAX_CHAIN_COLS];
-        for s in 0..count {
-            along[s] = self.linear[s].dot(n);
+        // K times each slot's column.
+        let mut k_lin = [DVec3::ZERO; MAX_CHAIN_COLS];
+        for (g, l) in k_lin.iter_mut().zip(lin) {
+            *g = *l * k_tangent + n * (extra * l.dot(n));
         }
-        for r in 0..count {
-            let (cr, lr, er) = (self.cols[r], self.linear[r], extra * along[r]);
-            for c in 0..=r {
-                let x = k_tangent * lr.dot(self.linear[c]) + er * along[c];
-                let cc = self.cols[c];
+        for (r, (&cr, lr)) in cols.iter().zip(lin).enumerate() {
+            for (&cc, g) in cols[..r].iter().zip(&k_lin[..r]) {
+                let x = lr.dot(*g);
                 a[cr][cc] += x;
-                if c != r {
-                    a[cc][cr] += x;
-                }
+                a[cc][cr] += x;
             }
+            a[cr][cr] += lr.dot(k_lin[r]);
         }
     }
 }
@@ -251,8 +250,8 @@ pub fn assemble(
     }
     for i in (1..n).rev() {
         if let Some(p) = tree.bodies[i].parent {
-            let child = sub[i];
-            sub[p].add(&child);
+            let (parents, children) = sub.split_at_mut(i);
+            parents[p].add(&children[0]);
         }
     }
     for i in 1..n {

@@ -82,9 +82,10 @@ fn figures(rover: Option<&Rover>) -> Figures {
 
 /// Measured on 04dbf3a (the fixed-size core): its `sweep --mu 0.5` and `min-mass` JSON, the first row
 /// of its `rocky8_flat.ron` record and its coring summaries. Re-pinned when the mass matrix became
-/// composite rigid bodies and a contact's three directions one update (issue 23): the drift moved by
-/// +9.1e-17 m (from 2.316274585191089e-5) and the axis mass by −4.4e-16 kg (from 3.368789060537365),
-/// rounding; the rest loads, the slip force and both minimum masses did not move.
+/// composite rigid bodies and a contact's stiffness one symmetric `Jᵀ·K·J` (issue 23): the drift moved
+/// by −1.5e-16 m (−6.5e-12 relative, from 2.316274585191089e-5) and the axis mass by −6.7e-15 kg
+/// (−2.0e-15 relative, from 3.368789060537365), rounding; the rest loads, the slip force and both
+/// minimum masses did not move.
 fn pinned() -> Figures {
     Figures {
         rest_loads_n: vec![
@@ -98,8 +99,8 @@ fn pinned() -> Figures {
         slip_force_n: 105.56696557617187,
         min_mass_horizontal_kg: 91.57499999999999,
         min_mass_vertical_kg: 45.6078125,
-        accommodation_drift_m: 2.316274585200159e-5,
-        vertical_axis_mass_kg: 3.3687890605373645,
+        accommodation_drift_m: 2.3162745851761465e-5,
+        vertical_axis_mass_kg: 3.3687890605373583,
     }
 }
 

@@ -58,26 +58,29 @@ pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
             (fr.deflection, fr.sliding) = (DVec3::ZERO, false);
             continue;
         };
-        let jac = BodyJacobian::at(&model.tree, &sc.kin, wheel.dyn_body, touch.point);
-        let (static_n, sliding_n) = model
-            .traction_at(touch.point)
-            .limits(&model.friction, law.normal_now(&jac, &touch, &state.v));
-        let work = ContactWork {
-            jac,
+        // Built in its slot, not copied there.
+        let work = sc.wheels[w].insert(ContactWork {
+            jac: BodyJacobian::at(&model.tree, &sc.kin, wheel.dyn_body, touch.point),
             touch,
             limits: FrictionLimits {
-                static_n,
-                sliding_n,
+                static_n: 0.0,
+                sliding_n: 0.0,
             },
+        });
+        let (static_n, sliding_n) = model
+            .traction_at(touch.point)
+            .limits(&model.friction, law.normal_now(&work.jac, &touch, &state.v));
+        work.limits = FrictionLimits {
+            static_n,
+            sliding_n,
         };
         law.assemble(
-            &work,
+            work,
             &mut state.friction[w],
             dt,
             &mut sc.force,
             &mut sc.system,
         );
-        sc.wheels[w] = Some(work);
     }
     Ok(())
 }

@@ -18,7 +18,8 @@ pub fn solve(model: &Model, state: &mut State) -> Result<(), Divergence> {
     let sc = &mut state.scratch;
     let nv = model.tree.nv();
     for r in 0..nv {
-        sc.rhs[r] = dt * sc.force[r] + (0..nv).map(|c| sc.mass[r][c] * state.v[c]).sum::<f64>();
+        let mv = sc.mass[r][..nv].iter().zip(&state.v[..nv]);
+        sc.rhs[r] = dt * sc.force[r] + mv.map(|(m, v)| m * v).sum::<f64>();
     }
     let diverged = |what: &'static str, value, hint| Divergence {
         tick: state.tick,
@@ -64,7 +65,7 @@ fn check(v: &[f64], mass: &Mat) -> Result<(), (&'static str, f64, &'static str)>
     }
     let kinetic = 0.5
         * (0..nv)
-            .map(|r| v[r] * (0..nv).map(|c| mass[r][c] * v[c]).sum::<f64>())
+            .map(|r| v[r] * mass[r][..nv].iter().zip(v).map(|(m, x)| m * x).sum::<f64>())
             .sum::<f64>();
     if kinetic > MAX_KINETIC_J {
         return Err((
