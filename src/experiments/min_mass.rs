@@ -11,7 +11,7 @@
 //! the 4 s and then creeps steadily at 21 µm/s (the 5 mm slip threshold after about 2.5 min more of
 //! coring), while 91.9 kg is at rest (≈ 1 µm/s of tool vibration).
 
-use super::coring_run::run_coring;
+use super::coring_run::coring_outcome;
 use super::outcome::{ExperimentError, Outcome};
 use crate::runtime::{Prepared, prepare};
 use crate::scenario::{Scenario, ScenarioError};
@@ -71,7 +71,7 @@ pub fn prepared_at(
 /// Runs the scenario's tool for its duration at `mass_kg` and says what happened.
 pub fn outcome_at(scenario: &Scenario, file: &str, mass_kg: f64) -> Result<Outcome, MinMassError> {
     let p = prepared_at(scenario, file, mass_kg)?;
-    Ok(run_coring(&p, |_| {})?.outcome)
+    Ok(coring_outcome(&p)?)
 }
 
 /// The lightest total mass that can be built from the scenario: the parts other than the chassis plus a
