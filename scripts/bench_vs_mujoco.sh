@@ -53,6 +53,7 @@ for case in ("rest", "sliding", "rough", "osc_rock"):
     cs = f"{c:11.2f}" if c is not None else f"{'—':>11}"
     ms = f"{m:10.2f}" if m is not None else f"{'n/a':>10}"
     ratio = f"{c / m:6.2f}" if c is not None and m else f"{'—':>6}"
-    print(f"{case:<10} {cs} {ms} {ratio}")
+    each = " / ".join(f"{x:.2f}" for x in mujoco.get(case, []))
+    print(f"{case:<10} {cs} {ms} {ratio}" + (f"   (MuJoCo runs: {each})" if each else ""))
 print("(MuJoCo: the mean of the two runs' medians; rough and OSC on the rock are not exported: plane only, arm welded)")
 EOF

@@ -2,8 +2,8 @@
 
 use super::kinematics::Kinematics;
 use super::linalg::{Mat, Vector};
-use super::tree::{MAX_CHAIN_COLS, Tree};
 use super::tree::MAX_BODIES;
+use super::tree::{MAX_CHAIN_COLS, Tree};
 use crate::math::{DMat3, DVec3};
 
 /// Linear- and angular-velocity Jacobian of a point fixed to a body, stored sparsely: only the

@@ -111,7 +111,11 @@ pub fn pushed(
 }
 
 /// [`pushed`]'s outcome alone: a run that slips or tips stops there ([`outcome_to_rest`]).
-fn pushed_outcome(p: &Prepared, direction: DVec3, force_n: f64) -> Result<Outcome, ExperimentError> {
+fn pushed_outcome(
+    p: &Prepared,
+    direction: DVec3,
+    force_n: f64,
+) -> Result<Outcome, ExperimentError> {
     outcome_to_rest(p, push_source(direction, force_n), push_ticks(p))
 }
 
