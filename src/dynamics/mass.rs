@@ -297,3 +297,92 @@ pub fn assemble(
         gravity_force[3 + k] = root.gravity_torque[k];
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::{DynBody, MAX_NV, forward};
+    use crate::math::{DQuat, Pose};
+
+    /// A chassis, two rockers on one coupled coordinate (±1), a bogie on one of them and a two-link
+    /// arm: every kind of column the rover has.
+    fn tree() -> Tree {
+        let body = |parent, origin: [f64; 3], axis: DVec3, dof, mass_kg: f64| DynBody {
+            parent,
+            origin: DVec3::from_array(origin),
+            axis,
+            dof,
+            mass_kg,
+            com: DVec3::new(0.03, -0.02, 0.05),
+            inertia: DMat3::from_cols(
+                DVec3::new(0.4, 0.01, -0.02),
+                DVec3::new(0.01, 0.3, 0.03),
+                DVec3::new(-0.02, 0.03, 0.5),
+            ) * mass_kg,
+        };
+        Tree::new(vec![
+            body(None, [0.0; 3], DVec3::ZERO, None, 30.0),
+            body(Some(0), [0.0, 0.25, -0.07], DVec3::Y, Some((0, 1.0)), 3.0),
+            body(Some(0), [0.0, -0.25, -0.07], DVec3::Y, Some((0, -1.0)), 3.0),
+            body(Some(1), [-0.19, 0.0, -0.07], DVec3::Y, Some((1, 1.0)), 2.0),
+            body(Some(0), [0.3, 0.1, 0.1], DVec3::Z, Some((2, 1.0)), 1.5),
+            body(Some(4), [0.1, 0.0, 0.0], DVec3::Y, Some((3, 1.0)), 1.0),
+        ])
+        .expect("a valid tree")
+    }
+
+    #[test]
+    fn the_composite_mass_matrix_and_forces_equal_the_sum_over_bodies_of_their_jacobians() {
+        let tree = tree();
+        let base = Pose::new(
+            DVec3::new(0.3, -0.2, 0.4),
+            DQuat::from_axis_angle(DVec3::new(0.3, -0.5, 0.8).normalize(), 0.7),
+        );
+        let q = std::array::from_fn(|k| 0.3 - 0.2 * k as f64);
+        let v: Vector = std::array::from_fn(|c| {
+            if c < tree.nv() {
+                0.5 - 0.1 * c as f64
+            } else {
+                0.0
+            }
+        });
+        let mut kin = Kinematics::default();
+        forward(&tree, &base, &q, &v, &mut kin);
+        let gravity = DVec3::new(0.0, 0.0, -3.693);
+        let (mut m, mut bias, mut g) = ([[0.0; MAX_NV]; MAX_NV], [0.0; MAX_NV], [0.0; MAX_NV]);
+        assemble(&tree, &kin, gravity, &mut m, &mut bias, &mut g);
+        // The definition: Σ m·Jcᵀ·Jc + Jωᵀ·I·Jω, and each body's Newton–Euler bias and weight through Jᵀ.
+        let (mut m_ref, mut bias_ref, mut g_ref) =
+            ([[0.0; MAX_NV]; MAX_NV], [0.0; MAX_NV], [0.0; MAX_NV]);
+        for (i, b) in tree.bodies.iter().enumerate() {
+            let j = BodyJacobian::at(&tree, &kin, i, kin.com[i]);
+            let (inertia, w, alpha) = (kin.inertia[i], kin.omega[i], kin.alpha_bias[i]);
+            let r = kin.com[i] - kin.pose[i].position;
+            let a_com = kin.a_origin_bias[i] + alpha.cross(r) + w.cross(w.cross(r));
+            let t_bias = inertia * alpha + w.cross(inertia * w);
+            j.add_wrench((a_com - gravity) * b.mass_kg, t_bias, &mut bias_ref);
+            j.add_wrench(gravity * b.mass_kg, DVec3::ZERO, &mut g_ref);
+            for (cr, lr, ar) in j.slots() {
+                for (cc, lc, ac) in j.slots() {
+                    m_ref[cr][cc] += b.mass_kg * lr.dot(lc) + ar.dot(inertia * ac);
+                }
+            }
+        }
+        let nv = tree.nv();
+        for r in 0..nv {
+            assert!((bias[r] - bias_ref[r]).abs() < 1e-12, "bias[{r}]");
+            assert!((g[r] - g_ref[r]).abs() < 1e-12, "gravity[{r}]");
+            for c in 0..nv {
+                assert!(
+                    (m[r][c] - m_ref[r][c]).abs() < 1e-12,
+                    "M[{r}][{c}]: {} vs {}",
+                    m[r][c],
+                    m_ref[r][c]
+                );
+                // The joints' entries are mirrored bit for bit; the chassis' rotational block is
+                // the summed world inertias', symmetric to rounding.
+                assert!((m[r][c] - m[c][r]).abs() < 1e-12, "M[{r}][{c}] symmetric");
+            }
+        }
+    }
+}

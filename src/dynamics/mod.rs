@@ -3,7 +3,8 @@
 //! coordinate).
 //!
 //! The equations of motion are formed by projecting each body's Newton–Euler equations through its
-//! Jacobian (Kane's method): `M(q)·v̇ + b(q, v) = Σ Jᵀ·F`, with `M = Σ mᵢ·Jcᵢᵀ·Jcᵢ + Jωᵢᵀ·Iᵢ·Jωᵢ`.
+//! Jacobian (Kane's method): `M(q)·v̇ + b(q, v) = Σ Jᵀ·F`, with `M = Σ mᵢ·Jcᵢᵀ·Jcᵢ + Jωᵢᵀ·Iᵢ·Jωᵢ`,
+//! which [`assemble`] evaluates by composite rigid bodies (each subtree's inertia summed once).
 //! Sizes come from the tree (any number of bodies and coordinates within [`MAX_BODIES`] and
 //! [`MAX_DOFS`]); the arrays are of fixed capacity, so a tick allocates nothing. Nothing here knows which
 //! rover it steps.
