@@ -18,6 +18,7 @@ mod program_source;
 mod recorder;
 mod replay;
 mod script;
+mod settled_cache;
 mod summary;
 mod tool_source;
 
@@ -31,7 +32,7 @@ pub use interrupt::{Interrupted, StopFlag};
 pub use latest::LatestSnapshot;
 pub use pacing::{Pacing, REALTIME_LAG_LIMIT_S};
 pub use physics_thread::{RunError, RunOptions, RunOutcome, Running, run};
-pub use prepare::{Prepared, prepare, prepare_file};
+pub use prepare::{Prepared, prepare, prepare_file, prepare_reusing};
 pub use program_source::{ProgramSource, point_at, resolve as resolve_load_point};
 pub use recorder::{CsvRecorder, csv_header};
 pub use replay::{Replay, ReplayError};

@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use super::script::RunScript;
+use super::settled_cache;
 use crate::model::{Checker, Model, anchor_to_start, compile};
 use crate::scenario::{self, ControllerSpec, Scenario, ScenarioError};
 use crate::sim::{SETTLE_DAMPING_NS_PER_M, State, settle};
@@ -22,16 +23,38 @@ pub struct Prepared {
 
 /// Compiles and settles `s`; `file` names it in errors.
 pub fn prepare(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
+    prepare_with(s, file, false)
+}
+
+/// [`prepare`], taking the settled start from an earlier `prepare_reusing` of a scenario that
+/// settles the same (`settled_cache`): a study's points that differ only in friction, soil, tool,
+/// preload or pushes settle once. The files a scenario names must not change meanwhile.
+pub fn prepare_reusing(s: &Scenario, file: &str) -> Result<Prepared, ScenarioError> {
+    prepare_with(s, file, true)
+}
+
+fn prepare_with(s: &Scenario, file: &str, reuse: bool) -> Result<Prepared, ScenarioError> {
     let mut model = compile(s, file)?;
     let script = RunScript::compile(s, &model, file)?;
-    let settling = compile(&settling_variant(s), file)?;
-    let rest = settle(&settling).map_err(|d| {
-        Checker { file }.custom(
-            "(model)",
-            "the rover at rest",
-            &format!("cannot stand: {d}"),
-        )
-    })?;
+    let variant = settling_variant(s);
+    let key = reuse.then(|| settled_cache::key(&variant, file));
+    let rest = match key.as_deref().and_then(settled_cache::get) {
+        Some(rest) => rest,
+        None => {
+            let settling = compile(&variant, file)?;
+            let rest = settle(&settling).map_err(|d| {
+                Checker { file }.custom(
+                    "(model)",
+                    "the rover at rest",
+                    &format!("cannot stand: {d}"),
+                )
+            })?;
+            if let Some(key) = key {
+                settled_cache::put(key, rest);
+            }
+            rest
+        }
+    };
     anchor_to_start(&mut model, s, file, &rest)?;
     let start = State::at(&model, &rest);
     Ok(Prepared {

@@ -12,7 +12,7 @@ use crate::experiments::slip_boundary::{self, Failure, quasi_static_limit};
 use crate::experiments::slip_limit::search_top_n;
 use crate::experiments::{CoringRun, ExperimentError, Outcome, run_coring};
 use crate::math::DVec3;
-use crate::runtime::{CoreQuality, Prepared, Reason, prepare};
+use crate::runtime::{CoreQuality, Prepared, Reason, prepare_reusing};
 use crate::scenario::{ControllerSpec, Scenario};
 
 impl ResponseSpec {
@@ -103,7 +103,7 @@ impl ResponseSpec {
 pub fn evaluate(s: &Scenario, file: &str, responses: &[ResponseSpec]) -> (Fields, Vec<String>) {
     let mut fields = Vec::new();
     let mut errors = Vec::new();
-    let prepared = prepare(s, file);
+    let prepared = prepare_reusing(s, file);
     let mut run: Option<Result<RunFigures, String>> = None;
     for r in responses {
         let values = match (&prepared, r) {
@@ -139,7 +139,7 @@ pub fn evaluate(s: &Scenario, file: &str, responses: &[ResponseSpec]) -> (Fields
                 let mut bare = s.clone();
                 bare.tool = None;
                 bare.rock = None;
-                prepare(&bare, file)
+                prepare_reusing(&bare, file)
                     .map_err(|e| e.to_string())
                     .and_then(|p| {
                         held_force(&p, DVec3::from_array(*direction).normalize(), *iterations)
@@ -222,7 +222,7 @@ fn max_preload(
         if let ControllerSpec::Osc(o) = &mut v.arm.controller {
             o.preload_n = o.preload_n.map(|_| preload);
         }
-        let p = prepare(&v, file).map_err(|e| e.to_string())?;
+        let p = prepare_reusing(&v, file).map_err(|e| e.to_string())?;
         let f = observed_run(&p).map_err(|e| e.to_string())?;
         let why = if f.rover_holds {
             f.detail.clone()
