@@ -123,7 +123,17 @@ pub fn execute(
         start,
     } = prepared;
     let replay = match &args.replay {
-        Some(path) => Some(crate::runtime::Replay::load(path, &model)?),
+        Some(path) => {
+            let r = crate::runtime::Replay::load(path, &model)?;
+            if let Some(d) = r.start_difference(&start.snapshot) {
+                eprintln!(
+                    "warning: --replay {}: recorded from another start: {d}. Its loads are \
+                     re-applied to this scenario's start, so the run will not reproduce the record",
+                    path.display()
+                );
+            }
+            Some(r)
+        }
         None => None,
     };
     let ramped = replay.is_none() && !script.program.loads.is_empty();

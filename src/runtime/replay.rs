@@ -7,6 +7,7 @@ use std::path::Path;
 use super::force_source::ForceSource;
 use super::load_columns;
 use super::recorder::csv_header;
+use crate::math::{DQuat, DVec3};
 use crate::model::Model;
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{Inputs, LoadError};
@@ -44,6 +45,8 @@ pub const MAX_REPLAY_BYTES: u64 = 256 << 20;
 #[derive(Clone, Debug)]
 pub struct Replay {
     first_tick: u64,
+    /// The chassis pose of the first row: x, y, z (m), qw, qx, qy, qz.
+    first_pose: [f64; 7],
     ticks: Vec<Inputs>,
 }
 
@@ -81,6 +84,7 @@ impl Replay {
         let after = usize::from(model.has_operation());
         let mut ticks = Vec::new();
         let mut first_tick = 0;
+        let mut first_pose = [0.0; 7];
         for (n, line) in lines.enumerate() {
             let line = line.map_err(io)?;
             let row = |reason: String| ReplayError::Row {
@@ -100,6 +104,11 @@ impl Replay {
                 .map_err(|_| row(format!("tick {:?} is not a whole number", fields[0])))?;
             if n == 0 {
                 first_tick = tick;
+                for (i, p) in first_pose.iter_mut().enumerate() {
+                    *p = fields[2 + i].parse().map_err(|_| {
+                        row(format!("chassis pose {:?} is not a number", fields[2 + i]))
+                    })?;
+                }
             } else if tick != first_tick + n as u64 {
                 return Err(row(format!(
                     "tick {tick} does not follow tick {} (a record written with --record-every \
@@ -119,7 +128,41 @@ impl Replay {
         if ticks.is_empty() {
             return Err(ReplayError::Empty { file: file.clone() });
         }
-        Ok(Self { first_tick, ticks })
+        Ok(Self {
+            first_tick,
+            first_pose,
+            ticks,
+        })
+    }
+
+    /// How the record's start differs from `start` (the state the replay will run from), when it
+    /// does: a record replays bit for bit only from the start it was made from, so loads replayed
+    /// onto another scenario (a flat-ground record onto a slope) give another run. `None` when the
+    /// chassis starts at the same pose (to 1 µm and 1 µrad), or the record does not start at
+    /// `start`'s tick.
+    pub fn start_difference(&self, start: &Snapshot) -> Option<String> {
+        if self.first_tick != start.tick {
+            return None;
+        }
+        let [x, y, z, qw, qx, qy, qz] = self.first_pose;
+        let (position, rotation) = (DVec3::new(x, y, z), DQuat::from_xyzw(qx, qy, qz, qw));
+        let here = start.body_poses[0];
+        let moved = (position - here.position).length();
+        let turned = rotation.normalize().angle_between(here.rotation);
+        (moved > 1e-6 || turned > 1e-6).then(|| {
+            let tilt = |q: DQuat| (q * DVec3::Z).angle_between(DVec3::Z).to_degrees();
+            format!(
+                "it starts with the chassis at ({x:.4}, {y:.4}, {z:.4}) m, tilted {:.2}°; this \
+                 scenario's start is ({:.4}, {:.4}, {:.4}) m, tilted {:.2}° ({:.1} mm and {:.3}° apart)",
+                tilt(rotation.normalize()),
+                here.position.x,
+                here.position.y,
+                here.position.z,
+                tilt(here.rotation),
+                1e3 * moved,
+                turned.to_degrees()
+            )
+        })
     }
 
     /// Ticks recorded.

@@ -225,3 +225,43 @@ fn the_end_of_run_lines_say_the_last_tick_and_that_the_rover_still_moves() {
     assert!(s["chassis_speed_mps"].as_f64().unwrap() < 1e-3);
     assert!(!rest.contains("still moving"), "{rest}");
 }
+
+#[test]
+fn a_record_replayed_onto_another_scenario_is_warned_with_what_differs() {
+    let dir = common::scratch("replay_elsewhere");
+    let record = dir.join("flat.csv");
+    let flat = common::asset("rocky8_flat.ron");
+    let recorded = common::coresim(&[
+        "run",
+        flat.to_str().unwrap(),
+        "--duration",
+        "0.2",
+        "--push=-20,0,0",
+        "--record",
+        record.to_str().unwrap(),
+    ]);
+    assert!(recorded.status.success());
+    let replay = |scenario: &str| {
+        let path = common::asset(scenario);
+        let out = common::coresim(&[
+            "run",
+            path.to_str().unwrap(),
+            "--replay",
+            record.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    let same = replay("rocky8_flat.ron");
+    assert!(!same.contains("recorded from another start"), "{same}");
+    let slope = replay("rocky8_slope25.ron");
+    assert!(slope.contains("recorded from another start"), "{slope}");
+    assert!(
+        slope.contains("tilted 25.0"),
+        "the slope's tilt is named: {slope}"
+    );
+}
