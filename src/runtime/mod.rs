@@ -41,5 +41,5 @@ pub use program_source::{ProgramSource, point_at, resolve as resolve_load_point}
 pub use recorder::{CsvRecorder, csv_header};
 pub use replay::{Replay, ReplayError};
 pub use script::{Push, RunScript};
-pub use summary::{EventLoads, EventSummary, Events as SummaryEvents, Summary};
+pub use summary::{EventSummary, Events as SummaryEvents, RunWatch, Summary};
 pub use tool_source::ToolSource;

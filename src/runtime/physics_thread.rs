@@ -18,7 +18,7 @@ use super::mcap_recorder::McapRecorder;
 use super::operation::OperationMonitor;
 use super::pacing::{Pacer, PacerConfig, Pacing};
 use super::recorder::CsvRecorder;
-use super::summary::{EventLoads, Summary};
+use super::summary::{RunWatch, Summary};
 use crate::model::Model;
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{Divergence, State};
@@ -214,7 +214,7 @@ pub fn run(
             let _finished = opts.control.as_ref().map(RunControl::finish_guard);
             let mut c_events = state.events;
             let mut decimator = Decimator::new(opts.record_every, &state);
-            let mut event_loads = EventLoads::default();
+            let mut watch = RunWatch::new(&model);
             while state.tick < end_tick {
                 if opts.stop.as_ref().is_some_and(StopFlag::requested) {
                     break;
@@ -227,7 +227,7 @@ pub fn run(
                         Gate::Stop => break,
                         Gate::Reset => {
                             state.clone_from(restart);
-                            event_loads = EventLoads::default();
+                            watch.reset();
                             sources.iter_mut().for_each(|s| s.reset());
                             if let (Some(c), Some(fresh)) = (&mut opts.coring, &coring_restart) {
                                 c.clone_from(fresh);
@@ -264,7 +264,7 @@ pub fn run(
                 if let Some(c) = &mut opts.coring {
                     c.observe(&model, &state);
                 }
-                event_loads.observe(&state);
+                watch.observe(&state);
                 let operation_stopped = opts.operation.as_mut().is_some_and(|o| {
                     o.observe(&model, &state);
                     o.stopped()
@@ -324,7 +324,7 @@ pub fn run(
                 &model,
                 &start_base,
                 &state,
-                &event_loads,
+                &watch,
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );

@@ -38,19 +38,56 @@ impl EventSummary {
     }
 }
 
-/// The rock's push on the tool (N) at the tick of each first event, caught as the run goes: the
-/// snapshot of that tick is gone by the end.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct EventLoads {
+/// Length of the window the end-of-run mean ground reaction is taken over, s: one tick's jolt
+/// (a stick-slip release) cannot stand for the run's end.
+pub const END_MEAN_S: f64 = 0.5;
+
+/// What the summary needs from the ticks as they go, since their snapshots are gone by the end: the
+/// rock's push on the tool (N) at the tick of each first event, and the ground reaction of the last
+/// [`END_MEAN_S`].
+#[derive(Clone, Debug)]
+pub struct RunWatch {
     seen: crate::sim::Events,
     breakaway: Option<f64>,
     slip: Option<f64>,
     tip: Option<f64>,
+    /// ΣGRF of the last ticks, N, a ring sized once at the start (no allocation per tick).
+    grf: Vec<DVec3>,
+    ticks: usize,
 }
 
-impl EventLoads {
+impl RunWatch {
+    /// A watch for runs of `model`.
+    pub fn new(model: &Model) -> Self {
+        let window = ((END_MEAN_S * f64::from(model.tick_rate_hz)).round() as usize).max(1);
+        Self {
+            seen: Default::default(),
+            breakaway: None,
+            slip: None,
+            tip: None,
+            grf: vec![DVec3::ZERO; window],
+            ticks: 0,
+        }
+    }
+
+    /// Forgets everything seen (a reset of the run), keeping the ring.
+    pub fn reset(&mut self) {
+        (self.seen, self.breakaway, self.slip, self.tip) = (Default::default(), None, None, None);
+        self.ticks = 0;
+    }
+
+    /// Mean ΣGRF over the last [`END_MEAN_S`] (or the whole run, if shorter), N, and that span, s.
+    fn end_mean(&self, dt_s: f64) -> ([f64; 3], f64) {
+        let n = self.ticks.min(self.grf.len()).max(1);
+        let sum: DVec3 = self.grf[..n].iter().sum();
+        ((sum / n as f64).to_array(), n as f64 * dt_s)
+    }
+
     /// Takes in the tick `state` has just published.
     pub fn observe(&mut self, state: &State) {
+        let slot = self.ticks % self.grf.len();
+        self.grf[slot] = state.snapshot.grf_sum();
+        self.ticks += 1;
         if state.events == self.seen {
             return;
         }
@@ -107,6 +144,10 @@ pub struct Summary {
     pub wheels: Vec<String>,
     /// Sum of ground reaction forces (of the ground on the wheels) at the last tick, N, world.
     pub grf_sum_n: [f64; 3],
+    /// Mean of that sum over the run's last `end_mean_s`, N, world.
+    pub grf_sum_end_mean_n: [f64; 3],
+    /// The span of that mean, s: [`END_MEAN_S`], or the whole run if shorter.
+    pub end_mean_s: f64,
     /// Chassis centre-of-mass speed at the last tick, m/s: above [`MOVING_MPS`] the end-of-run loads
     /// are those of a moving rover, and the console says so.
     pub chassis_speed_mps: f64,
@@ -163,18 +204,19 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// The summary of `state` after a run that started with the chassis at `start`, with the tool's
-    /// loads at its events (`loads`, watched over the run).
+    /// The summary of `state` after a run that started with the chassis at `start`, with what `loads`
+    /// saw over the run (the tool's loads at its events, the ground reaction at the end).
     pub fn new(
         model: &Model,
         start: &Pose,
         state: &State,
-        loads: &EventLoads,
+        loads: &RunWatch,
         wall_s: f64,
         diverged: Option<String>,
     ) -> Self {
         let s = &state.snapshot;
         let sim_time_s = state.time_s(model);
+        let (grf_sum_end_mean_n, end_mean_s) = loads.end_mean(model.dt_s);
         let event = |e: &Option<Event>, tool: Option<f64>| {
             e.as_ref().map(|e| EventSummary::new(e, model, tool))
         };
@@ -186,6 +228,8 @@ impl Summary {
             wheel_normal_n: s.wheels.iter().map(|w| w.normal_n).collect(),
             wheels: model.layout.wheel_names.clone(),
             grf_sum_n: s.grf_sum().to_array(),
+            grf_sum_end_mean_n,
+            end_mean_s,
             chassis_speed_mps: s.chassis_velocity.length(),
             yaw_rate_radps: s.chassis_angular_velocity.z,
             slipped: state.events.slip.is_some(),
@@ -270,12 +314,19 @@ impl std::fmt::Display for Summary {
                 1e3 * self.wheel_slid_m[i]
             )?;
         }
-        let [x, y, z] = self.grf_sum_n;
-        write!(f, "  GRF sum at the last tick ({x:.2}, {y:.2}, {z:.2}) N")?;
-        if self.weight_n > 0.0 {
-            write!(f, "; vertical {:.3} % of m·g", 100.0 * z / self.weight_n)?;
+        for (label, [x, y, z]) in [
+            (
+                format!("mean over the last {:.3} s", self.end_mean_s),
+                self.grf_sum_end_mean_n,
+            ),
+            ("at the last tick".to_string(), self.grf_sum_n),
+        ] {
+            write!(f, "  GRF sum {label} ({x:.2}, {y:.2}, {z:.2}) N")?;
+            if self.weight_n > 0.0 {
+                write!(f, "; vertical {:.3} % of m·g", 100.0 * z / self.weight_n)?;
+            }
+            writeln!(f)?;
         }
-        writeln!(f)?;
         if self.chassis_speed_mps > MOVING_MPS || self.yaw_rate_radps.abs() > MOVING_RADPS {
             writeln!(
                 f,

@@ -221,6 +221,10 @@ fn the_end_of_run_lines_say_the_last_tick_and_that_the_rover_still_moves() {
         console.contains(&format!("still moving at the end: chassis {speed:.3} m/s")),
         "{console}"
     );
+    assert!(
+        console.contains("GRF sum mean over the last 0.500 s"),
+        "{console}"
+    );
     let (rest, s) = run_with_summary("at_rest_end", "rocky8_flat.ron", &["--duration", "1"]);
     assert!(s["chassis_speed_mps"].as_f64().unwrap() < 1e-3);
     assert!(!rest.contains("still moving"), "{rest}");
@@ -264,4 +268,50 @@ fn a_record_replayed_onto_another_scenario_is_warned_with_what_differs() {
         slope.contains("tilted 25.0"),
         "the slope's tilt is named: {slope}"
     );
+}
+
+#[test]
+fn the_end_of_run_mean_is_the_record_s_mean_over_its_last_half_second() {
+    let record = common::scratch("end_mean").join("run.csv");
+    let (_, s) = run_with_summary(
+        "end_mean_summary",
+        "rocky8_core_horizontal_rotary.ron",
+        &["--record", record.to_str().unwrap()],
+    );
+    let text = std::fs::read_to_string(&record).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let fx: Vec<usize> = ["lf", "lm", "lr", "rf", "rm", "rr"]
+        .iter()
+        .map(|w| {
+            header
+                .iter()
+                .position(|h| *h == format!("{w}_fx_n"))
+                .unwrap()
+        })
+        .collect();
+    assert_eq!(fx.len(), 6, "six wheels' fx columns: {fx:?}");
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| {
+            l.split(',')
+                .map(|x| x.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    let last = &rows[rows.len() - 500..];
+    let mean = |axis: usize| {
+        last.iter()
+            .map(|r| fx.iter().map(|&c| r[c + axis]).sum::<f64>())
+            .sum::<f64>()
+            / 500.0
+    };
+    let json = &s["grf_sum_end_mean_n"];
+    assert_eq!(s["end_mean_s"].as_f64().unwrap(), 0.5);
+    for axis in 0..3 {
+        let (want, got) = (mean(axis), json[axis].as_f64().unwrap());
+        assert!(
+            (want - got).abs() < 1e-9 * (1.0 + want.abs()),
+            "axis {axis}: {got} vs {want}"
+        );
+    }
 }

@@ -23,7 +23,7 @@ fn a_zero_gravity_run_compiles_runs_and_summarises_without_a_ratio_to_zero_weigh
         &model,
         &model.placement,
         &state,
-        &Default::default(),
+        &coresim::runtime::RunWatch::new(&model),
         0.01,
         None,
     )
