@@ -36,7 +36,7 @@ pub enum Pacing {
 /// Default spin margin: the last 200 µs before a deadline are spun, not slept. It covers the usual
 /// wake-up overshoot of a sleep (Linux's 50 µs timer slack plus scheduling) while spinning a fifth of
 /// a 1 ms period; under SCHED_FIFO it gave p99 lateness of 36–42 µs on this 2-core VM, and a 1 ms
-/// margin (spinning whole periods) did no better at normal priority (README, "Force input").
+/// margin (spinning whole periods) did no better at normal priority (docs/force_input.md).
 pub const DEFAULT_SPIN_MARGIN: Duration = Duration::from_micros(200);
 
 /// A paced run whose simulated time falls behind the wall clock by more than this (deadlines the
