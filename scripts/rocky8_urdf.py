@@ -1,7 +1,7 @@
 """Writes Rocky 8's URDF to standard output (`python3 scripts/rocky8_urdf.py >
 assets/rovers/rocky8.urdf`) from the bodies of assets/rovers/rocky8.ron: each body's mass parts
 combined into one inertial (mass, centre of mass, inertia about it) with the formulas of
-src/model/family.rs MassProps (cylinder, box, point masses, parallel axis), in the same float order."""
+crates/coresim-core/src/model/family.rs MassProps (cylinder, box, point masses, parallel axis), in the same float order."""
 import math, sys
 
 def outer(d):

@@ -16,6 +16,7 @@ mod heatmap;
 pub use category_map::CategoryMap;
 pub use heatmap::Heatmap;
 pub mod polar;
+pub mod study;
 
 static REGISTER_FONT: Once = Once::new();
 

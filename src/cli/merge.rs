@@ -16,7 +16,8 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let meta = merge(&args.out, &args.shards)?;
+    let (meta, records) = merge(&args.out, &args.shards)?;
+    crate::plot::study::write(&args.out, &meta, &records)?;
     println!(
         "merged {} shards of \"{}\" ({} points) into {}",
         args.shards.len(),

@@ -89,6 +89,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             out.join(POINTS_FILE).display()
         );
     }
+    if args.shard.is_none() {
+        crate::plot::study::write(&out, &done.meta, &done.records)?;
+    }
     if done.kept > 0 {
         println!(
             "  resumed: {} points were already in {}",

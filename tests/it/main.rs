@@ -21,6 +21,7 @@ mod corer_mount;
 mod corer_params;
 mod coring_verdict;
 mod coupling;
+mod crates;
 mod determinism;
 mod device;
 mod divergence;

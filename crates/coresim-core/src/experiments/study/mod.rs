@@ -44,8 +44,6 @@ pub enum StudyError {
         #[source]
         source: std::io::Error,
     },
-    #[error(transparent)]
-    Plot(#[from] crate::plot::PlotError),
 }
 
 /// A plan, read and checked.

@@ -54,6 +54,8 @@ impl Shard {
 /// How far a run got.
 #[derive(Debug)]
 pub struct Done {
+    /// The study's description as written to the folder.
+    pub meta: Meta,
     /// The share's records, in index order.
     pub records: Vec<Record>,
     /// Points of the share, all told.
@@ -139,6 +141,7 @@ pub fn run(
         return Err(e);
     }
     let done = Done {
+        meta,
         records: records.into_values().collect(),
         share: share.len(),
         kept: kept_count,
@@ -146,7 +149,7 @@ pub fn run(
     if done.complete() {
         write_records(&points_path, done.records.iter())?;
         if shard.is_none() {
-            report::write(out, &meta, &done.records)?;
+            report::write(out, &done.meta, &done.records)?;
         }
     }
     Ok(done)
@@ -272,9 +275,9 @@ fn write_records<'a>(
 }
 
 /// Joins the shard folders `shards` (every share of one study, each complete) into `out`: its
-/// `points.jsonl`, description, tables and plots equal those of the study run whole. Checked before
-/// anything is written.
-pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<Meta, StudyError> {
+/// `points.jsonl`, description and tables equal those of the study run whole. Checked before anything
+/// is written. Returns the whole study's description and records (for its plots).
+pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<(Meta, Vec<Record>), StudyError> {
     let first = shards
         .first()
         .ok_or_else(|| folder(out, "no shard folders given".into()))?;
@@ -349,5 +352,5 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<Meta, StudyError> {
     write_json(&out.join(META_FILE), &meta)?;
     write_records(&out.join(POINTS_FILE), records.iter())?;
     report::write(out, &meta, &records)?;
-    Ok(meta)
+    Ok((meta, records))
 }

@@ -366,7 +366,7 @@ mod tests {
     #[test]
     fn after_a_reset_the_coring_verdict_is_the_new_runs_alone() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("assets/scenarios/rocky8_core_vertical.ron");
+            .join("../../assets/scenarios/rocky8_core_vertical.ron");
         let p = crate::runtime::prepare_file(&path).unwrap();
         let model = Arc::new(p.model.clone());
         // The tool presses on at 0.5 s: both runs core before they end.

@@ -277,7 +277,10 @@ mod tests {
 
     #[test]
     fn the_bundled_trajectory_engages_pushes_and_lets_go() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/devices/push_tool.ron");
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets/devices/push_tool.ron"
+        );
         let spec = load_trajectory(Path::new(path)).unwrap();
         let mut d = ScriptedDevice::new(&spec, path).unwrap();
         assert_eq!(d.limits(), DeviceLimits::default());

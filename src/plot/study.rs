@@ -1,100 +1,19 @@
-//! A study's tables and plots, from its description and records alone (so a merge of shards writes
-//! what the whole run writes): `study.csv` (one row per point), `study.json`, a line plot of each
-//! numeric response against each numeric factor (one line per combination of the other factors, or
-//! their mean where there are many), and for a two-factor grid a heatmap of each numeric response.
+//! A study's plots, from its description and records alone (so a merge of shards draws what the whole
+//! run draws): a line plot of each numeric response against each numeric factor (one line per
+//! combination of the other factors, or their mean where there are many), and for a two-factor grid a
+//! heatmap of each numeric response. The tables beside them are written by the core
+//! (`experiments::study::report`).
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use serde_json::Value;
 
-use super::StudyError;
-use super::record::{Meta, Record, cell_text};
-use crate::plot::{Heatmap, LinePlot};
+use super::{Heatmap, LinePlot, PlotError};
+use crate::experiments::study::record::{Meta, Record, cell_text};
 
-/// The table, one row per point.
-pub const CSV_FILE: &str = "study.csv";
-/// The records, with the study's name and fingerprint.
-pub const JSON_FILE: &str = "study.json";
 /// Line plots hold one line per combination of the other factors up to this many; past it, their
 /// mean.
 const MAX_LINES: usize = 6;
-
-/// Writes the tables and plots of a complete study into `out`; returns the plots written.
-pub fn write(out: &Path, meta: &Meta, records: &[Record]) -> Result<Vec<PathBuf>, StudyError> {
-    let csv = out.join(CSV_FILE);
-    crate::output::write_atomic(&csv, |f| write_csv(f, meta, records)).map_err(|source| {
-        StudyError::Io {
-            path: csv.display().to_string(),
-            source,
-        }
-    })?;
-    #[derive(serde::Serialize)]
-    struct Study<'a> {
-        study: &'a str,
-        fingerprint: &'a str,
-        points: &'a [Record],
-    }
-    let json = Study {
-        study: &meta.study,
-        fingerprint: &meta.fingerprint,
-        points: records,
-    };
-    let text = serde_json::to_string_pretty(&json).expect("serialises") + "\n";
-    let json_path = out.join(JSON_FILE);
-    crate::output::write_bytes(&json_path, text.as_bytes()).map_err(|source| StudyError::Io {
-        path: json_path.display().to_string(),
-        source,
-    })?;
-    plots(out, meta, records)
-}
-
-fn write_csv(f: &mut impl Write, meta: &Meta, records: &[Record]) -> std::io::Result<()> {
-    let header: Vec<String> = std::iter::once("index".to_string())
-        .chain(meta.factors.iter().map(|f| f.name.clone()))
-        .chain(meta.columns.iter().cloned())
-        .chain(std::iter::once("errors".to_string()))
-        .collect();
-    writeln!(
-        f,
-        "{}",
-        header
-            .iter()
-            .map(|h| quoted(h))
-            .collect::<Vec<_>>()
-            .join(",")
-    )?;
-    for r in records {
-        let cells: Vec<String> = std::iter::once(r.index.to_string())
-            .chain(r.factors.0.iter().map(|(_, v)| cell_text(v)))
-            .chain(
-                meta.columns
-                    .iter()
-                    .map(|c| r.responses.get(c).map_or(String::new(), cell_text)),
-            )
-            .chain(std::iter::once(r.errors.join("; ")))
-            .collect();
-        writeln!(
-            f,
-            "{}",
-            cells
-                .iter()
-                .map(|c| quoted(c))
-                .collect::<Vec<_>>()
-                .join(",")
-        )?;
-    }
-    Ok(())
-}
-
-/// A CSV cell, quoted where it holds a comma, a quote or a line break.
-fn quoted(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
 
 /// A name as part of a file name.
 fn slug(s: &str) -> String {
@@ -112,7 +31,8 @@ fn number(v: Option<&Value>) -> Option<f64> {
     v.and_then(Value::as_f64).filter(|x| x.is_finite())
 }
 
-fn plots(out: &Path, meta: &Meta, records: &[Record]) -> Result<Vec<PathBuf>, StudyError> {
+/// Draws the plots of a complete study into `out`; returns the files written.
+pub fn write(out: &Path, meta: &Meta, records: &[Record]) -> Result<Vec<PathBuf>, PlotError> {
     let columns: Vec<&String> = meta
         .columns
         .iter()
