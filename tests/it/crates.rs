@@ -3,7 +3,14 @@
 use std::process::Command;
 
 /// Crates of the renderer (any `wgpu*`), the shader compiler, the window, the plots and the font.
-const GRAPHICS: [&str; 6] = ["wgpu", "naga", "winit", "plotters", "ab_glyph", "ttf-parser"];
+const GRAPHICS: [&str; 6] = [
+    "wgpu",
+    "naga",
+    "winit",
+    "plotters",
+    "ab_glyph",
+    "ttf-parser",
+];
 
 fn graphics(name: &str) -> bool {
     GRAPHICS.contains(&name) || name.starts_with("wgpu") || name.starts_with("plotters")
@@ -37,10 +44,7 @@ fn the_core_has_no_graphics_crate_in_its_tree_and_the_whole_has_them() {
         core.iter().any(|c| c == "parry3d-f64"),
         "the core's tree lists its geometry crate: {core:?}"
     );
-    let found: Vec<&String> = core
-        .iter()
-        .filter(|c| graphics(c))
-        .collect();
+    let found: Vec<&String> = core.iter().filter(|c| graphics(c)).collect();
     assert!(
         found.is_empty(),
         "graphics crates in coresim-core: {found:?}"

@@ -47,6 +47,7 @@ mod operation;
 mod physics_core;
 mod printed_lines;
 mod reach;
+mod record_columns;
 mod reliability;
 mod reliability_bounds;
 mod reliability_outputs;

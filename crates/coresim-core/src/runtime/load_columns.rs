@@ -1,52 +1,22 @@
-//! The record's input columns: every load applied in a tick, exactly, so a run can be replayed bit for
-//! bit (`coresim run --replay`). One file owns the format both ways.
-//!
-//! Per load slot `i` (0..`MAX_APPLIED`): `load{i}_at` (where: `tool`, `chassis`, `wheel:NAME`, or
-//! `body:NAME:X:Y:Z` with the offset in the body's frame, m), `load{i}_f{x,y,z}_n`, `load{i}_t{x,y,z}_nm`
-//! (world). Per coupling spring `j`: `spring{j}_at`, anchor `spring{j}_a{x,y,z}_m`, anchor velocity
-//! `spring{j}_av{x,y,z}_mps`, `spring{j}_k_n_per_m`, `spring{j}_c_ns_per_m`. Then the generalised
-//! forces `gen{k}` (N or N·m per coordinate of the generalised velocity). Empty slots are empty fields.
-//! Numbers are Rust's shortest round-trip form, so parsing gives back the same bits.
+//! Reading the record's input columns back (`coresim run --replay`), and the load point as a field,
+//! both ways. The columns themselves are [`super::columns::INPUTS`]: per load slot, per coupling
+//! spring, then the generalised forces; empty slots are empty fields. Numbers are Rust's shortest
+//! round-trip form, so parsing gives back the same bits.
 
 use std::fmt::Write as _;
 
+use super::columns;
 use crate::input::program::{MAX_FORCE_N, MAX_OFFSET_M, MAX_TORQUE_NM};
 use crate::math::DVec3;
 use crate::model::{ForcePoint, Model};
 use crate::sim::{ExternalLoad, Inputs, LoadError, MAX_APPLIED, MAX_SPRINGS, Spring};
 
-const LOAD_FIELDS: [&str; 6] = ["fx_n", "fy_n", "fz_n", "tx_nm", "ty_nm", "tz_nm"];
-const SPRING_FIELDS: [&str; 8] = [
-    "ax_m",
-    "ay_m",
-    "az_m",
-    "avx_mps",
-    "avy_mps",
-    "avz_mps",
-    "k_n_per_m",
-    "c_ns_per_m",
-];
 /// Fields per load slot and per spring slot, `_at` included.
-const PER_LOAD: usize = 1 + LOAD_FIELDS.len();
-const PER_SPRING: usize = 1 + SPRING_FIELDS.len();
+const PER_LOAD: usize = columns::width(columns::LOAD_FIELDS);
+const PER_SPRING: usize = columns::width(columns::SPRING_FIELDS);
 /// Number of input columns for `model` (one generalised force per coordinate of its velocity).
 pub fn input_columns(model: &Model) -> usize {
     MAX_APPLIED * PER_LOAD + MAX_SPRINGS * PER_SPRING + model.tree.nv()
-}
-
-/// The input columns' names.
-pub fn header(model: &Model) -> Vec<String> {
-    let mut cols = Vec::with_capacity(input_columns(model));
-    for i in 0..MAX_APPLIED {
-        cols.push(format!("load{i}_at"));
-        cols.extend(LOAD_FIELDS.iter().map(|f| format!("load{i}_{f}")));
-    }
-    for j in 0..MAX_SPRINGS {
-        cols.push(format!("spring{j}_at"));
-        cols.extend(SPRING_FIELDS.iter().map(|f| format!("spring{j}_{f}")));
-    }
-    cols.extend((0..model.tree.nv()).map(|k| format!("gen{k}")));
-    cols
 }
 
 /// Appends where a load acts, as a field, to `out` (allocates nothing beyond `out`'s growth).
@@ -90,49 +60,6 @@ pub fn parse_point(model: &Model, text: &str) -> Option<ForcePoint> {
     })
 }
 
-/// Enough commas for an empty load's or spring's fields.
-const COMMAS: &str = ",,,,,,,,,,,,,,,,";
-const _: () = assert!(COMMAS.len() >= PER_LOAD && COMMAS.len() >= PER_SPRING);
-
-/// Appends the input fields of `inputs` to `row` (each preceded by a comma).
-pub fn write_fields(model: &Model, inputs: &Inputs, row: &mut String) {
-    let loads = inputs.as_slice();
-    for i in 0..MAX_APPLIED {
-        match loads.get(i) {
-            Some(l) => {
-                row.push(',');
-                write_point(model, l.point, row);
-                for x in l.force.to_array().iter().chain(&l.torque.to_array()) {
-                    let _ = write!(row, ",{x}");
-                }
-            }
-            None => row.push_str(&COMMAS[..PER_LOAD]),
-        }
-    }
-    let mut springs = inputs.springs();
-    for _ in 0..MAX_SPRINGS {
-        match springs.next() {
-            Some(s) => {
-                row.push(',');
-                write_point(model, s.point, row);
-                let values = s
-                    .anchor_m
-                    .to_array()
-                    .into_iter()
-                    .chain(s.anchor_velocity_mps.to_array())
-                    .chain([s.stiffness_n_per_m, s.damping_ns_per_m]);
-                for x in values {
-                    let _ = write!(row, ",{x}");
-                }
-            }
-            None => row.push_str(&COMMAS[..PER_SPRING]),
-        }
-    }
-    for x in &inputs.generalized()[..model.tree.nv()] {
-        let _ = write!(row, ",{x}");
-    }
-}
-
 /// Why a row's input fields could not be read.
 #[derive(Debug, thiserror::Error)]
 pub enum ParseError {
@@ -149,7 +76,7 @@ pub enum ParseError {
 /// Rebuilds the inputs from the input fields `fields` (in [`header`] order).
 pub fn parse_fields(model: &Model, fields: &[&str], inputs: &mut Inputs) -> Result<(), ParseError> {
     let bad = |i: usize, reason| ParseError::Field {
-        column: header(model).swap_remove(i),
+        column: columns::names(model, columns::INPUTS.iter()).swap_remove(i),
         value: fields[i].to_string(),
         reason,
     };

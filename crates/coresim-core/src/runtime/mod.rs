@@ -2,6 +2,7 @@
 //! Only this module sleeps; the simulation itself never knows about wall-clock time.
 
 mod batch;
+pub mod columns;
 pub mod control;
 mod coring;
 mod coring_text;
