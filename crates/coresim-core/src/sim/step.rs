@@ -17,17 +17,20 @@ use crate::model::Model;
 
 /// Advances `state` by one tick of `model`. Allocates nothing.
 pub fn step(model: &Model, state: &mut State) -> Result<(), Divergence> {
-    assemble(model, state); //      kinematics, M, bias, gravity           (mj_fwdPosition/Velocity)
-    actuate(model, state); //       the arm controller's command           (control, fwdActuation)
-    contacts(model, state)?; //     terrain query, contact springs         (fwdConstraint, implicit)
-    rock_contact(model, state); //  tool tip in the rock face              (fwdConstraint, implicit)
-    limits(model, state); //        joint stops, rate brakes               (fwdConstraint, implicit)
-    arm_ground(model, state); //    arm links against the ground           (fwdConstraint, implicit)
-    applied_loads(model, state); // external wrenches, generalised forces  (xfrc/qfrc_applied)
-    solve(model, state)?; //        (M + hD + h²K)·v⁺ = M·v + h·f₀         (fwdAcceleration)
-    update(model, state); //        contact forces at v⁺, friction, events
-    rock_update(model, state); //   the rock's force at v⁺, its friction
-    publish(model, state); //       the snapshot
-    integrate(model, state); //     q, base ← v⁺
+    // On the right, MuJoCo's part each stage corresponds to. MuJoCo finds contacts and builds its
+    // constraints inside mj_fwdPosition and solves them in mj_fwdConstraint; here contacts and limits
+    // are compliant forces linearised into the implicit system, all built before its one solve.
+    assemble(model, state); //      kinematics, M, bias, gravity     mj_fwdPosition, mj_fwdVelocity
+    actuate(model, state); //       the arm controller's command     mjcb_control, mj_fwdActuation
+    contacts(model, state)?; //     terrain query, contact springs   mj_collision, mj_makeConstraint
+    rock_contact(model, state); //  tool tip in the rock face        mj_collision, mj_makeConstraint
+    limits(model, state); //        joint stops, rate brakes         mj_makeConstraint (limits)
+    arm_ground(model, state); //    arm links against the ground     mj_collision, mj_makeConstraint
+    applied_loads(model, state); // external wrenches, gen. forces   xfrc_applied, qfrc_applied
+    solve(model, state)?; //        (M + hD + h²K)·v⁺ = M·v + h·f₀   mj_fwdConstraint (implicit)
+    update(model, state); //        contact forces at v⁺, events     efc_force
+    rock_update(model, state); //   the rock's force at v⁺           efc_force
+    publish(model, state); //       the snapshot                     mj_sensorPos/Vel/Acc
+    integrate(model, state); //     q, base ← v⁺                     mj_Euler (semi-implicit)
     Ok(())
 }
