@@ -2,7 +2,8 @@
 //! tool axis along a direction, in the rover frame, within the joint stops.
 //!
 //! Damped least squares (Levenberg–Marquardt; Wampler 1986, Nakamura & Hanafusa 1986) on the residual
-//! `[tip − p*; w·(a − a*)]` with `w = 0.3 m/rad`, over the free joints ([`task_joints`]: every joint
+//! `[tip − p*; w·(a − a*)]` with `w = 0.3 m/rad` and its exact Jacobian (the dynamics' `BodyJacobian`
+//! of the tool body at the tip), over the free joints ([`task_joints`]: every joint
 //! but the last, the yaw and the pitches; the three-DOF variant also freezes the yaw), from several
 //! starts; frozen joints keep their set-points (the roll turns about the tool axis). Rocky 8's arm has
 //! four such joints for five coordinates: the axis's azimuth must lie in the arm's plane through the
@@ -14,7 +15,7 @@ use super::Model;
 use super::layout::{ArmJoints, MAX_ARM_JOINTS};
 use super::validate::Checker;
 use crate::control::ArmArray;
-use crate::dynamics::{Kinematics, MAX_DOFS, MAX_NV, Tree, cholesky_solve, forward};
+use crate::dynamics::{BodyJacobian, Kinematics, MAX_DOFS, MAX_NV, Tree, cholesky_solve, forward};
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{ScenarioError, ToolTargetSpec};
 
@@ -108,6 +109,28 @@ impl IkArm<'_> {
         [e.x, e.y, e.z, f.x, f.y, f.z]
     }
 
+    /// The residual's Jacobian over the free joints `joint[..task]` at `q`, from the tool body's
+    /// [`BodyJacobian`] at the tip: a joint moves the tip by its linear column and turns the axis
+    /// by its angular column × the axis.
+    fn jacobian(&self, q: &ArmArray<f64>, joint: &[usize]) -> [[f64; MAX_ARM_JOINTS]; 6] {
+        let kin = self.kinematics(q);
+        let pose = kin.pose[self.tool_body];
+        let (tip, axis) = (pose.transform_point(self.tip), pose.rotation * self.axis);
+        let body = BodyJacobian::at(self.tree, &kin, self.tool_body, tip);
+        let mut jac = [[0.0; MAX_ARM_JOINTS]; 6];
+        for (k, &j) in joint.iter().enumerate() {
+            let c = self.arm.col(j);
+            let (dp, da) = (
+                body.linear_col(c),
+                body.angular_col(c).cross(axis) * AXIS_WEIGHT_M,
+            );
+            for (i, x) in [dp.x, dp.y, dp.z, da.x, da.y, da.z].into_iter().enumerate() {
+                jac[i][k] = x;
+            }
+        }
+        jac
+    }
+
     fn clamp(&self, q: &mut ArmArray<f64>) {
         for (x, (lo, hi)) in q.iter_mut().zip(self.range_rad).take(self.arm.count) {
             *x = x.clamp(lo, hi);
@@ -127,16 +150,7 @@ impl IkArm<'_> {
         let mut r = self.residual(&q, p, a);
         let mut lambda = 1e-3;
         for _ in 0..300 {
-            // Numerical Jacobian over the free joints.
-            let mut jac = [[0.0; MAX_ARM_JOINTS]; 6];
-            for k in 0..task {
-                let mut qk = q;
-                qk[joint[k]] += 1e-7;
-                let rk = self.residual(&qk, p, a);
-                for i in 0..6 {
-                    jac[i][k] = (rk[i] - r[i]) / 1e-7;
-                }
-            }
+            let jac = self.jacobian(&q, &joint[..task]);
             let mut normal = [[0.0; MAX_ARM_JOINTS]; MAX_ARM_JOINTS];
             let mut g = [0.0; MAX_ARM_JOINTS];
             for i in 0..task {
@@ -310,5 +324,42 @@ pub fn nearest(arm: &IkArm, p: DVec3, a: DVec3, start_rad: ArmArray<f64>) -> Nea
         axis,
         tip_error_m: (tip - p).length(),
         axis_error_rad: axis.angle_between(a),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The exact Jacobian equals central differences of the residual (Rocky 8's arm at its default
+    /// set-points and at a bent pose), to the differences' own error.
+    #[test]
+    fn the_jacobian_is_the_residuals_derivative() {
+        let model = crate::model::compile(&crate::scenario::Scenario::default(), "test").unwrap();
+        let arm = IkArm::of(&model, task_joints(model.layout.arm, false));
+        let free: Vec<usize> = (0..arm.arm.count).filter(|&j| arm.free[j]).collect();
+        let (p, a) = (DVec3::new(0.6, 0.1, -0.2), DVec3::NEG_Z);
+        for bend in [0.0, 0.4] {
+            let mut q = set_points(&model);
+            for x in q.iter_mut().take(arm.arm.count) {
+                *x += bend;
+            }
+            let jac = arm.jacobian(&q, &free);
+            let h = 1e-6;
+            for (k, &j) in free.iter().enumerate() {
+                let (mut up, mut down) = (q, q);
+                up[j] += h;
+                down[j] -= h;
+                let (ru, rd) = (arm.residual(&up, p, a), arm.residual(&down, p, a));
+                for i in 0..6 {
+                    let fd = (ru[i] - rd[i]) / (2.0 * h);
+                    assert!(
+                        (jac[i][k] - fd).abs() < 1e-8,
+                        "bend {bend}, joint {j}, row {i}: {} vs {fd}",
+                        jac[i][k]
+                    );
+                }
+            }
+        }
     }
 }
