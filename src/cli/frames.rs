@@ -82,8 +82,9 @@ pub fn ticks_per_frame(tick_rate_hz: u32, fps: u32) -> anyhow::Result<u64> {
 /// is renamed to `out` only when ffmpeg succeeds.
 pub fn encode_video(dir: &Path, fps: u32, out: &Path) -> anyhow::Result<()> {
     let temp = crate::output::atomic::temp_path(out);
+    crate::output::temp_files::register(&temp);
     let encoded = ffmpeg(dir, fps, &temp);
-    match encoded {
+    let done = match encoded {
         Ok(()) => std::fs::rename(&temp, out)
             .with_context(|| format!("--video {}: renaming the encoded file", out.display())),
         Err(e) => {
@@ -91,7 +92,9 @@ pub fn encode_video(dir: &Path, fps: u32, out: &Path) -> anyhow::Result<()> {
             let _ = std::fs::remove_file(&temp);
             Err(e)
         }
-    }
+    };
+    crate::output::temp_files::forget(&temp);
+    done
 }
 
 fn ffmpeg(dir: &Path, fps: u32, out: &Path) -> anyhow::Result<()> {

@@ -282,12 +282,15 @@ pub(super) fn print_outcome(
     ramped: bool,
     extra: &[String],
 ) -> anyhow::Result<()> {
+    // A summary that cannot be written (a full disk) is reported after the console summary, which
+    // still says what the run did.
+    let mut summary_error = None;
     if let Some(path) = &args.summary
         && let Err(e) = super::common::write_json(path, json)
     {
         // The record is this run's: an earlier run's summary must not stay beside it.
         let _ = std::fs::remove_file(crate::output::atomic::through_links(path));
-        return Err(e);
+        summary_error = Some(e);
     }
     println!("{summary}");
     for line in extra {
@@ -310,8 +313,13 @@ pub(super) fn print_outcome(
             summary.ticks
         ),
     };
-    if let Some(path) = &args.record {
-        println!("  record: {} ({which})", path.display());
+    match &args.record {
+        Some(path) if summary.record_error.is_some() => println!(
+            "  record: {} (stopped early, see above)",
+            crate::output::partial_path(path).display()
+        ),
+        Some(path) => println!("  record: {} ({which})", path.display()),
+        None => {}
     }
     if let Some(path) = &args.mcap {
         println!(
@@ -320,15 +328,29 @@ pub(super) fn print_outcome(
             runtime::MCAP_TOPICS.join(", ")
         );
     }
-    if let Some(path) = &args.summary {
-        println!("  summary: {}", path.display());
+    match summary_error {
+        // The record's failure is the run's error (`run_result`); this one is said beside it.
+        Some(e) if summary.record_error.is_some() => eprintln!("error: {}", super::error_chain(&e)),
+        Some(e) => return Err(e),
+        None => {
+            if let Some(path) = &args.summary {
+                println!("  summary: {}", path.display());
+            }
+        }
     }
     Ok(())
 }
 
-/// How the run ends for the shell: an interrupt is [`runtime::Interrupted`] (exit status 130 or 143), a
+/// How the run ends for the shell: a record that failed (a full disk) is an error saying what its
+/// `.partial` keeps; an interrupt is [`runtime::Interrupted`] (exit status 130 or 143), a
 /// divergence an error naming its likely cause; otherwise `Ok`. Shared by `execute` and the window.
 pub(super) fn run_result(outcome: RunOutcome, stop: &runtime::StopFlag) -> anyhow::Result<()> {
+    if let Some(e) = outcome.summary.record_error {
+        return Err(anyhow::anyhow!(e).context(format!(
+            "the record stopped the run at t = {:.3} s after {} ticks",
+            outcome.summary.sim_time_s, outcome.summary.ticks
+        )));
+    }
     if outcome.summary.interrupted {
         return Err(runtime::Interrupted::new(
             stop.signal(),

@@ -75,7 +75,14 @@ impl AtomicFile {
         let target = &through_links(target);
         create_parent(target)?;
         let temp = temp_path(target);
-        let out = BufWriter::new(File::create(&temp)?);
+        super::temp_files::register(&temp);
+        let out = match File::create(&temp) {
+            Ok(file) => BufWriter::new(file),
+            Err(e) => {
+                super::temp_files::forget(&temp);
+                return Err(e);
+            }
+        };
         Ok(Self {
             target: target.to_path_buf(),
             temp,
@@ -97,6 +104,7 @@ impl AtomicFile {
             // A full disk fails the flush or the sync: the temporary file must not stay behind.
             let _ = std::fs::remove_file(&self.temp);
         }
+        super::temp_files::forget(&self.temp);
         done
     }
 }
@@ -122,6 +130,7 @@ impl Drop for AtomicFile {
         if self.out.take().is_some() {
             // Best effort: an abandoned temporary file is never worth a second error.
             let _ = std::fs::remove_file(&self.temp);
+            super::temp_files::forget(&self.temp);
         }
     }
 }

@@ -4,7 +4,7 @@
 //! first is being handled ends the process at once (exit status 1), leaving `NAME.partial`.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A stop request: 0 while none, else the number of the signal that asked (or [`StopFlag::MANUAL`]).
 #[derive(Clone, Debug, Default)]
@@ -19,17 +19,24 @@ impl StopFlag {
         Self::default()
     }
 
-    /// A flag that SIGINT and SIGTERM set. A second such signal exits the process with status 1.
+    /// A flag that SIGINT and SIGTERM set. A second such signal removes the temporary files
+    /// ([`crate::output::temp_files`]) and exits the process with status 1, leaving `NAME.partial`.
     pub fn on_signals() -> std::io::Result<Self> {
         let flag = Self::new();
-        let seen = Arc::new(AtomicBool::new(false));
-        for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
-            // Handlers run in registration order: the shutdown check sees `seen` as the previous
-            // signal left it, then this signal sets it.
-            signal_hook::flag::register_conditional_shutdown(signal, 1, seen.clone())?;
-            signal_hook::flag::register(signal, seen.clone())?;
+        let ending = [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM];
+        for signal in ending {
             signal_hook::flag::register_usize(signal, flag.0.clone(), signal as usize)?;
         }
+        let mut signals = signal_hook::iterator::Signals::new(ending)?;
+        std::thread::Builder::new()
+            .name("coresim-signals".into())
+            .spawn(move || {
+                // The first signal is the flag's (the run stops at a tick boundary); the second ends it.
+                if signals.forever().nth(1).is_some() {
+                    crate::output::temp_files::remove_all();
+                    std::process::exit(1);
+                }
+            })?;
         Ok(flag)
     }
 

@@ -162,29 +162,56 @@ pub fn run(
                 Some((mut csv, mut mcap)) => {
                     let (tx, rx) = sync_channel::<Snapshot>(RECORD_QUEUE);
                     let (csv_path, mcap_path) = (opts.record.clone(), opts.mcap.clone());
-                    let handle = std::thread::spawn(move || -> Result<(), RunError> {
-                        let fail = |path: &Option<PathBuf>| {
-                            let path = path.as_ref().map(|p| p.display().to_string());
-                            move |source| RunError::Record {
-                                path: path.unwrap_or_default(),
-                                source,
-                            }
+                    let handle = std::thread::spawn(move || -> Result<(), String> {
+                        let failed = |path: &Option<PathBuf>, e: std::io::Error| {
+                            let path = path.as_ref().map_or(String::new(), |p| p.display().to_string());
+                            format!("recording to {path}: {e}")
                         };
+                        let mut failure = None;
                         for s in rx {
-                            if let Some(rec) = &mut csv {
-                                rec.write(&s).map_err(fail(&csv_path))?;
+                            if let Some(rec) = &mut csv
+                                && let Err(e) = rec.write(&s)
+                            {
+                                failure = Some(failed(&csv_path, e));
+                                break;
                             }
-                            if let Some(rec) = &mut mcap {
-                                rec.write(&s).map_err(fail(&mcap_path))?;
+                            if let Some(rec) = &mut mcap
+                                && let Err(e) = rec.write(&s)
+                            {
+                                failure = Some(failed(&mcap_path, e));
+                                break;
                             }
                         }
-                        if let Some(rec) = csv {
-                            rec.finish().map_err(fail(&csv_path))?;
+                        if failure.is_none()
+                            && let Some(rec) = &mut csv
+                            && let Err(e) = rec.flush()
+                        {
+                            failure = Some(failed(&csv_path, e));
                         }
-                        if let Some(rec) = mcap {
-                            rec.finish().map_err(fail(&mcap_path))?;
+                        if failure.is_none()
+                            && let Some(rec) = csv.take()
+                        {
+                            failure = rec.finish().err().map(|e| failed(&csv_path, e));
                         }
-                        Ok(())
+                        if failure.is_none()
+                            && let Some(rec) = mcap.take()
+                        {
+                            failure = rec.finish().err().map(|e| failed(&mcap_path, e));
+                        }
+                        match (failure, csv) {
+                            (None, _) => Ok(()),
+                            (Some(failure), None) => Err(failure),
+                            (Some(failure), Some(rec)) => {
+                                let partial = crate::output::partial_path(rec.path());
+                                Err(match rec.abandon() {
+                                    Ok(rows) => format!(
+                                        "{failure}; the physics stopped and {} keeps the {rows} whole rows written",
+                                        partial.display()
+                                    ),
+                                    Err(e) => format!("{failure}; {}: {e}", partial.display()),
+                                })
+                            }
+                        }
                     });
                     (Some(tx), Some(handle))
                 }
@@ -315,9 +342,11 @@ pub fn run(
             }
             let wall_s = start.elapsed().as_secs_f64();
             drop(rec_tx);
-            if let Some(w) = writer {
-                w.join().map_err(|_| RunError::Panicked)??;
-            }
+            // A failed record (a full disk) has stopped the physics; the summary says why.
+            let record_error = match writer {
+                Some(w) => w.join().map_err(|_| RunError::Panicked)?.err(),
+                None => None,
+            };
             if let Some(e) = input_error {
                 return Err(e);
             }
@@ -329,6 +358,7 @@ pub fn run(
                 wall_s,
                 divergence.as_ref().map(|d| d.to_string()),
             );
+            summary.record_error = record_error;
             summary.interrupted = divergence.is_none()
                 && state.tick < end_tick
                 && opts.stop.as_ref().is_some_and(StopFlag::requested);

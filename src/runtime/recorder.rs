@@ -232,8 +232,26 @@ impl CsvRecorder {
         writeln!(o)
     }
 
+    /// Writes the buffered rows out.
+    pub fn flush(&mut self) -> std::io::Result<()> {
+        self.out.flush()
+    }
+
     /// Flushes buffered rows to disk and gives the file its final name.
     pub fn finish(self) -> std::io::Result<()> {
         self.out.finish()
+    }
+
+    /// After a failed write: keeps `PATH.partial` with whole rows only (see
+    /// [`PartialFile::keep_whole_rows`]) and removes an earlier run's `PATH`, so it never sits beside
+    /// this run's summary; returns the data rows kept.
+    pub fn abandon(self) -> std::io::Result<u64> {
+        let target = self.out.target().to_path_buf();
+        let rows = self.out.keep_whole_rows()?;
+        match std::fs::remove_file(&target) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(e),
+            _ => {}
+        }
+        Ok(rows.saturating_sub(1))
     }
 }

@@ -114,6 +114,9 @@ pub struct Summary {
     pub divergence_cause: Option<String>,
     /// Whether a signal (SIGINT, SIGTERM) stopped the run before its end; `ticks` says where.
     pub interrupted: bool,
+    /// Why the record stopped the run early (a full disk), and what its `.partial` keeps; null when the
+    /// record was written whole.
+    pub record_error: Option<String>,
     /// The first joint stop, rate or torque limit met (`null`: none; never silent).
     pub limit: Option<LimitSummary>,
     /// The coring verdict (`null` for a run that does not core).
@@ -188,6 +191,7 @@ impl Summary {
             diverged,
             divergence_cause: None,
             interrupted: false,
+            record_error: None,
             limit: state.events.limit.map(|e| LimitSummary {
                 time_s: e.tick as f64 * model.dt_s,
                 tick: e.tick,
@@ -357,6 +361,9 @@ impl std::fmt::Display for Summary {
         }
         if self.interrupted {
             writeln!(f, "  INTERRUPTED at t = {:.3} s", self.sim_time_s)?;
+        }
+        if let Some(e) = &self.record_error {
+            writeln!(f, "  RECORD STOPPED at t = {:.3} s: {e}", self.sim_time_s)?;
         }
         if let Some(p) = &self.pacing {
             writeln!(f, "  {}", p.line())?;
