@@ -15,6 +15,7 @@ mod outputs;
 pub mod process;
 pub mod reach;
 pub mod render;
+mod render_thread;
 mod report;
 pub mod run;
 pub mod slip_limit;

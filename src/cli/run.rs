@@ -8,6 +8,7 @@ use std::time::Duration;
 
 use super::common::{ScenarioOverrides, load_prepared, parse_camera, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
+use super::render_thread::RenderThread;
 
 use crate::runtime::{self, Pacing, Prepared, RunOptions, RunOutcome, Summary};
 
@@ -166,21 +167,24 @@ pub fn execute(
     let record_every = args.record_every as u64;
     super::outputs::run_plan(args, program).prepare()?;
     let stop = runtime::StopFlag::on_signals()?;
-    let mut frames = match &args.frames {
-        Some(dir) => Some(FrameWriter::new(
-            dir,
-            &model,
-            &start.snapshot,
-            camera,
-            size,
-        )?),
-        None => None,
-    };
-    let tap_every = match frames {
+    let tap_every = match &args.frames {
         Some(_) => Some(ticks_per_frame(model.tick_rate_hz, args.fps)?),
         None => None,
     };
     let model = Arc::new(model);
+    // Frames are rendered on their own thread, below the physics when paced (`render_thread`).
+    let frames = match &args.frames {
+        Some(dir) => {
+            let (dir, m, snapshot) = (dir.clone(), model.clone(), start.snapshot);
+            Some(RenderThread::start(
+                move || FrameWriter::new(&dir, &m, &snapshot, camera, size),
+                model.clone(),
+                stop.clone(),
+                args.realtime,
+            )?)
+        }
+        None => None,
+    };
     let progress = Arc::new(AtomicU64::new(0));
     let mut sources = match replay {
         Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
@@ -228,19 +232,14 @@ pub fn execute(
             "simulating"
         },
     );
-    if let (Some(writer), Some(taps)) = (frames.as_mut(), running.taps.take()) {
-        for snap in taps {
-            if stop.requested() {
-                break;
-            }
-            writer.write(&model, &snap)?;
-            bar.set_position(snap.tick);
-        }
+    if let (Some(render), Some(taps)) = (&frames, running.taps.take()) {
+        render.feed(taps);
     }
     while !running.is_finished() {
         bar.set_position(progress.load(Ordering::Relaxed));
         std::thread::sleep(Duration::from_millis(50));
     }
+    let frames = frames.map(RenderThread::finish).transpose()?;
     bar.finish_and_clear();
     let mut outcome = running.join()?;
     if let Some(report) = device {

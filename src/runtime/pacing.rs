@@ -19,7 +19,7 @@ mod histogram;
 mod os;
 
 pub use histogram::DurationHistogram;
-pub use os::{Refused, pin_to_cpu, set_realtime_priority, set_timer_slack};
+pub use os::{Refused, pin_to_cpu, set_realtime_priority, set_timer_slack, yield_to_others};
 
 use serde::Serialize;
 use std::time::{Duration, Instant};

@@ -46,6 +46,7 @@ mod operation;
 mod physics_core;
 mod printed_lines;
 mod reach;
+mod realtime_frames;
 mod reliability;
 mod reliability_bounds;
 mod reliability_disk_full;

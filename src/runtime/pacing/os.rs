@@ -74,6 +74,20 @@ pub fn set_realtime_priority(priority: i32) -> Result<(), Refused> {
     )
 }
 
+/// Puts the calling thread in the `SCHED_IDLE` class (`sched_setscheduler`; lowering needs no
+/// privilege): it runs only when no normal thread wants its CPU, and the threads it starts afterwards
+/// inherit the class. For work that must yield to the paced physics (the renderer of `--frames`).
+pub fn yield_to_others() -> Result<(), Refused> {
+    let param = libc::sched_param { sched_priority: 0 };
+    // SAFETY: plain syscall on the calling thread with a valid parameter struct.
+    let result = unsafe { libc::sched_setscheduler(0, libc::SCHED_IDLE, &param) };
+    check(
+        result,
+        "lowering the renderer to SCHED_IDLE (sched_setscheduler)".to_string(),
+        "",
+    )
+}
+
 /// Sets the calling thread's timer slack to `ns` nanoseconds (`prctl(PR_SET_TIMERSLACK)`; Linux
 /// defaults to 50 µs, which a 1 kHz sleep would otherwise overshoot by).
 pub fn set_timer_slack(ns: u64) -> Result<(), Refused> {
@@ -89,6 +103,24 @@ pub fn set_timer_slack(ns: u64) -> Result<(), Refused> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_thread_yields_to_others_without_privilege_and_its_children_inherit_it() {
+        let policies = std::thread::spawn(|| {
+            yield_to_others().expect("SCHED_IDLE needs no privilege");
+            // SAFETY: plain syscall reading the calling thread's policy.
+            let own = unsafe { libc::sched_getscheduler(0) };
+            let child = std::thread::spawn(|| unsafe { libc::sched_getscheduler(0) })
+                .join()
+                .unwrap();
+            (own, child)
+        })
+        .join()
+        .unwrap();
+        assert_eq!(policies, (libc::SCHED_IDLE, libc::SCHED_IDLE));
+        // SAFETY: as above; this thread was never lowered.
+        assert_ne!(unsafe { libc::sched_getscheduler(0) }, libc::SCHED_IDLE);
+    }
 
     #[test]
     fn a_cpu_that_cannot_exist_is_refused_with_the_request_named() {
