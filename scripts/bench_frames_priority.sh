@@ -5,7 +5,10 @@
 # both see the same renderer and the same other load; prints p50/p99/p99.9, deadlines skipped and
 # frames dropped of each, and the physics thread's p99.9 over the bare loop's (target <= 2).
 #
-#   scripts/bench_frames_priority.sh [SECONDS] [CORESIM_BINARY]
+#   scripts/bench_frames_priority.sh [SECONDS] [CORESIM_BINARY] [CPUS]
+#
+# CPUS (a taskset list, e.g. 1) confines the run, its renderer and the bare loop to those CPUs, so the
+# renderer competes with the physics for one core as it does on a quiet 2-core machine.
 #
 # Build first: cargo build && cargo build --example pacing_probe (the dev profile is optimised).
 set -euo pipefail
@@ -13,14 +16,16 @@ cd "$(dirname "$0")/.."
 seconds="${1:-30}"
 bin="${2:-target/debug/coresim}"
 probe=target/debug/examples/pacing_probe
+on=()
+if [ -n "${3:-}" ]; then on=(taskset -c "$3"); fi
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-"$bin" run assets/scenarios/rocky8_flat.ron --realtime --duration "$seconds" \
+"${on[@]}" "$bin" run assets/scenarios/rocky8_flat.ron --realtime --duration "$seconds" \
     --frames "$out/frames" --summary "$out/run.json" >"$out/run.txt" 2>&1 &
 run=$!
 sleep 1 # the bare loop starts once the renderer is up
-"$probe" --seconds "$((seconds - 2))" --json "$out/bare.json" >/dev/null
+"${on[@]}" "$probe" --seconds "$((seconds - 2))" --json "$out/bare.json" >/dev/null
 wait "$run"
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 python3 - "$out/run.json" "$out/bare.json" <<'PY'
