@@ -70,9 +70,12 @@ pub enum Command {
 pub use report::error_chain;
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
-    // `run` and `study` stop at a tick (or point) boundary on a signal (`runtime::StopFlag`); the
-    // others end at once, without leaving a temporary file.
-    if !matches!(cli.command, Command::Run(_) | Command::Study(_)) {
+    // `run`, `inject` (a run) and `study` stop at a tick (or point) boundary on a signal
+    // (`runtime::StopFlag`); the others end at once, without leaving a temporary file.
+    if !matches!(
+        cli.command,
+        Command::Run(_) | Command::Inject(_) | Command::Study(_)
+    ) {
         crate::output::temp_files::exit_on_signals()?;
     }
     match cli.command {

@@ -63,3 +63,44 @@ fn sigterm_to_a_long_tool_run_removes_its_temporary_csv_and_keeps_the_earlier_on
         "an earlier run's table\n"
     );
 }
+
+#[test]
+fn sigterm_to_inject_stops_its_run_at_a_tick_boundary_like_run() {
+    // The commands without a tick boundary end at once on a signal; `inject` is a run and must stop
+    // cleanly, with its summary saying so.
+    let dir = common::scratch("rel_inject_sigterm");
+    let (record, summary) = (dir.join("run.csv"), dir.join("summary.json"));
+    let scenario = common::asset("rocky8_flat.ron");
+    let program = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/programs/ramp_tool.ron");
+    let child = Command::new(env!("CARGO_BIN_EXE_coresim"))
+        .arg("inject")
+        .arg(&scenario)
+        .arg("--script")
+        .arg(&program)
+        .args(["--duration", "3000", "--record"])
+        .arg(&record)
+        .arg("--summary")
+        .arg(&summary)
+        .env("XDG_RUNTIME_DIR", "/tmp")
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("coresim starts");
+    let partial = dir.join("run.csv.partial");
+    let start = Instant::now();
+    while std::fs::read(&partial).map_or(0, |t| t.len()) < 100_000 {
+        assert!(start.elapsed() < LIMIT, "no rows in {}", partial.display());
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let pid = libc::pid_t::try_from(child.id()).expect("pid");
+    // SAFETY: `kill` with a live child's pid and a valid signal number has no memory effects.
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGTERM) }, 0, "signal sent");
+    let out = common::wait_limited(child, LIMIT, "inject after SIGTERM");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(143), "{err}");
+    assert_eq!(common::json(&summary)["run"]["interrupted"], true, "{err}");
+    assert!(
+        record.is_file() && !partial.exists(),
+        "the record renamed whole"
+    );
+}
