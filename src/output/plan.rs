@@ -122,8 +122,10 @@ fn probe(flag: &str, shown: &Path, dir: &Path, target: &Path) -> Result<(), Outp
     };
     std::fs::create_dir_all(dir).map_err(fail)?;
     let probe = super::atomic::temp_path(target);
-    std::fs::File::create(&probe).map_err(fail)?;
-    std::fs::remove_file(&probe).map_err(fail)
+    super::temp_files::register(&probe);
+    let made = std::fs::File::create(&probe).and_then(|_| std::fs::remove_file(&probe));
+    super::temp_files::forget(&probe);
+    made.map_err(fail)
 }
 
 impl OutputPlan {
