@@ -15,6 +15,7 @@ mod outputs;
 pub mod process;
 pub mod reach;
 pub mod render;
+mod render_thread;
 mod report;
 pub mod run;
 pub mod slip_limit;
@@ -69,6 +70,14 @@ pub enum Command {
 pub use report::error_chain;
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    // `run`, `inject` (a run) and `study` stop at a tick (or point) boundary on a signal
+    // (`runtime::StopFlag`); the others end at once, without leaving a temporary file.
+    if !matches!(
+        cli.command,
+        Command::Run(_) | Command::Inject(_) | Command::Study(_)
+    ) {
+        crate::output::temp_files::exit_on_signals()?;
+    }
     match cli.command {
         Command::Run(args) => run::run(args),
         Command::Inject(args) => inject::run(args),

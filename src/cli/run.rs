@@ -8,6 +8,7 @@ use std::time::Duration;
 
 use super::common::{ScenarioOverrides, load_prepared, parse_camera, parse_size, progress_bar};
 use super::frames::{FrameWriter, encode_video, ticks_per_frame};
+use super::render_thread::RenderThread;
 
 use crate::runtime::{self, Pacing, Prepared, RunOptions, RunOutcome, Summary};
 
@@ -166,21 +167,24 @@ pub fn execute(
     let record_every = args.record_every as u64;
     super::outputs::run_plan(args, program).prepare()?;
     let stop = runtime::StopFlag::on_signals()?;
-    let mut frames = match &args.frames {
-        Some(dir) => Some(FrameWriter::new(
-            dir,
-            &model,
-            &start.snapshot,
-            camera,
-            size,
-        )?),
-        None => None,
-    };
-    let tap_every = match frames {
+    let tap_every = match &args.frames {
         Some(_) => Some(ticks_per_frame(model.tick_rate_hz, args.fps)?),
         None => None,
     };
     let model = Arc::new(model);
+    // Frames are rendered on their own thread, below the physics when paced (`render_thread`).
+    let frames = match &args.frames {
+        Some(dir) => {
+            let (dir, m, snapshot) = (dir.clone(), model.clone(), start.snapshot);
+            Some(RenderThread::start(
+                move || FrameWriter::new(&dir, &m, &snapshot, camera, size),
+                model.clone(),
+                stop.clone(),
+                args.realtime,
+            )?)
+        }
+        None => None,
+    };
     let progress = Arc::new(AtomicU64::new(0));
     let mut sources = match replay {
         Some(r) => vec![Box::new(r) as Box<dyn runtime::ForceSource>],
@@ -228,19 +232,14 @@ pub fn execute(
             "simulating"
         },
     );
-    if let (Some(writer), Some(taps)) = (frames.as_mut(), running.taps.take()) {
-        for snap in taps {
-            if stop.requested() {
-                break;
-            }
-            writer.write(&model, &snap)?;
-            bar.set_position(snap.tick);
-        }
+    if let (Some(render), Some(taps)) = (&frames, running.taps.take()) {
+        render.feed(taps);
     }
     while !running.is_finished() {
         bar.set_position(progress.load(Ordering::Relaxed));
         std::thread::sleep(Duration::from_millis(50));
     }
+    let frames = frames.map(RenderThread::finish).transpose()?;
     bar.finish_and_clear();
     let mut outcome = running.join()?;
     if let Some(report) = device {
@@ -282,12 +281,15 @@ pub(super) fn print_outcome(
     ramped: bool,
     extra: &[String],
 ) -> anyhow::Result<()> {
+    // A summary that cannot be written (a full disk) is reported after the console summary, which
+    // still says what the run did.
+    let mut summary_error = None;
     if let Some(path) = &args.summary
         && let Err(e) = super::common::write_json(path, json)
     {
         // The record is this run's: an earlier run's summary must not stay beside it.
         let _ = std::fs::remove_file(crate::output::atomic::through_links(path));
-        return Err(e);
+        summary_error = Some(e);
     }
     println!("{summary}");
     for line in extra {
@@ -310,8 +312,13 @@ pub(super) fn print_outcome(
             summary.ticks
         ),
     };
-    if let Some(path) = &args.record {
-        println!("  record: {} ({which})", path.display());
+    match &args.record {
+        Some(path) if summary.record_error.is_some() => println!(
+            "  record: {} (stopped early, see above)",
+            crate::output::partial_path(path).display()
+        ),
+        Some(path) => println!("  record: {} ({which})", path.display()),
+        None => {}
     }
     if let Some(path) = &args.mcap {
         println!(
@@ -320,15 +327,29 @@ pub(super) fn print_outcome(
             runtime::MCAP_TOPICS.join(", ")
         );
     }
-    if let Some(path) = &args.summary {
-        println!("  summary: {}", path.display());
+    match summary_error {
+        // The record's failure is the run's error (`run_result`); this one is said beside it.
+        Some(e) if summary.record_error.is_some() => eprintln!("error: {}", super::error_chain(&e)),
+        Some(e) => return Err(e),
+        None => {
+            if let Some(path) = &args.summary {
+                println!("  summary: {}", path.display());
+            }
+        }
     }
     Ok(())
 }
 
-/// How the run ends for the shell: an interrupt is [`runtime::Interrupted`] (exit status 130 or 143), a
+/// How the run ends for the shell: a record that failed (a full disk) is an error saying what its
+/// `.partial` keeps; an interrupt is [`runtime::Interrupted`] (exit status 130 or 143), a
 /// divergence an error naming its likely cause; otherwise `Ok`. Shared by `execute` and the window.
 pub(super) fn run_result(outcome: RunOutcome, stop: &runtime::StopFlag) -> anyhow::Result<()> {
+    if let Some(e) = outcome.summary.record_error {
+        return Err(anyhow::anyhow!(e).context(format!(
+            "the record stopped the run at t = {:.3} s after {} ticks",
+            outcome.summary.sim_time_s, outcome.summary.ticks
+        )));
+    }
     if outcome.summary.interrupted {
         return Err(runtime::Interrupted::new(
             stop.signal(),
