@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what coresim needs beyond a Rust toolchain: a CPU Vulkan/GL driver for headless rendering
 # (Mesa's lavapipe and llvmpipe), and for the window's tests a virtual X display (Xvfb) with the X
-# libraries winit loads. Safe to run again; installs only what is missing.
+# libraries winit loads, and python3 with venv for the Python package. Safe to run again; installs only what is missing.
 set -euo pipefail
 
 packages=(mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri
@@ -10,6 +10,10 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# The Python package's tests (scripts/test_python.sh) need python3 with venv (Debian's python3-venv).
+if ! python3 -c 'import venv, ensurepip' >/dev/null 2>&1; then
+  missing+=(python3 python3-venv)
+fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "coresim setup: installing ${missing[*]}" >&2
   sudo=""

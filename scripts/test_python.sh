@@ -7,6 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 venv="${CORESIM_VENV:-target/python-venv}"
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+# maturin's build backend runs `maturin` from PATH.
+export PATH="$PWD/$venv/bin:$PATH"
 "$venv/bin/python" -m pip install -q --disable-pip-version-check "maturin>=1.16,<2" numpy pytest matplotlib
 start=$(date +%s)
 # The build backend is already in the venv, so no isolated environment is downloaded for the build.
