@@ -1,6 +1,6 @@
 //! Values into Python objects: JSON records as dicts and lists, vectors as numpy arrays.
 
-use coresim::math::DVec3;
+use coresim_core::math::DVec3;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;

@@ -3,11 +3,11 @@
 
 use std::path::PathBuf;
 
-use coresim::experiments::min_mass::min_mass as search_min_mass;
-use coresim::experiments::slip_boundary;
-use coresim::experiments::study::{Plan, execute};
-use coresim::math::DVec3;
-use coresim::scenario;
+use coresim_core::experiments::min_mass::min_mass as search_min_mass;
+use coresim_core::experiments::slip_boundary;
+use coresim_core::experiments::study::{Plan, execute};
+use coresim_core::math::DVec3;
+use coresim_core::scenario;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -57,11 +57,11 @@ pub fn sweep<'py>(
     let sets = set_flags(set)?;
     if let Some(bad) = mu
         .iter()
-        .find(|&&m| !(m.is_finite() && m > 0.0 && m <= coresim::model::MAX_MU))
+        .find(|&&m| !(m.is_finite() && m > 0.0 && m <= coresim_core::model::MAX_MU))
     {
         return Err(PyValueError::new_err(format!(
             "mu {bad}: must be in (0, {}]",
-            coresim::model::MAX_MU
+            coresim_core::model::MAX_MU
         )));
     }
     let d = DVec3::from_array(direction);

@@ -1,10 +1,10 @@
 //! Loads set from Python (`Sim.apply`): one per point, applied every tick until changed.
 
-use coresim::math::DVec3;
-use coresim::model::Model;
-use coresim::runtime::ForceSource;
-use coresim::sim::snapshot::Snapshot;
-use coresim::sim::{ExternalLoad, Inputs, LoadError};
+use coresim_core::math::DVec3;
+use coresim_core::model::Model;
+use coresim_core::runtime::ForceSource;
+use coresim_core::sim::snapshot::Snapshot;
+use coresim_core::sim::{ExternalLoad, Inputs, LoadError};
 
 /// The held loads, as a force source sampled after the scenario's own.
 #[derive(Clone, Debug, Default)]

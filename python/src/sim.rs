@@ -5,11 +5,11 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 
-use coresim::math::DVec3;
-use coresim::model::{ForcePoint, Model, plausibility};
-use coresim::runtime::{CsvRecorder, ForceSource, prepare, tick_once};
-use coresim::scenario;
-use coresim::sim::{ExternalLoad, State};
+use coresim_core::math::DVec3;
+use coresim_core::model::{ForcePoint, Model, plausibility};
+use coresim_core::runtime::{CsvRecorder, ForceSource, prepare, tick_once};
+use coresim_core::scenario;
+use coresim_core::sim::{ExternalLoad, State};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;

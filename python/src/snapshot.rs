@@ -1,9 +1,9 @@
 //! A tick's [`Snapshot`] as a dict of numpy arrays (SI units, world frame, the names say which), and
 //! the run's first events.
 
-use coresim::model::Model;
-use coresim::sim::snapshot::Snapshot;
-use coresim::sim::{Event, Events};
+use coresim_core::model::Model;
+use coresim_core::sim::snapshot::Snapshot;
+use coresim_core::sim::{Event, Events};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -38,7 +38,7 @@ pub fn to_dict<'py>(py: Python<'py>, s: &Snapshot) -> PyResult<Bound<'py, PyDict
     d.set_item("suspension_positions_rad", f64s(&s.suspension_angles))?;
     d.set_item("suspension_rates_radps", f64s(&s.suspension_rates))?;
     let wheels = s.wheels.iter();
-    let per_wheel = |f: fn(&coresim::sim::snapshot::WheelContact) -> [f64; 3]| {
+    let per_wheel = |f: fn(&coresim_core::sim::snapshot::WheelContact) -> [f64; 3]| {
         rows(py, wheels.clone().flat_map(f).collect(), 3)
     };
     d.set_item("wheel_grf_n", per_wheel(|w| w.force.to_array()))?;
