@@ -11,8 +11,11 @@ venv="${CORESIM_VENV:-target/python-venv}"
 export PATH="$PWD/$venv/bin:$PATH"
 "$venv/bin/python" -m pip install -q --disable-pip-version-check "maturin>=1.16,<2" numpy pytest matplotlib
 start=$(date +%s)
-# The build backend is already in the venv, so no isolated environment is downloaded for the build.
-"$venv/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation ./python
-echo "pip install ./python: $(($(date +%s) - start)) s" >&2
+# The build backend is already in the venv, so no isolated environment is downloaded for the build. The
+# dev profile (dependencies at opt-level 2) reuses what `cargo test` built before; a plain
+# `pip install ./python` builds the release profile (scripts/bench_python.sh times that build).
+MATURIN_PEP517_ARGS="--profile dev" \
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation ./python
+echo "pip install ./python (dev profile): $(($(date +%s) - start)) s" >&2
 "$venv/bin/python" -m pytest -q python/tests
 "$venv/bin/python" examples/python/slip_boundary.py --out out/python/slip_boundary.png
