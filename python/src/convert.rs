@@ -1,8 +1,10 @@
-//! Values into Python objects: JSON records as dicts and lists, vectors as numpy arrays.
+//! Values between Python and Rust: JSON records as dicts and lists, vectors as numpy arrays, a `set`
+//! mapping as `--set` flags.
 
 use coresim_core::math::DVec3;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use serde_json::Value;
@@ -46,4 +48,32 @@ pub fn rows<'py>(py: Python<'py>, flat: Vec<f64>, width: usize) -> Bound<'py, Py
     Array2::from_shape_vec((n, width), flat)
         .expect("whole rows")
         .into_pyarray(py)
+}
+
+/// A `set` mapping as `--set PATH=VALUE` flags: a string is RON text as given, a bool `true`/`false`,
+/// a number its shortest round-trip form.
+pub fn set_flags(set: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
+    let Some(set) = set else {
+        return Ok(Vec::new());
+    };
+    set.iter()
+        .map(|(k, v)| {
+            let path: String = k.extract()?;
+            let value = if let Ok(s) = v.extract::<String>() {
+                s
+            } else if let Ok(b) = v.extract::<bool>() {
+                b.to_string()
+            } else if let Ok(i) = v.extract::<i64>() {
+                i.to_string()
+            } else if let Ok(x) = v.extract::<f64>() {
+                format!("{x:?}")
+            } else {
+                return Err(PyValueError::new_err(format!(
+                    "set[{path:?}]: {} is not a RON value (give a string, a number or a bool)",
+                    v.repr()?
+                )));
+            };
+            Ok(format!("{path}={value}"))
+        })
+        .collect()
 }

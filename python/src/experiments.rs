@@ -13,9 +13,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use serde_json::json;
 
-use crate::convert::json as to_py;
+use crate::convert::{json as to_py, set_flags};
 use crate::errors;
-use crate::sim::set_flags;
 
 /// Most bisection steps, as `coresim sweep --iterations` allows.
 const MAX_ITERATIONS: u32 = 40;

@@ -6,6 +6,7 @@ mod convert;
 mod errors;
 mod experiments;
 mod held;
+mod record;
 mod sim;
 mod snapshot;
 

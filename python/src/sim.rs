@@ -2,7 +2,6 @@
 //! start, its pushes and tool), stepped from Python, with loads Python holds on it (`apply`).
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 
 use coresim_core::math::DVec3;
@@ -14,8 +13,10 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use crate::convert::set_flags;
 use crate::errors;
 use crate::held::Held;
+use crate::record::{columns, scratch_csv};
 
 /// A scenario being simulated, tick by tick.
 ///
@@ -68,83 +69,12 @@ impl Inner {
     }
 }
 
-/// A `set` mapping as `--set PATH=VALUE` flags: a string is RON text as given, a bool `true`/`false`,
-/// a number its shortest round-trip form.
-pub fn set_flags(set: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
-    let Some(set) = set else {
-        return Ok(Vec::new());
-    };
-    set.iter()
-        .map(|(k, v)| {
-            let path: String = k.extract()?;
-            let value = if let Ok(s) = v.extract::<String>() {
-                s
-            } else if let Ok(b) = v.extract::<bool>() {
-                b.to_string()
-            } else if let Ok(i) = v.extract::<i64>() {
-                i.to_string()
-            } else if let Ok(x) = v.extract::<f64>() {
-                format!("{x:?}")
-            } else {
-                return Err(PyValueError::new_err(format!(
-                    "set[{path:?}]: {} is not a RON value (give a string, a number or a bool)",
-                    v.repr()?
-                )));
-            };
-            Ok(format!("{path}={value}"))
-        })
-        .collect()
-}
-
 fn vector(name: &str, v: [f64; 3]) -> PyResult<DVec3> {
     let x = DVec3::from_array(v);
     if !x.is_finite() {
         return Err(PyValueError::new_err(format!("{name} {v:?}: not finite")));
     }
     Ok(x)
-}
-
-/// A fresh path for a run's CSV in the temporary folder.
-fn scratch_csv() -> PathBuf {
-    static NEXT: AtomicU64 = AtomicU64::new(0);
-    let n = NEXT.fetch_add(1, Ordering::Relaxed);
-    std::env::temp_dir().join(format!("coresim-py-{}-{n}.csv", std::process::id()))
-}
-
-/// A CSV record's columns: numbers as float64 arrays (an empty cell, an unused load slot, NaN;
-/// `tick` as uint64), any other column (`load0_at`, `phase`) as a list of strings.
-fn columns<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyDict>> {
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
-    let mut cells: Vec<Vec<&str>> = vec![Vec::new(); header.len()];
-    for line in lines {
-        for (col, cell) in cells.iter_mut().zip(line.split(',')) {
-            col.push(cell);
-        }
-    }
-    let d = PyDict::new(py);
-    for (name, col) in header.iter().zip(&cells) {
-        if *name == "tick" {
-            let ticks: Result<Vec<u64>, _> = col.iter().map(|c| c.parse()).collect();
-            if let Ok(t) = ticks {
-                d.set_item(name, numpy::PyArray1::from_vec(py, t))?;
-                continue;
-            }
-        }
-        let number = |c: &&str| {
-            if c.is_empty() {
-                Ok(f64::NAN)
-            } else {
-                c.parse()
-            }
-        };
-        let numbers: Result<Vec<f64>, _> = col.iter().map(number).collect();
-        match numbers {
-            Ok(x) => d.set_item(name, numpy::PyArray1::from_vec(py, x))?,
-            Err(_) => d.set_item(name, col)?,
-        }
-    }
-    Ok(d)
 }
 
 impl Sim {
