@@ -103,6 +103,11 @@ pub struct ScenarioOverrides {
     /// (the rock's frame), off holds it to the chassis. Overrides the scenario's choice.
     #[arg(long, value_parser = ["on", "off"])]
     pub accommodation: Option<String>,
+    /// How the rover holds the hole against slip: brakes (braked wheels, the tool held to the chassis),
+    /// arm (braked, the arm accommodating), wheels (wheel push-back), arm+wheels. Overrides the
+    /// scenario's `stabilization` (its driven wheels kept) and `--accommodation`.
+    #[arg(long, value_parser = ["brakes", "arm", "wheels", "arm+wheels"])]
+    pub stabilization: Option<String>,
 }
 
 /// A `--push-at` or "@POINT" name as a scenario point.
@@ -180,6 +185,10 @@ impl ScenarioOverrides {
                 );
             };
             osc.accommodation = value == "on";
+        }
+        if let Some(value) = &self.stabilization {
+            let strategy = crate::scenario::Strategy::parse(value).map_err(anyhow::Error::msg)?;
+            *s = crate::experiments::stabilize::under(s, strategy);
         }
         if self.push.is_empty() {
             return Ok(());

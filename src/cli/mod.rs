@@ -18,6 +18,7 @@ pub mod render;
 mod report;
 pub mod run;
 pub mod slip_limit;
+pub mod stabilize;
 pub mod study;
 pub mod sweep;
 pub mod tool;
@@ -48,6 +49,9 @@ pub enum Command {
     /// Reachability: where on the deck the full arm and its three-DOF variant put the tool into a
     /// sample container straight down, as maps.
     Reach(reach::Args),
+    /// The scenario under each stabilization strategy (brakes, arm, wheels, arm+wheels): slip
+    /// distance, preload achieved, hole drift and verdict for each.
+    Stabilize(stabilize::Args),
     /// Slip boundary: the horizontal tool force the braked rover resists, against ground friction.
     Sweep(sweep::Args),
     /// A design study: a plan's factors over any scenario field, its responses at every point.
@@ -75,6 +79,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Render(args) => render::run(args),
         Command::MinMass(args) => min_mass::run(args),
         Command::Reach(args) => reach::run(args),
+        Command::Stabilize(args) => stabilize::run(args),
         Command::Sweep(args) => sweep::run(args),
         Command::Study(args) => study::run(args),
         Command::Merge(args) => merge::run(args),

@@ -50,6 +50,11 @@ pub fn min_mass_plan(args: &super::min_mass::Args) -> OutputPlan {
     scenario_inputs(OutputPlan::new(), &args.scenario).file("--json", args.json.as_deref())
 }
 
+/// `coresim stabilize`: the scenario and what it reads in; `--json` out.
+pub fn stabilize_plan(args: &super::stabilize::Args) -> OutputPlan {
+    scenario_inputs(OutputPlan::new(), &args.scenario).file("--json", args.json.as_deref())
+}
+
 /// `coresim reach`: the scenario and what it reads in; the CSV, JSON and picture in `--out` out.
 pub fn reach_plan(args: &super::reach::Args, csv: &Path, json: &Path, png: &Path) -> OutputPlan {
     scenario_inputs(OutputPlan::new(), &args.scenario)

@@ -8,6 +8,7 @@ mod outcome;
 mod pool;
 pub mod slip_boundary;
 pub mod slip_limit;
+pub mod stabilize;
 pub mod study;
 
 pub use coring_run::{CoringRun, run_coring};

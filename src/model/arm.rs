@@ -118,7 +118,12 @@ pub fn compile_arm(c: &Checker, s: &Scenario, ctx: &ArmContext) -> Result<ArmPar
                 (None, Some(tool)) => tool.preload_n(),
                 (None, None) => 0.0,
             };
-            let mut osc = osc(c, o, ctx, kp, kd, torque_limit_nm)?;
+            // A stabilization decides the accommodation (`Arm`, `ArmWheels`: on).
+            let mut o = o.clone();
+            if let Some(st) = &s.stabilization {
+                o.accommodation = st.strategy.uses_arm();
+            }
+            let mut osc = osc(c, &o, ctx, kp, kd, torque_limit_nm)?;
             if rock.is_some() {
                 check_axial_reach(c, a, ctx, &placed, &osc.active)?;
             }

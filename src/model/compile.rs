@@ -135,6 +135,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         });
     }
     super::plausibility::check(s, &c, &rover)?;
+    let drive = super::wheel_drive::compile_drive(&c, s, &rover.layout)?;
 
     let layout = rover;
     let mut terrain = build_terrain(s, &c)?;
@@ -248,6 +249,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
         placement,
         placement_q,
         slip_threshold_m: s.slip_threshold_m,
+        drive,
     })
 }
 

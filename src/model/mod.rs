@@ -15,6 +15,7 @@ mod rock;
 mod soil_map;
 pub mod terrain;
 mod validate;
+pub mod wheel_drive;
 
 pub use arm::{PRESS_ON_S, anchor_to_start};
 pub use compile::{compile, force_point};
@@ -27,6 +28,7 @@ pub use rock::{Rock, RockShape, RockTouch};
 pub use soil_map::{SoilMap, SoilRegion};
 pub use terrain::{Surface, Terrain};
 pub use validate::Checker;
+pub use wheel_drive::WheelDrive;
 
 use std::time::Duration;
 
@@ -218,6 +220,9 @@ pub struct Model {
     pub placement_q: Coords,
     /// A wheel whose accumulated sliding exceeds this has slipped, m.
     pub slip_threshold_m: f64,
+    /// The wheels that drive against slip (`stabilization` Wheels or ArmWheels); `None`: every wheel
+    /// braked.
+    pub drive: Option<WheelDrive>,
 }
 
 impl Model {

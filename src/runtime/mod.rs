@@ -28,7 +28,9 @@ mod tool_source;
 
 pub use batch::{TickError, simulate, tick_once};
 pub use control::RunControl;
-pub use coring::{CoreQuality, CoringMonitor, CoringSummary, MIN_PRELOAD_SHARE, Reason, Verdict};
+pub use coring::{
+    CoreQuality, CoringMonitor, CoringSummary, HOLE_CLEARANCE_M, MIN_PRELOAD_SHARE, Reason, Verdict,
+};
 pub use device_source::{Device, DeviceReport, DeviceSource};
 pub use diagnosis::{fell_behind, likely_cause};
 pub use force_source::{ForceSource, ScriptedPush};

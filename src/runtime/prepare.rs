@@ -99,5 +99,6 @@ fn settling_variant(s: &Scenario) -> Scenario {
     v.tool = None;
     v.rock = v.rock.filter(|r| r.shape.terrain_index().is_some());
     v.arm.controller = ControllerSpec::JointPd;
+    v.stabilization = None;
     v
 }

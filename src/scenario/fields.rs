@@ -82,6 +82,7 @@ pub fn unit(name: &str, meaning: &str) -> &'static str {
         ("_m_per_s", "m/s"),
         ("_kg_m2", "kg·m²"),
         ("_radps", "rad/s"),
+        ("_rad", "rad"),
         ("_mps2", "m/s²"),
         ("_deg", "°"),
         ("_hz", "Hz"),

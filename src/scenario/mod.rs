@@ -13,6 +13,7 @@ mod rover_description;
 mod rover_source;
 pub mod set;
 mod spec;
+mod stabilization;
 mod terrain_spec;
 mod tool_file;
 mod urdf;
@@ -24,6 +25,7 @@ pub use operation::{ContainerSpec, PhaseSpec};
 pub use rover_description::*;
 pub use rover_source::Rover;
 pub use spec::*;
+pub use stabilization::{StabilizationSpec, Strategy, WheelDriveSpec};
 pub use terrain_spec::{
     CraterSpec, DemSource, GeneratedSpec, HeightFieldSpec, SoilRegionSpec, SurfaceSpec,
     TerrainRockShape, TerrainRockSpec,

@@ -58,6 +58,13 @@ pub struct Scenario {
     /// (the run presses on at `tool_start_s` and cores, as without it). With one, the tool's loads come
     /// from the phases, not from `tool_start_s`.
     pub operation: Vec<super::PhaseSpec>,
+    /// How the rover holds the hole against slip (`scenario::Strategy`: brakes, arm accommodation,
+    /// wheel push-back, both); `None`: braked wheels and the arm's own `accommodation`, as before.
+    /// `coresim run --stabilization` overrides it.
+    pub stabilization: Option<super::StabilizationSpec>,
+    /// The wheels' drive joints (motor torque limit, gear ratio, position resolution), used by a
+    /// stabilization that drives the wheels.
+    pub wheel_drive: super::WheelDriveSpec,
     /// Folder of the file the scenario was read from: files it names (DEMs) are read relative to it.
     /// Not in the file; `scenario::load` sets it.
     #[serde(skip)]
@@ -86,6 +93,8 @@ impl Default for Scenario {
             limits: super::LimitsSpec::default(),
             pushes: Vec::new(),
             operation: Vec::new(),
+            stabilization: None,
+            wheel_drive: super::WheelDriveSpec::default(),
             base_dir: None,
         }
     }

@@ -39,6 +39,11 @@ pub struct WheelContact {
     /// The break-away traction at this tick's normal load (μ_s·N, or the soil's H(N)), N: the contact
     /// sticks while its tangential force stays below it.
     pub traction_limit_n: f64,
+    /// A driven wheel's angle about its axle since the run started, rad (0 for a braked wheel).
+    pub drive_angle_rad: f64,
+    /// Torque a driven wheel's drive holds it with about its axle, N·m, at most the drive's limit
+    /// (0 for a braked wheel: its brake holds whatever the ground puts on it).
+    pub drive_torque_nm: f64,
 }
 
 /// The tool tip's contact with the rock face.

@@ -3,7 +3,7 @@
 use super::events::Events;
 use super::input::{Inputs, MAX_SPRINGS};
 use super::snapshot::Snapshot;
-use super::stage::ContactWork;
+use super::stage::{ContactWork, WheelSpin};
 use crate::bounded::Bounded;
 use crate::contact::FrictionState;
 use crate::control::Actuation;
@@ -67,6 +67,10 @@ pub struct State {
     pub friction: PerWheel<FrictionState>,
     /// Friction state of the tool tip in the rock.
     pub rock_friction: FrictionState,
+    /// Each driven wheel's spin (untouched for braked wheels).
+    pub spin: PerWheel<WheelSpin>,
+    /// The chassis pose the run started at: wheel push-back measures the slip from it.
+    pub start_base: Pose,
     /// External loads for the next tick.
     pub inputs: Inputs,
     /// First break-away, slip and tip.
@@ -98,6 +102,8 @@ impl State {
             v: [0.0; MAX_NV],
             friction: PerWheel::filled(FrictionState::default(), wheels),
             rock_friction: FrictionState::default(),
+            spin: PerWheel::filled(WheelSpin::default(), wheels),
+            start_base: c.base,
             inputs: Inputs::default(),
             events: Events::default(),
             snapshot: Snapshot::sized(model),

@@ -136,6 +136,33 @@ pub(super) fn scenario(r: &mut Rows, s: &Scenario) {
         "[]",
         "a whole sampling operation: timed phases Approach((..)) .. Stow((..)) in the paper's order",
     );
+    r.value(
+        "stabilization",
+        &s.stabilization,
+        Bounds::note("strategy Brakes, Arm, Wheels or ArmWheels; wheels: the rover's wheel names"),
+        "how the rover holds the hole against slip (None: braked, the arm's own accommodation)",
+    );
+    r.within("wheel_drive", |r| {
+        let d = &s.wheel_drive;
+        r.value(
+            "motor_torque_limit_nm",
+            &d.motor_torque_limit_nm,
+            POSITIVE,
+            "each wheel motor's torque limit (times gear_ratio at the wheel)",
+        );
+        r.value(
+            "gear_ratio",
+            &d.gear_ratio,
+            POSITIVE,
+            "each wheel drive's gear ratio, motor turns per wheel turn",
+        );
+        r.value(
+            "resolution_rad",
+            &d.resolution_rad,
+            POSITIVE,
+            "the smallest commanded wheel rotation",
+        );
+    });
 }
 
 fn terrain(r: &mut Rows, t: &TerrainSpec) {

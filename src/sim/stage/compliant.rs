@@ -84,6 +84,33 @@ impl Compliant {
         v_new: &Vector,
         h_s: f64,
     ) -> Resolved {
+        let r = self.resolve_normal(work, v_new, h_s);
+        let f_t = fr.advance(&self.law, &work.limits, r.slip_velocity, h_s);
+        Resolved {
+            force: r.force + f_t,
+            ..r
+        }
+    }
+
+    /// As [`Self::resolve`] for a driven wheel whose rim moves at `rim` (m/s, world) over the tick:
+    /// the friction law sees the material point's velocity plus the rim's. `force` is the normal part
+    /// only; the caller adds the tangential force it returns.
+    pub fn resolve_driven(
+        &self,
+        work: &ContactWork,
+        fr: &mut FrictionState,
+        v_new: &Vector,
+        h_s: f64,
+        rim: DVec3,
+    ) -> (Resolved, DVec3) {
+        let r = self.resolve_normal(work, v_new, h_s);
+        let slip_velocity = r.slip_velocity + rim;
+        let f_t = fr.advance(&self.law, &work.limits, slip_velocity, h_s);
+        (Resolved { slip_velocity, ..r }, f_t)
+    }
+
+    /// The normal force at `v_new` and the point's velocity, tangential force not yet added.
+    fn resolve_normal(&self, work: &ContactWork, v_new: &Vector, h_s: f64) -> Resolved {
         let (k, c, n) = (
             self.stiffness_n_per_m,
             self.damping_ns_per_m,
@@ -92,9 +119,8 @@ impl Compliant {
         let velocity = work.jac.velocity(v_new);
         let normal_n = (k * work.touch.depth_m - (c + h_s * k) * n.dot(velocity)).max(0.0);
         let slip_velocity = velocity - n * n.dot(velocity);
-        let f_t = fr.advance(&self.law, &work.limits, slip_velocity, h_s);
         Resolved {
-            force: n * normal_n + f_t,
+            force: n * normal_n,
             normal_n,
             velocity,
             slip_velocity,

@@ -2,6 +2,7 @@
 //! implicit.
 
 use super::compliant::{Compliant, ContactWork};
+use super::wheel_drive::{self, DrivenContact};
 use crate::contact::{FrictionLimits, wheel_touch};
 use crate::dynamics::BodyJacobian;
 use crate::math::DVec3;
@@ -81,6 +82,22 @@ pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
             &mut sc.force,
             &mut sc.system,
         );
+        if let Some(drive) = &model.drive
+            && drive.driven[w]
+        {
+            let at = DrivenContact::new(work, pose.rotation * wheel.axle, wheel.radius_m);
+            wheel_drive::command(
+                drive,
+                &mut state.spin[w],
+                &at,
+                (&state.start_base, &state.base),
+                &law,
+                work,
+                &state.friction[w],
+                dt,
+                &mut sc.force,
+            );
+        }
     }
     Ok(())
 }

@@ -14,6 +14,7 @@ mod publish;
 mod rock_contact;
 mod solve;
 mod update;
+mod wheel_drive;
 
 pub(super) use actuate::actuate;
 pub(super) use applied_loads::{applied_loads, locate, resolve_springs};
@@ -26,3 +27,4 @@ pub(super) use publish::{publish, publish_pose};
 pub(super) use rock_contact::{rock_contact, rock_update};
 pub(super) use solve::solve;
 pub(super) use update::{integrate, update};
+pub use wheel_drive::WheelSpin;

@@ -2,6 +2,7 @@
 //! positions advance with `v⁺` (semi-implicit Euler).
 
 use super::contacts::wheel_law;
+use super::wheel_drive::{self, DrivenContact, WheelSpin};
 use crate::math::{DQuat, DVec3};
 use crate::model::Model;
 use crate::sim::State;
@@ -29,7 +30,18 @@ pub fn update(model: &Model, state: &mut State) {
             continue;
         };
         let fr = &mut state.friction[w];
-        let r = law.resolve(work, fr, v_new, dt);
+        let (r, spin) = match &model.drive {
+            Some(drive) if drive.driven[w] => {
+                let wheel = &model.wheels[w];
+                let axle = sc.kin.pose[wheel.dyn_body].rotation * wheel.axle;
+                let at = DrivenContact::new(work, axle, wheel.radius_m);
+                let spin = &mut state.spin[w];
+                let (mut r, f_t) = law.resolve_driven(work, fr, v_new, dt, spin.rim_velocity);
+                r.force += wheel_drive::advance(drive, spin, &at, &law, fr, f_t, dt);
+                (r, *spin)
+            }
+            _ => (law.resolve(work, fr, v_new, dt), WheelSpin::default()),
+        };
         state.snapshot.wheels[w] = WheelContact {
             in_contact: true,
             point: work.touch.point,
@@ -40,6 +52,8 @@ pub fn update(model: &Model, state: &mut State) {
             slip_velocity: r.slip_velocity,
             slipping: fr.sliding,
             traction_limit_n: work.limits.static_n,
+            drive_angle_rad: spin.angle_rad,
+            drive_torque_nm: spin.torque_nm,
         };
         if fr.sliding {
             events.breakaway = events.breakaway.or(Some(event(w)));
