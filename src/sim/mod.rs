@@ -17,5 +17,6 @@ pub use divergence::Divergence;
 pub use events::{Event, Events, LimitEvent, LimitKind};
 pub use input::{ExternalLoad, Inputs, LoadError, MAX_APPLIED, MAX_SPRINGS, Spring};
 pub use settle::{SETTLE_DAMPING_NS_PER_M, SETTLE_S, settle};
+pub use stage::WheelSpin;
 pub use state::{PerWheel, State};
 pub use step::step;

@@ -70,6 +70,7 @@ mod soil_live;
 mod soil_no_alloc;
 mod soil_table2;
 mod soil_traction;
+mod stabilization;
 mod study;
 mod terrain_errors;
 mod terrain_heightfield;

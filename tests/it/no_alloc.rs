@@ -111,3 +111,24 @@ fn a_whole_sampling_operation_and_its_watch_do_not_allocate() {
         "allocations during the {ticks} ticks of the operation"
     );
 }
+
+#[test]
+fn a_tick_with_driven_wheels_pushing_back_does_not_allocate() {
+    let p = common::prepared("rocky8_slip_pushback.ron");
+    assert!(p.model.drive.is_some(), "the wheels are driven");
+    let mut sources = p.script.sources().expect("tool and shove");
+    let (model, mut state) = (p.model, p.start);
+    let (allocations, ()) = allocations_during(|| {
+        for _ in 0..2500 {
+            coresim::runtime::tick_once(&model, &mut state, &mut sources).expect("tick");
+        }
+    });
+    assert!(
+        state.spin.iter().any(|s| s.command_rad != 0.0),
+        "a wheel was driven while counting"
+    );
+    assert_eq!(
+        allocations, 0,
+        "allocations during 2500 ticks with driven wheels"
+    );
+}

@@ -19,6 +19,7 @@ fn overrides(soil: Option<&str>) -> ScenarioOverrides {
         push_start: 0.5,
         ramp: 0.0,
         accommodation: None,
+        stabilization: None,
     }
 }
 

@@ -136,6 +136,10 @@ pub enum ResponseSpec {
     PeakTraction,
     /// The tip's peak and RMS drift from the hole and the axis's peak tilt while coring.
     CoreQuality,
+    /// How far the chassis is from its start along the ground at the run's end and at most over the
+    /// run, m, and whether the end is within the kerf clearance (`runtime::HOLE_CLEARANCE_M`): with
+    /// the tool held to the chassis, the offset the rover leaves between the bit and its hole.
+    SlipDistance,
 }
 
 fn backward() -> [f64; 3] {

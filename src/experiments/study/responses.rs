@@ -10,6 +10,7 @@ use super::record::Fields;
 use crate::experiments::min_mass::min_mass;
 use crate::experiments::slip_boundary::{self, Failure, quasi_static_limit};
 use crate::experiments::slip_limit::search_top_n;
+use crate::experiments::stabilize::chassis_slip_m;
 use crate::experiments::{CoringRun, ExperimentError, Outcome, run_coring};
 use crate::math::DVec3;
 use crate::runtime::{CoreQuality, Prepared, Reason, prepare_reusing};
@@ -26,6 +27,7 @@ impl ResponseSpec {
             ResponseSpec::TipMargin => "tip_margin",
             ResponseSpec::PeakTraction => "peak_traction",
             ResponseSpec::CoreQuality => "core_quality",
+            ResponseSpec::SlipDistance => "slip_distance",
         }
     }
 
@@ -44,6 +46,7 @@ impl ResponseSpec {
             ResponseSpec::TipMargin => &["tip_margin_n"],
             ResponseSpec::PeakTraction => &["peak_traction_use"],
             ResponseSpec::CoreQuality => &["drift_peak_m", "drift_rms_m", "tilt_peak_rad"],
+            ResponseSpec::SlipDistance => &["slip_distance_m", "slip_peak_m", "within_kerf"],
         }
     }
 
@@ -267,6 +270,8 @@ struct RunFigures {
     /// Largest |tangential force| / traction limit of a wheel in contact over the run.
     peak_traction: f64,
     quality: Option<CoreQuality>,
+    /// The chassis's distance along the ground from its start at the end, and its largest, m.
+    slip_m: (f64, f64),
 }
 
 impl RunFigures {
@@ -291,6 +296,11 @@ impl RunFigures {
                 ],
                 None => vec![Value::Null; 3],
             },
+            ResponseSpec::SlipDistance => vec![
+                number(self.slip_m.0),
+                number(self.slip_m.1),
+                Value::Bool(self.slip_m.0 <= crate::runtime::HOLE_CLEARANCE_M),
+            ],
             _ => unreachable!("computed by their own experiments"),
         }
     }
@@ -299,12 +309,13 @@ impl RunFigures {
 /// Runs `p` for its script's duration, watching the coring, the wheel loads and the traction use.
 fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
     let model = &p.model;
-    let (mut least, mut peak) = (f64::INFINITY, 0.0_f64);
+    let (mut least, mut peak, mut slip_peak) = (f64::INFINITY, 0.0_f64, 0.0_f64);
     let CoringRun {
         outcome,
         state,
         coring,
     } = run_coring(p, |st| {
+        slip_peak = slip_peak.max(chassis_slip_m(model, st));
         for w in &st.snapshot.wheels {
             least = least.min(w.normal_n);
             if w.in_contact && w.traction_limit_n > 0.0 {
@@ -355,5 +366,6 @@ fn observed_run(p: &Prepared) -> Result<RunFigures, ExperimentError> {
         tip_margin_n: least,
         peak_traction: peak,
         quality,
+        slip_m: (chassis_slip_m(model, &state), slip_peak),
     })
 }

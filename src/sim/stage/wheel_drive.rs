@@ -2,7 +2,9 @@
 //! on a position servo; its rim then moves at the contact, which the contact's stick/slip law sees as
 //! part of the contact's velocity. The wheel is massless: the drive's torque is the ground's
 //! tangential force along the rolling direction times the radius, and where that exceeds the drive's
-//! limit (the contact sticking) the wheel is back-driven until it does not.
+//! limit (the contact sticking) the wheel is back-driven until it does not. A sliding contact carries
+//! the ground's sliding force whatever the drive: a drive weaker than that force times the radius is
+//! outside this model (the defaults hold 100 N at the rim, several times a wheel's traction).
 //!
 //! Push-back: the chassis's displacement from where the run started (its measured slip, a rigid
 //! motion) moves each driven wheel's contact point by `Δp`; the wheel is commanded to roll by
