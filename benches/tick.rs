@@ -111,5 +111,35 @@ fn bench_osc_rock(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench, bench_coring, bench_osc_rock);
+/// The coring tick of `tick/osc_rock` with every wheel driven (`stabilization: ArmWheels`): the
+/// push-back servo and the rim's motion in each contact (`tick/osc_rock_driven_wheels`, target: at
+/// most 10 % above `tick/osc_rock`).
+fn bench_driven_wheels(c: &mut Criterion) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/rocky8_core_osc.ron");
+    let s = coresim::scenario::load(&path).expect("bundled scenario");
+    let s = coresim::experiments::stabilize::under(&s, coresim::scenario::Strategy::ArmWheels);
+    let Prepared {
+        model,
+        script,
+        start,
+    } = coresim::runtime::prepare(&s, "rocky8_core_osc.ron").expect("compiles");
+    assert!(model.drive.is_some(), "the wheels are driven");
+    let mut sources = script.sources().expect("tool");
+    let mut state = start;
+    for _ in 0..1500 {
+        tick_once(&model, &mut state, &mut sources).expect("tick");
+    }
+    assert!(state.snapshot.rock.in_contact, "pressing on the rock");
+    c.bench_function("tick/osc_rock_driven_wheels", |b| {
+        b.iter(|| tick_once(black_box(&model), &mut state, &mut sources).expect("tick"))
+    });
+}
+
+criterion_group!(
+    benches,
+    bench,
+    bench_coring,
+    bench_osc_rock,
+    bench_driven_wheels
+);
 criterion_main!(benches);
