@@ -115,7 +115,8 @@ fn bench_osc_rock(c: &mut Criterion) {
 /// push-back servo and the rim's motion in each contact (`tick/osc_rock_driven_wheels`, target: at
 /// most 10 % above `tick/osc_rock`).
 fn bench_driven_wheels(c: &mut Criterion) {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/rocky8_core_osc.ron");
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/scenarios/rocky8_core_osc.ron");
     let s = coresim::scenario::load(&path).expect("bundled scenario");
     let s = coresim::experiments::stabilize::under(&s, coresim::scenario::Strategy::ArmWheels);
     let Prepared {
