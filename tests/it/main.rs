@@ -45,6 +45,7 @@ mod no_alloc;
 mod one_road;
 mod operation;
 mod physics_core;
+mod planar_accommodation;
 mod printed_lines;
 mod reach;
 mod realtime_frames;
