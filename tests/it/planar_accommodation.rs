@@ -27,6 +27,8 @@ struct Planar {
     drift_peak_m: f64,
     /// Peak drift of the tip out of the arm's vertical plane while coring, m.
     out_of_plane_peak_m: f64,
+    /// Peak excursion of the yaw joint from its angle at the hole while coring, rad.
+    yaw_peak_rad: f64,
     verdict: Verdict,
     reason: Option<Reason>,
 }
@@ -49,22 +51,26 @@ fn planar(file: &str, three_dof: bool) -> Planar {
     // The arm's vertical plane at yaw 0 holds the chassis's x and z; its normal is the chassis's y.
     let normal = p.start.base.rotation * DVec3::Y;
     let mut hole: Option<DVec3> = None;
-    let mut tips: Vec<(f64, DVec3)> = Vec::new();
+    let mut hole_yaw: Option<f64> = None;
+    // (time, s; tip − hole, m; yaw − its angle at the hole, rad)
+    let mut tips: Vec<(f64, DVec3, f64)> = Vec::new();
     let run = run_coring(&p, |st| {
         let t = st.snapshot.time_s;
         if t + 1e-9 >= hole_at_s {
             let tip = st.snapshot.tool_tip;
+            let yaw = st.snapshot.joint_angles[0];
             let h = *hole.get_or_insert(tip);
-            tips.push((t, tip - h));
+            let y = *hole_yaw.get_or_insert(yaw);
+            tips.push((t, tip - h, yaw - y));
         }
     })
     .expect("runs");
     let (summary, quality) = run.coring.expect("the scenario cores");
-    let out_of_plane_peak_m = tips
-        .iter()
-        .filter(|(t, _)| *t <= summary.time_s + 1e-9)
-        .map(|(_, d)| d.dot(normal).abs())
+    let coring = || tips.iter().filter(|(t, _, _)| *t <= summary.time_s + 1e-9);
+    let out_of_plane_peak_m = coring()
+        .map(|(_, d, _)| d.dot(normal).abs())
         .fold(0.0, f64::max);
+    let yaw_peak_rad = coring().map(|(_, _, y)| y.abs()).fold(0.0, f64::max);
     let moved = run.state.base.position - start;
     let along = moved.dot(fall_line());
     let figures = Planar {
@@ -73,17 +79,19 @@ fn planar(file: &str, three_dof: bool) -> Planar {
         across_m: (moved - fall_line() * along).length(),
         drift_peak_m: quality.lateral_drift_peak_m,
         out_of_plane_peak_m,
+        yaw_peak_rad,
         verdict: summary.verdict,
         reason: summary.reason,
     };
     eprintln!(
-        "{file}, {}: slip {:.2} mm ({:.2} down the fall line, {:.2} across), hole drift peak {:.3} mm, out of plane {:.3} mm, {:?} {:?}",
+        "{file}, {}: slip {:.2} mm ({:.2} down the fall line, {:.2} across), hole drift peak {:.3} mm, out of plane {:.3} mm, yaw {:.2e} rad, {:?} {:?}",
         if three_dof { "three-DOF" } else { "five-DOF" },
         figures.moved.length() * 1e3,
         figures.along_fall_line_m * 1e3,
         figures.across_m * 1e3,
         figures.drift_peak_m * 1e3,
         figures.out_of_plane_peak_m * 1e3,
+        figures.yaw_peak_rad,
         figures.verdict,
         figures.reason
     );
@@ -114,7 +122,12 @@ fn a_sideways_shove_loses_the_three_dof_arms_hole_and_not_the_five_dof_arms() {
         five.across_m > 0.01 && three.across_m > 0.005,
         "{five:?} {three:?}"
     );
-    // The five-DOF arm turns its yaw with the slip and holds the hole to under a millimetre.
+    // The five-DOF arm turns its yaw with the slip and holds the hole to under a millimetre; the
+    // three-DOF arm's yaw is held by its joint servo to within a milliradian.
+    assert!(
+        three.yaw_peak_rad < 1e-3 && five.yaw_peak_rad > 10.0 * three.yaw_peak_rad,
+        "{five:?} {three:?}"
+    );
     assert_eq!(five.verdict, Verdict::Held, "{five:?}");
     assert!(five.drift_peak_m < 1e-3, "{five:?}");
     // The three-DOF arm cannot follow out of its plane: the tip is dragged to the kerf clearance
