@@ -1,7 +1,7 @@
 //! Forward kinematics: poses, velocities and velocity-product ("bias") accelerations of every body.
 
 use super::linalg::Vector;
-use super::tree::{Coords, MAX_BODIES, Tree};
+use super::tree::{Coords, MAX_BODIES, MAX_NV, Tree};
 use crate::math::{DMat3, DQuat, DVec3, Pose};
 
 /// Per-body kinematic quantities in the world frame, recomputed each tick; the first `Tree::bodies.len()`
@@ -49,6 +49,17 @@ pub fn center_of_mass(tree: &Tree, kin: &Kinematics) -> DVec3 {
         .map(|(b, c)| *c * b.mass_kg)
         .sum::<DVec3>()
         / tree.mass_kg()
+}
+
+impl Kinematics {
+    /// The poses (and centres of mass and axes) of `tree` at rest: the chassis at `base`, the joints
+    /// at `q` (rad), every velocity zero. What placement, the IK, the arm–ground check and the
+    /// operation's schedule ask of a configuration; a tick uses [`forward`] with its velocities.
+    pub fn at_rest(tree: &Tree, base: &Pose, q: &Coords) -> Self {
+        let mut kin = Kinematics::default();
+        forward(tree, base, q, &[0.0; MAX_NV], &mut kin);
+        kin
+    }
 }
 
 /// Computes `out` from the chassis pose, the joint angles `q` (rad) and the generalised velocity `v`.

@@ -6,7 +6,7 @@ use super::rock::Rock;
 use super::terrain::Terrain;
 use super::validate::Checker;
 use crate::control::{Anchor, ArmArray, ArmController, ForceTask, JointPd, MAX_ARM_JOINTS, Osc};
-use crate::dynamics::{BodyJacobian, Configuration, Coords, Kinematics, MAX_NV, Tree, forward};
+use crate::dynamics::{BodyJacobian, Configuration, Coords, Kinematics, Tree};
 use crate::math::{DVec3, Pose};
 use crate::scenario::{ControllerSpec, OscSpec, Scenario, ScenarioError};
 
@@ -56,14 +56,7 @@ struct PlacedTool {
 }
 
 fn placed_tool(ctx: &ArmContext) -> PlacedTool {
-    let mut kin = Kinematics::default();
-    forward(
-        ctx.tree,
-        &ctx.placement,
-        &ctx.placement_q,
-        &[0.0; MAX_NV],
-        &mut kin,
-    );
+    let kin = Kinematics::at_rest(ctx.tree, &ctx.placement, &ctx.placement_q);
     let pose = kin.pose[ctx.tool_body];
     PlacedTool {
         kin,
@@ -257,8 +250,7 @@ pub fn anchor_to_start(
     file: &str,
     at: &Configuration,
 ) -> Result<(), ScenarioError> {
-    let mut kin = Kinematics::default();
-    forward(&model.tree, &at.base, &at.q, &[0.0; MAX_NV], &mut kin);
+    let kin = Kinematics::at_rest(&model.tree, &at.base, &at.q);
     let pose = kin.pose[model.tool_dyn_body];
     model.controller.anchor_here(&at.base, &pose, &at.q);
     if let Some(spec) = &s.rock {

@@ -7,7 +7,7 @@
 
 use super::validate::Checker;
 use super::{Terrain, ToolBody};
-use crate::dynamics::{Configuration, Kinematics, MAX_NV, Tree, forward};
+use crate::dynamics::{Configuration, Kinematics, Tree};
 use crate::math::DVec3;
 use crate::scenario::{ArmSpec, ScenarioError};
 
@@ -83,8 +83,7 @@ pub fn check_placement(
     at: &Configuration,
     cored: Option<usize>,
 ) -> Result<(), ScenarioError> {
-    let mut kin = Kinematics::default();
-    forward(tree, &at.base, &at.q, &[0.0; MAX_NV], &mut kin);
+    let kin = Kinematics::at_rest(tree, &at.base, &at.q);
     for p in points {
         let x = kin.pose[p.dyn_body].transform_point(p.local);
         if let Some((d, _)) = touch(terrain, p, x, cored) {

@@ -15,7 +15,7 @@ use super::Model;
 use super::layout::{ArmJoints, MAX_ARM_JOINTS};
 use super::validate::Checker;
 use crate::control::ArmArray;
-use crate::dynamics::{BodyJacobian, Kinematics, MAX_DOFS, MAX_NV, Tree, cholesky_solve, forward};
+use crate::dynamics::{BodyJacobian, Kinematics, MAX_DOFS, Tree, cholesky_solve};
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{ScenarioError, ToolTargetSpec};
 
@@ -91,10 +91,8 @@ impl IkArm<'_> {
         let n = self.arm.count;
         let mut full = [0.0; MAX_DOFS];
         full[self.arm.dof(0)..self.arm.dof(n)].copy_from_slice(&q[..n]);
-        let mut kin = Kinematics::default();
         let base = Pose::new(self.chassis_com, DQuat::IDENTITY);
-        forward(self.tree, &base, &full, &[0.0; MAX_NV], &mut kin);
-        kin
+        Kinematics::at_rest(self.tree, &base, &full)
     }
 
     /// Tool tip (m) and axis in the rover frame at arm angles `q`.

@@ -5,7 +5,7 @@ use super::plan::{Kind, Phase, Plan};
 use super::{LOAD_END, MOVE_END};
 use crate::control::path::{Frame, Label, Path, Segment};
 use crate::control::{ArmController, ForceTask};
-use crate::dynamics::{Configuration, Kinematics, MAX_NV, forward};
+use crate::dynamics::{Configuration, Kinematics};
 use crate::math::DVec3;
 use crate::model::{Model, PRESS_ON_S};
 
@@ -18,8 +18,7 @@ impl Plan {
         let com = model.chassis_com;
         let to_world = |p: DVec3| base.transform_point(p - com);
         let to_chassis = |w: DVec3| inv * (w - base.position);
-        let mut kin = Kinematics::default();
-        forward(&model.tree, &base, &rest.q, &[0.0; MAX_NV], &mut kin);
+        let kin = Kinematics::at_rest(&model.tree, &base, &rest.q);
         let tool = kin.pose[model.tool_dyn_body];
         let stow = (
             to_chassis(tool.transform_point(model.tool.tip)),
