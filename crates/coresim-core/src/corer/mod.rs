@@ -11,7 +11,7 @@
 //! Parameters and their chosen values are in [`params`].
 //!
 //! ```
-//! use coresim::corer::{Corer, ToolSpec, RotaryFrictionParams};
+//! use coresim_core::corer::{Corer, ToolSpec, RotaryFrictionParams};
 //! let mut tool = Corer::new(&ToolSpec::RotaryFriction(RotaryFrictionParams::default())).unwrap();
 //! let load = tool.advance(0.001);
 //! assert!((load.axial_force_n - 155.0).abs() < 1e-9); // the preload, felt by the arm
