@@ -85,7 +85,10 @@ fn figures(rover: Option<&Rover>) -> Figures {
 /// composite rigid bodies and a contact's stiffness one symmetric `Jᵀ·K·J` (issue 23): the drift moved
 /// by −1.5e-16 m (−6.5e-12 relative, from 2.316274585191089e-5) and the axis mass by −6.7e-15 kg
 /// (−2.0e-15 relative, from 3.368789060537365), rounding; the rest loads, the slip force and both
-/// minimum masses did not move.
+/// minimum masses did not move. Re-pinned again when a contact's `Jᵀ·K·J` took its chassis columns'
+/// products as `K·l` itself and `r₀ × K·l` (issue 23's second pass): the drift moved by −7.0e-17 m
+/// (−3.0e-12 relative, from 2.3162745851761465e-5) and the axis mass by +3.1e-15 kg (+9.2e-16
+/// relative, from 3.3687890605373583), rounding; nothing else moved.
 fn pinned() -> Figures {
     Figures {
         rest_loads_n: vec![
@@ -99,8 +102,8 @@ fn pinned() -> Figures {
         slip_force_n: 105.56696557617187,
         min_mass_horizontal_kg: 91.57499999999999,
         min_mass_vertical_kg: 45.6078125,
-        accommodation_drift_m: 2.3162745851761465e-5,
-        vertical_axis_mass_kg: 3.3687890605373583,
+        accommodation_drift_m: 2.316274585169153e-5,
+        vertical_axis_mass_kg: 3.3687890605373614,
     }
 }
 

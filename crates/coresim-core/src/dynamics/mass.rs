@@ -18,44 +18,62 @@ pub struct BodyJacobian {
     /// Each slot's column; the chassis' six come first, as slots 0..6.
     pub cols: [usize; MAX_CHAIN_COLS],
     pub n_cols: usize,
+    /// The point from the chassis origin, m, world.
+    pub lever: DVec3,
 }
 
 impl BodyJacobian {
+    /// No columns yet: a slot for [`BodyJacobian::set`] to fill.
+    pub const EMPTY: Self = Self {
+        linear: [DVec3::ZERO; MAX_CHAIN_COLS],
+        angular: [DVec3::ZERO; MAX_CHAIN_COLS],
+        cols: [0; MAX_CHAIN_COLS],
+        n_cols: 0,
+        lever: DVec3::ZERO,
+    };
+
     /// The Jacobian of world point `x` on `body`.
+    #[inline]
     pub fn at(tree: &Tree, kin: &Kinematics, body: usize, x: DVec3) -> Self {
-        let mut j = BodyJacobian {
-            linear: [DVec3::ZERO; MAX_CHAIN_COLS],
-            angular: [DVec3::ZERO; MAX_CHAIN_COLS],
-            cols: [0; MAX_CHAIN_COLS],
-            n_cols: 6,
-        };
-        let r0 = x - kin.pose[0].position;
+        let mut j = Self::EMPTY;
+        j.set(tree, kin, body, x);
+        j
+    }
+
+    /// Makes `self` the Jacobian of world point `x` on `body`, in place (the tick's contacts refill
+    /// their slots rather than copy a new one in); the slots past `n_cols` keep what they held.
+    pub fn set(&mut self, tree: &Tree, kin: &Kinematics, body: usize, x: DVec3) {
+        self.n_cols = 6;
+        self.lever = x - kin.pose[0].position;
+        let r0 = self.lever;
         for k in 0..3 {
             let e = DVec3::AXES[k];
-            j.cols[k] = k;
-            j.cols[3 + k] = 3 + k;
-            j.linear[k] = e;
-            j.linear[3 + k] = e.cross(r0);
-            j.angular[3 + k] = e;
+            self.cols[k] = k;
+            self.cols[3 + k] = 3 + k;
+            self.linear[k] = e;
+            self.angular[k] = DVec3::ZERO;
+            self.linear[3 + k] = e.cross(r0);
+            self.angular[3 + k] = e;
         }
         for &b in &tree.chain[body] {
             if let Some((dof, _)) = tree.bodies[b].dof {
                 let c = 6 + dof;
                 let s = kin.axis[b];
                 // Coupled joints (the differential) add to the same column.
-                let slot = match j.cols[6..j.n_cols].iter().position(|&x| x == c) {
+                let slot = match self.cols[6..self.n_cols].iter().position(|&x| x == c) {
                     Some(k) => 6 + k,
                     None => {
-                        j.cols[j.n_cols] = c;
-                        j.n_cols += 1;
-                        j.n_cols - 1
+                        let slot = self.n_cols;
+                        (self.cols[slot], self.linear[slot], self.angular[slot]) =
+                            (c, DVec3::ZERO, DVec3::ZERO);
+                        self.n_cols += 1;
+                        slot
                     }
                 };
-                j.linear[slot] += s.cross(x - kin.pose[b].position);
-                j.angular[slot] += s;
+                self.linear[slot] += s.cross(x - kin.pose[b].position);
+                self.angular[slot] += s;
             }
         }
-        j
     }
 
     /// The columns and their linear and angular parts, slot by slot.
@@ -115,25 +133,30 @@ impl BodyJacobian {
         }
     }
 
-    /// Adds `Jᵀ·K·J` to `a`, `K` a stiffness or damping `k_normal` along the unit world direction `n`
-    /// and `k_tangent` in every direction across it (`K = k_t·1 + (k_n − k_t)·n·nᵀ`): a contact's
-    /// normal law and its friction in one symmetric update.
+    /// Adds `Jᵀ·K·J` to the lower triangle of `a` (the part the Cholesky reads), `K` a stiffness or
+    /// damping `k_normal` along the unit world direction `n` and `k_tangent` in every direction across
+    /// it (`K = k_t·1 + (k_n − k_t)·n·nᵀ`): a contact's normal law and its friction in one symmetric
+    /// update. The chassis' columns are the unit axes `e_k` and `e_k × r₀` (`r₀` the point from the
+    /// chassis origin), so their products with `g = K·l` are `g` itself and `r₀ × g`.
     pub fn add_contact(&self, n: DVec3, k_normal: f64, k_tangent: f64, a: &mut Mat) {
-        let count = self.n_cols;
-        let (lin, cols) = (&self.linear[..count], &self.cols[..count]);
         let extra = k_normal - k_tangent;
-        // K times each slot's column.
-        let mut k_lin = [DVec3::ZERO; MAX_CHAIN_COLS];
-        for (g, l) in k_lin.iter_mut().zip(lin) {
-            *g = *l * k_tangent + n * (extra * l.dot(n));
-        }
-        for (r, (&cr, lr)) in cols.iter().zip(lin).enumerate() {
-            for (&cc, g) in cols[..r].iter().zip(&k_lin[..r]) {
-                let x = lr.dot(*g);
-                a[cr][cc] += x;
-                a[cc][cr] += x;
+        let (lin, cols) = (&self.linear[..self.n_cols], &self.cols[..self.n_cols]);
+        for (r, (&cr, &lr)) in cols.iter().zip(lin).enumerate() {
+            let g = lr * k_tangent + n * (extra * lr.dot(n));
+            let m = self.lever.cross(g);
+            let chassis = [g.x, g.y, g.z, m.x, m.y, m.z];
+            let row = &mut a[cr];
+            for (c, x) in chassis.iter().enumerate().take(r + 1) {
+                row[c] += x;
             }
-            a[cr][cr] += lr.dot(k_lin[r]);
+            for (&cc, lc) in cols[..=r].iter().zip(lin).skip(6) {
+                let x = lc.dot(g);
+                if cc <= cr {
+                    a[cr][cc] += x;
+                } else {
+                    a[cc][cr] += x;
+                }
+            }
         }
     }
 }
@@ -329,6 +352,41 @@ mod tests {
             body(Some(4), [0.1, 0.0, 0.0], DVec3::Y, Some((3, 1.0)), 1.0),
         ])
         .expect("a valid tree")
+    }
+
+    #[test]
+    fn a_contacts_update_is_jt_k_j_in_the_lower_triangle_and_leaves_the_upper_alone() {
+        let tree = tree();
+        let base = Pose::new(
+            DVec3::new(0.3, -0.2, 0.4),
+            DQuat::from_axis_angle(DVec3::new(0.3, -0.5, 0.8).normalize(), 0.7),
+        );
+        let q = std::array::from_fn(|k| 0.3 - 0.2 * k as f64);
+        let mut kin = Kinematics::default();
+        forward(&tree, &base, &q, &[0.0; MAX_NV], &mut kin);
+        let n = DVec3::new(0.2, -0.1, 1.0).normalize();
+        let (k_n, k_t) = (5.0e4, 2.0e5);
+        // The bogie (coupled differential and its own joint) and the arm's tip: both kinds of path.
+        for body in [3, 5] {
+            let x = kin.pose[body].position + DVec3::new(0.05, -0.03, -0.2);
+            let j = BodyJacobian::at(&tree, &kin, body, x);
+            let mut a = [[0.0; MAX_NV]; MAX_NV];
+            j.add_contact(n, k_n, k_t, &mut a);
+            let k = |l: DVec3| l * k_t + n * ((k_n - k_t) * l.dot(n));
+            for r in 0..tree.nv() {
+                for c in 0..tree.nv() {
+                    let want = j.linear_col(r).dot(k(j.linear_col(c)));
+                    let got = if c <= r { a[r][c] } else { 0.0 };
+                    assert!(
+                        (got - want).abs() <= 1e-9 * want.abs().max(1.0) || c > r,
+                        "body {body}: ({r}, {c}): {got} vs {want}"
+                    );
+                    if c > r {
+                        assert_eq!(a[r][c], 0.0, "body {body}: upper ({r}, {c})");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

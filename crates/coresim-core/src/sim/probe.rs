@@ -25,7 +25,14 @@ pub fn tick_matrix(model: &Model, state: &State) -> Mat {
     // Past a heightfield's edge (where a run stops) the contacts stop at that wheel; the states asked
     // about (a prepared start, a run's tick) are inside it.
     let _ = stage::contacts(model, &mut s);
-    s.scratch.system
+    // The contacts add to the lower triangle only (what the solve reads): mirror it.
+    let mut a = s.scratch.system;
+    for i in 0..model.tree.nv() {
+        for j in 0..i {
+            a[j][i] = a[i][j];
+        }
+    }
+    a
 }
 
 /// Where `point` is at `state`, m, world.

@@ -59,15 +59,18 @@ pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
             (fr.deflection, fr.sliding) = (DVec3::ZERO, false);
             continue;
         };
-        // Built in its slot, not copied there.
-        let work = sc.wheels[w].insert(ContactWork {
-            jac: BodyJacobian::at(&model.tree, &sc.kin, wheel.dyn_body, touch.point),
+        // Refilled in its slot, not copied there.
+        let work = sc.wheels[w].get_or_insert_with(|| ContactWork {
+            jac: BodyJacobian::EMPTY,
             touch,
             limits: FrictionLimits {
                 static_n: 0.0,
                 sliding_n: 0.0,
             },
         });
+        work.touch = touch;
+        work.jac
+            .set(&model.tree, &sc.kin, wheel.dyn_body, touch.point);
         let (static_n, sliding_n) = model
             .traction_at(touch.point)
             .limits(&model.friction, law.normal_now(&work.jac, &touch, &state.v));

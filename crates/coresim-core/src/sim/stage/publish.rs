@@ -1,7 +1,7 @@
 //! Publish: everything observable about the tick into the state's snapshot (plain data).
 
 use crate::dynamics::{BodyJacobian, Coords, Kinematics, Vector, forward};
-use crate::math::{DMat3, DVec3, Wrench};
+use crate::math::{DMat3, DQuat, DVec3, Pose, Wrench};
 use crate::model::Model;
 use crate::sim::State;
 use crate::sim::snapshot::Snapshot;
@@ -18,12 +18,21 @@ pub fn publish(model: &Model, state: &mut State) {
     snap.joint_torques.copy_from_slice(&torques[..n]);
     snap.joint_saturated
         .copy_from_slice(&sc.actuation.saturated[..n]);
-    snap.tool_mount_wrench =
-        tool_mount_wrench(model, &sc.kin, &state.v, v_new, sc.mount, sc.tool_external);
+    // The tool's Jacobian at its centre of mass serves its sensor and its tip's velocity.
+    let tool = tool_jacobian(model, &sc.kin);
+    snap.tool_mount_wrench = tool_mount_wrench(
+        model,
+        &sc.kin,
+        &tool,
+        &state.v,
+        v_new,
+        sc.mount,
+        sc.tool_external,
+    );
     snap.tick = state.tick;
     snap.time_s = state.tick as f64 * model.dt_s;
     write_configuration(model, &sc.kin, &state.q, snap);
-    write_velocities(model, &sc.kin, v_new, snap);
+    write_velocities(model, &sc.kin, &tool, v_new, snap);
 }
 
 /// The snapshot of a state that has not stepped yet: its configuration, at rest.
@@ -31,13 +40,27 @@ pub fn publish_pose(model: &Model, state: &mut State) {
     let sc = &mut state.scratch;
     forward(&model.tree, &state.base, &state.q, &state.v, &mut sc.kin);
     write_configuration(model, &sc.kin, &state.q, &mut state.snapshot);
-    write_velocities(model, &sc.kin, &state.v, &mut state.snapshot);
+    let tool = tool_jacobian(model, &sc.kin);
+    write_velocities(model, &sc.kin, &tool, &state.v, &mut state.snapshot);
+}
+
+/// The Jacobian of the tool's centre of mass (world) on its body.
+fn tool_jacobian(model: &Model, kin: &Kinematics) -> BodyJacobian {
+    let body = model.tool_dyn_body;
+    let com = kin.pose[body].transform_point(model.tool.com);
+    BodyJacobian::at(&model.tree, kin, body, com)
 }
 
 /// Body poses, joint and suspension angles, the tool tip.
 fn write_configuration(model: &Model, kin: &Kinematics, q: &Coords, snap: &mut Snapshot) {
     for (pose, body) in snap.body_poses.iter_mut().zip(&model.bodies) {
-        *pose = kin.pose[body.dyn_body].mul(&body.offset);
+        let on = kin.pose[body.dyn_body];
+        // Most offsets only translate (a wheel on its bogie): the rotation is the body's own.
+        *pose = if body.offset.rotation == DQuat::IDENTITY {
+            Pose::new(on.transform_point(body.offset.position), on.rotation)
+        } else {
+            on.mul(&body.offset)
+        };
     }
     let arm = model.layout.arm;
     snap.joint_angles
@@ -48,16 +71,24 @@ fn write_configuration(model: &Model, kin: &Kinematics, q: &Coords, snap: &mut S
     snap.tool_axis = tool.rotation * model.tool.axis;
 }
 
-/// Chassis, joint and tool-tip velocities at generalised velocity `v`.
-fn write_velocities(model: &Model, kin: &Kinematics, v: &Vector, snap: &mut Snapshot) {
+/// Chassis, joint and tool-tip velocities at generalised velocity `v`; `tool` is the Jacobian of the
+/// tool's centre of mass ([`tool_jacobian`]), and the tip is on the same body (written first, by
+/// [`write_configuration`]).
+fn write_velocities(
+    model: &Model,
+    kin: &Kinematics,
+    tool: &BodyJacobian,
+    v: &Vector,
+    snap: &mut Snapshot,
+) {
     snap.chassis_velocity = DVec3::new(v[0], v[1], v[2]);
     snap.chassis_angular_velocity = DVec3::new(v[3], v[4], v[5]);
     let arm = model.layout.arm;
     snap.suspension_rates.copy_from_slice(&v[6..arm.col(0)]);
     snap.joint_rates
         .copy_from_slice(&v[arm.col(0)..arm.col(arm.count)]);
-    snap.tool_tip_velocity =
-        BodyJacobian::at(&model.tree, kin, model.tool_dyn_body, snap.tool_tip).velocity(v);
+    let com = kin.pose[model.tool_dyn_body].transform_point(model.tool.com);
+    snap.tool_tip_velocity = tool.velocity(v) + tool.angular_velocity(v).cross(snap.tool_tip - com);
 }
 
 /// The wrench the tool exerts on the arm at its mount (the 6-axis force–torque sensor), from the tool's
@@ -65,6 +96,7 @@ fn write_velocities(model: &Model, kin: &Kinematics, v: &Vector, snap: &mut Snap
 fn tool_mount_wrench(
     model: &Model,
     kin: &Kinematics,
+    jac: &BodyJacobian,
     v: &Vector,
     v_new: &Vector,
     mount: DVec3,
@@ -73,7 +105,6 @@ fn tool_mount_wrench(
     let body = model.tool_dyn_body;
     let pose = kin.pose[body];
     let com = pose.transform_point(model.tool.com);
-    let jac = BodyJacobian::at(&model.tree, kin, body, com);
     let accel = (jac.velocity(v_new) - jac.velocity(v)) / model.dt_s;
     let omega = kin.omega[body];
     let alpha = (jac.angular_velocity(v_new) - omega) / model.dt_s;

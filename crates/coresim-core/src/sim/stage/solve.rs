@@ -63,6 +63,13 @@ fn check(v: &[f64], mass: &Mat) -> Result<(), (&'static str, f64, &'static str)>
             "a joint or the chassis spins without bound: check gains and masses",
         ));
     }
+    // vᵀ·M·v ≤ λmax(M)·|v|² ≤ trace(M)·|v|² for positive-definite M: with the bound at half the limit
+    // (far beyond any rounding) the product itself cannot pass it, and a rover at rest skips it.
+    let trace: f64 = (0..nv).map(|r| mass[r][r]).sum();
+    let speed2: f64 = v.iter().map(|x| x * x).sum();
+    if 0.5 * trace * speed2 <= 0.5 * MAX_KINETIC_J {
+        return Ok(());
+    }
     let kinetic = 0.5
         * (0..nv)
             .map(|r| v[r] * mass[r][..nv].iter().zip(v).map(|(m, x)| m * x).sum::<f64>())
