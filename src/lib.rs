@@ -9,8 +9,8 @@
 #![allow(clippy::needless_range_loop)]
 
 pub use coresim_core::{
-    bounded, contact, control, corer, dynamics, experiments, export, input, math, model, number,
-    output, runtime, scenario, sim, soil, statics,
+    bounded, check, contact, control, corer, dynamics, experiments, export, input, math, model,
+    number, output, runtime, scenario, sim, soil, statics,
 };
 
 pub mod cli;

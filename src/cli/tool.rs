@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
+use crate::check::Checker;
 use crate::corer::{
     Drive, FrictionLawParams, MountParams, Quantity, RotaryFrictionParams, RotaryPercussiveParams,
     ToolKind, ToolSpec, Trace, TraceOptions, UltrasonicParams, trace_with_progress,
@@ -178,7 +179,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 
 /// The tool's parameters: the spec file's (checked on their own, so that an error names the file) or
 /// the paper defaults, then the flags, which win over the file. Both go through the one validator,
-/// [`ToolSpec::validate`]; an error after the flags names them.
+/// [`ToolSpec::check`]; an error after the flags names them as its origin.
 fn spec_from(args: &Args) -> anyhow::Result<ToolSpec> {
     let mut spec = match (&args.spec, args.tool) {
         (Some(path), _) => crate::scenario::load_tool(path)?,
@@ -222,7 +223,7 @@ fn spec_from(args: &Args) -> anyhow::Result<ToolSpec> {
     }
     // The defaults and the file are valid already: only the flags can have made it invalid.
     if !flags.is_empty() {
-        spec.validate().with_context(|| flags.join(" "))?;
+        spec.check(&Checker::new(&flags.join(" ")))?;
     }
     Ok(spec)
 }

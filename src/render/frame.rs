@@ -344,6 +344,6 @@ mod tests {
             .parse::<Camera>()
             .unwrap_err()
             .to_string();
-        assert!(e.contains("camera.fov_y_deg = 180.0"), "{e}");
+        assert!(e.contains("`camera.fov_y_deg` = 180.0"), "{e}");
     }
 }

@@ -64,12 +64,8 @@ pub enum RenderError {
         max_bytes: u64,
     },
     /// A frame field is not finite or out of range (see `Frame::validate`).
-    #[error("frame {field} = {value}: {reason}")]
-    InvalidFrame {
-        field: String,
-        value: String,
-        reason: &'static str,
-    },
+    #[error(transparent)]
+    InvalidFrame(#[from] coresim_core::check::FieldError),
     /// A camera string did not parse (`iso|side|top|follow|world` or `eye=x,y,z;target=x,y,z[;fov=deg]`).
     #[error("{input:?}: {reason}")]
     ParseCamera { input: String, reason: &'static str },

@@ -157,7 +157,7 @@ fn bad_values_give_clear_errors() {
         ),
         (
             &["tool", "rotary-friction", "--preload", "0", "--out", d],
-            "`rotary_friction.preload_n` = 0",
+            "--preload 0: field `RotaryFriction.preload_n` = 0: must be in (0, 10000]",
         ),
     ];
     for (args, expected) in cases {
@@ -266,16 +266,13 @@ fn bad_spec_files_give_errors_naming_file_field_and_value() {
         ),
         (
             bad_value.clone(),
-            format!(
-                "{bad_value}: field `rotary_friction.drill.bit_mass_kg` = -0.5: must be finite and \
-                 greater than zero"
-            ),
+            format!("{bad_value}: field `RotaryFriction.drill.bit_mass_kg` = -0.5: must be > 0"),
         ),
         (
             bad_law.clone(),
             format!(
-                "{bad_law}: field `rotary_percussive.drill.friction_law.kinetic_ratio` = 1.5: must \
-                 lie between 0 and 1"
+                "{bad_law}: field `RotaryPercussive.drill.friction_law.kinetic_ratio` = 1.5: must \
+                 be in (0, 1]"
             ),
         ),
     ];
@@ -290,7 +287,7 @@ fn bad_spec_files_give_errors_naming_file_field_and_value() {
     let out = coresim(&["tool", "--spec", &spec, "--rpm", "-3", "--out", d]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
-        stderr.contains("--rpm -3: tool parameter `rotary_friction.rpm` = -3"),
+        stderr.contains("--rpm -3: field `RotaryFriction.rpm` = -3: must be in (0, 3000]"),
         "{stderr}"
     );
     assert!(!dir.exists(), "nothing written on error");

@@ -2,16 +2,15 @@
 //! errors that name the field and the value.
 
 use coresim::corer::{
-    Corer, FrictionLawParams, MountParams, RotaryFrictionParams, RotaryPercussiveParams,
-    ToolParamError, ToolSpec, UltrasonicParams,
+    Corer, FrictionLawParams, MountParams, RotaryFrictionParams, RotaryPercussiveParams, ToolSpec,
+    UltrasonicParams,
 };
 
-fn field_of(err: ToolParamError) -> (&'static str, &'static str, f64) {
-    match err {
-        ToolParamError::Invalid {
-            tool, field, value, ..
-        } => (tool, field, value),
-    }
+/// The field's full path (from the tool's variant) and the value a refusal names; every refusal of a
+/// spec checked on its own names the spec as its origin.
+fn field_of(err: coresim::check::FieldError) -> (String, String) {
+    assert_eq!(err.file, coresim::corer::ORIGIN);
+    (err.field, err.value)
 }
 
 #[test]
@@ -66,7 +65,8 @@ fn a_preload_no_rover_could_react_is_refused_by_name() {
     ] {
         let e = spec.validate().unwrap_err().to_string();
         assert!(
-            e.contains(".preload_n` = ") && e.ends_with("must lie between 0 and 10000"),
+            e.contains(".preload_n` = ")
+                && (e.ends_with("must be in (0, 10000]") || e.ends_with("must be in [0, 10000]")),
             "{e}"
         );
     }
@@ -81,7 +81,7 @@ fn negative_preload_is_refused_by_name() {
     let err = Corer::new(&spec).unwrap_err();
     assert_eq!(
         err.to_string(),
-        "tool parameter `rotary_friction.preload_n` = -5: must be finite and greater than zero"
+        "tool spec: field `RotaryFriction.preload_n` = -5: must be in (0, 10000]"
     );
     let spec = ToolSpec::Ultrasonic(UltrasonicParams {
         preload_n: -1.0,
@@ -89,7 +89,7 @@ fn negative_preload_is_refused_by_name() {
     });
     assert_eq!(
         field_of(spec.validate().unwrap_err()),
-        ("ultrasonic", "preload_n", -1.0)
+        ("Ultrasonic.preload_n".into(), "-1".into())
     );
 }
 
@@ -99,7 +99,7 @@ fn zero_frequencies_are_refused_by_name() {
     p.impact.frequency_hz = 0.0;
     assert_eq!(
         field_of(ToolSpec::RotaryPercussive(p).validate().unwrap_err()),
-        ("rotary_percussive", "impact.frequency_hz", 0.0)
+        ("RotaryPercussive.impact.frequency_hz".into(), "0".into())
     );
     let spec = ToolSpec::Ultrasonic(UltrasonicParams {
         horn_frequency_hz: 0.0,
@@ -107,7 +107,7 @@ fn zero_frequencies_are_refused_by_name() {
     });
     assert_eq!(
         field_of(spec.validate().unwrap_err()),
-        ("ultrasonic", "horn_frequency_hz", 0.0)
+        ("Ultrasonic.horn_frequency_hz".into(), "0".into())
     );
     let spec = ToolSpec::RotaryFriction(RotaryFrictionParams {
         rpm: 0.0,
@@ -115,7 +115,7 @@ fn zero_frequencies_are_refused_by_name() {
     });
     assert_eq!(
         field_of(spec.validate().unwrap_err()),
-        ("rotary_friction", "rpm", 0.0)
+        ("RotaryFriction.rpm".into(), "0".into())
     );
 }
 
@@ -126,14 +126,17 @@ fn nan_is_refused_by_name() {
     let err = ToolSpec::RotaryFriction(p).validate().unwrap_err();
     assert!(
         err.to_string()
-            .contains("`rotary_friction.drill.bit_mass_kg` = NaN"),
+            .contains("`RotaryFriction.drill.bit_mass_kg` = NaN"),
         "{err}"
     );
     let spec = ToolSpec::Ultrasonic(UltrasonicParams {
         free_mass_kg: f64::NAN,
         ..Default::default()
     });
-    assert_eq!(field_of(spec.validate().unwrap_err()).1, "free_mass_kg");
+    assert_eq!(
+        field_of(spec.validate().unwrap_err()).0,
+        "Ultrasonic.free_mass_kg"
+    );
     let mount = MountParams {
         damping_n_s_per_m: f64::INFINITY,
         ..Default::default()
@@ -143,8 +146,8 @@ fn nan_is_refused_by_name() {
         ..Default::default()
     };
     assert_eq!(
-        field_of(ToolSpec::RotaryPercussive(p).validate().unwrap_err()).1,
-        "mount.damping_n_s_per_m"
+        field_of(ToolSpec::RotaryPercussive(p).validate().unwrap_err()).0,
+        "RotaryPercussive.mount.damping_n_s_per_m"
     );
 }
 
@@ -164,7 +167,10 @@ fn inconsistent_values_are_refused_with_the_reason() {
         max_substep_s: 1e-5,
         ..Default::default()
     });
-    assert_eq!(field_of(spec.validate().unwrap_err()).1, "max_substep_s");
+    assert_eq!(
+        field_of(spec.validate().unwrap_err()).0,
+        "Ultrasonic.max_substep_s"
+    );
     // Restitution above one would make energy.
     let spec = ToolSpec::Ultrasonic(UltrasonicParams {
         stem_restitution: 1.5,
@@ -174,7 +180,7 @@ fn inconsistent_values_are_refused_with_the_reason() {
         spec.validate()
             .unwrap_err()
             .to_string()
-            .contains("between 0 and 1")
+            .contains("`Ultrasonic.stem_restitution` = 1.5: must be in [0, 1]")
     );
     // A rated torque at or above stall.
     let spec: ToolSpec = ron::from_str(
@@ -182,15 +188,15 @@ fn inconsistent_values_are_refused_with_the_reason() {
     )
     .unwrap();
     assert_eq!(
-        field_of(spec.validate().unwrap_err()).1,
-        "drill.drive.rated_torque_nm"
+        field_of(spec.validate().unwrap_err()).0,
+        "RotaryFriction.drill.drive.rated_torque_nm"
     );
     // A sub-step too long for the drill's springs.
     let mut p = RotaryFrictionParams::default();
     p.drill.max_substep_s = 1e-2;
     assert_eq!(
-        field_of(ToolSpec::RotaryFriction(p).validate().unwrap_err()).1,
-        "drill.max_substep_s"
+        field_of(ToolSpec::RotaryFriction(p).validate().unwrap_err()).0,
+        "RotaryFriction.drill.max_substep_s"
     );
 }
 
@@ -225,12 +231,9 @@ fn friction_law_is_chosen_in_the_spec_and_its_ratio_checked() {
     for bad in [0.0, -0.1, 1.01, f64::NAN] {
         let mut p = RotaryFrictionParams::default();
         p.drill.friction_law = FrictionLawParams::Coulomb { kinetic_ratio: bad };
-        let (tool, field, value) = field_of(ToolSpec::RotaryFriction(p).validate().unwrap_err());
-        assert_eq!(
-            (tool, field),
-            ("rotary_friction", "drill.friction_law.kinetic_ratio")
-        );
-        assert!(value == bad || (value.is_nan() && bad.is_nan()));
+        let (field, value) = field_of(ToolSpec::RotaryFriction(p).validate().unwrap_err());
+        assert_eq!(field, "RotaryFriction.drill.friction_law.kinetic_ratio");
+        assert_eq!(value, coresim::number::shown(bad));
     }
     // The ratio is required: a Coulomb law without one is refused, by name.
     let err = coresim::scenario::parse_tool(

@@ -4,10 +4,11 @@
 
 use crate::common;
 
+use coresim::check::Checker;
 use coresim::math::DVec3;
+use coresim::model::Model;
 use coresim::model::ik::{self, IkArm};
 use coresim::model::reach::{self, Deck, Grid, Levels, Variant, Verdict};
-use coresim::model::{Checker, Model};
 use coresim::scenario::ToolTargetSpec;
 
 fn rocky8() -> Model {
@@ -61,7 +62,7 @@ fn both_maps_match_the_ik_run_point_by_point() {
         approach: [0.0, 0.0, -1.0],
     };
     let map = reach::map(&model, &deck, &grid, None, || {});
-    let c = Checker { file: "reach" };
+    let c = Checker::new("reach");
     let mut seen = [[0; 2]; 2];
     for (j, y) in grid.y.values().into_iter().enumerate() {
         for (i, x) in grid.x.values().into_iter().enumerate() {

@@ -465,7 +465,7 @@ fn a_tool_at_a_billion_rpm_is_refused() {
     assert_scenario_refused(
         "rel_rpm",
         "(tool: Some(RotaryFriction((rpm: 1e9))))",
-        &["rotary_friction.rpm", "1000000000", "3000"],
+        &["field `tool.RotaryFriction.rpm` = 1000000000", "3000"],
     );
 }
 

@@ -168,17 +168,17 @@ fn invalid_frame_is_an_error_naming_field_and_value() {
     let mut frame = RoverScene::default().frame();
     frame.terrain.normal = Vec3::ZERO;
     let e = renderer().render(&frame).unwrap_err();
-    assert!(matches!(e, RenderError::InvalidFrame { .. }));
+    assert!(matches!(e, RenderError::InvalidFrame(_)));
     assert_eq!(
         e.to_string(),
-        "frame terrain.normal = Vec3(0.0, 0.0, 0.0): must be finite and non-zero"
+        "frame: field `terrain.normal` = Vec3(0.0, 0.0, 0.0): must be finite and non-zero"
     );
     frame = RoverScene::default().frame();
     frame.force_scale_m_per_n = -0.01;
     let e = renderer().render(&frame).unwrap_err().to_string();
     assert_eq!(
         e,
-        "frame force_scale_m_per_n = -0.01: must be finite and > 0"
+        "frame: field `force_scale_m_per_n` = -0.01: must be finite and > 0"
     );
 }
 

@@ -10,6 +10,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bounded;
+pub mod check;
 pub mod contact;
 pub mod control;
 pub mod corer;

@@ -28,6 +28,8 @@ mod validate;
 
 use serde::{Deserialize, Serialize};
 
+use crate::check::{Checker, FieldError};
+
 pub use mount::Mount;
 pub use params::{
     DrillParams, Drive, FrictionLawParams, ImpactParams, MotorParams, MountParams,
@@ -54,17 +56,8 @@ pub enum ToolSpec {
     Ultrasonic(UltrasonicParams),
 }
 
-/// A bad tool parameter, naming the field (as a path inside the tool's parameters) and its value.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum ToolParamError {
-    #[error("tool parameter `{tool}.{field}` = {}: {reason}", crate::number::shown(*value))]
-    Invalid {
-        tool: &'static str,
-        field: &'static str,
-        value: f64,
-        reason: String,
-    },
-}
+/// What errors of [`ToolSpec::validate`] name as the spec's origin.
+pub const ORIGIN: &str = "tool spec";
 
 /// Which of the three tools.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -112,12 +105,21 @@ impl ToolKind {
 }
 
 impl ToolSpec {
-    /// Checks every parameter; the error names the field and the value.
-    pub fn validate(&self) -> Result<(), ToolParamError> {
+    /// Checks every parameter of a spec given on its own (not from a file: [`ORIGIN`] stands for
+    /// one); the error names the field's path from the variant, e.g. `RotaryFriction.rpm`, and the
+    /// value.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        self.check(&Checker::new(ORIGIN))
+    }
+
+    /// Checks every parameter of the spec at `c` (`tool` of a scenario, the top of a tool file); the
+    /// path goes on through the variant: `tool.RotaryFriction.drill.bit_mass_kg`.
+    pub fn check(&self, c: &Checker) -> Result<(), FieldError> {
+        let at = c.at(self.kind().scenario_name());
         match self {
-            ToolSpec::RotaryFriction(p) => p.validate(),
-            ToolSpec::RotaryPercussive(p) => p.validate(),
-            ToolSpec::Ultrasonic(p) => p.validate(),
+            ToolSpec::RotaryFriction(p) => p.check(&at),
+            ToolSpec::RotaryPercussive(p) => p.check(&at),
+            ToolSpec::Ultrasonic(p) => p.check(&at),
         }
     }
 
@@ -236,7 +238,7 @@ pub struct Corer {
 impl Corer {
     /// Validates `spec` and builds the tool at rest: preload applied, drive not yet turning (a
     /// constant-speed drive is at speed from the first instant), compliant mount deflected by the preload.
-    pub fn new(spec: &ToolSpec) -> Result<Corer, ToolParamError> {
+    pub fn new(spec: &ToolSpec) -> Result<Corer, FieldError> {
         spec.validate()?;
         let model =
             match spec {

@@ -18,7 +18,9 @@
 use std::io::Write;
 use std::path::Path;
 
-use super::{Corer, ToolKind, ToolLoad, ToolParamError, ToolSpec};
+use super::{Corer, ToolKind, ToolLoad, ToolSpec};
+use crate::check::{Checker, FieldError};
+use crate::number::shown;
 
 /// Which load component a statistic is about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -99,58 +101,30 @@ impl TraceOptions {
         }
     }
 
-    pub fn validate(&self) -> Result<(), ToolParamError> {
-        let bad = |field, value: f64, reason: &str| ToolParamError::Invalid {
-            tool: "trace",
-            field,
-            value,
-            reason: reason.into(),
-        };
-        if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
-            return Err(bad(
-                "duration_s",
-                self.duration_s,
-                "must be finite and greater than zero",
-            ));
-        }
-        if !(self.sample_s.is_finite() && self.sample_s >= 1e-9) {
-            return Err(bad(
-                "sample_s",
-                self.sample_s,
-                "must be finite and at least 1 ns",
-            ));
-        }
+    /// Checks the options; errors name `trace` and the option.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        let c = Checker::new("trace");
+        c.positive("duration_s", self.duration_s)?;
+        c.at_least("sample_s", self.sample_s, 1e-9)?;
         if self.duration_s < 2.0 * self.sample_s {
-            return Err(bad(
+            return Err(c.custom(
                 "duration_s",
-                self.duration_s,
+                shown(self.duration_s),
                 &format!(
                     "is shorter than two samples ({} s each): there would be nothing to plot",
-                    crate::number::shown(self.sample_s)
+                    shown(self.sample_s)
                 ),
             ));
         }
         if self.duration_s / self.sample_s > 2.0e7 {
-            return Err(bad(
+            return Err(c.custom(
                 "duration_s",
-                self.duration_s,
+                shown(self.duration_s),
                 "asks for more than 2·10⁷ samples",
             ));
         }
-        if !(self.window_s.is_finite() && self.window_s >= self.sample_s) {
-            return Err(bad(
-                "window_s",
-                self.window_s,
-                "must be finite and at least one sample long",
-            ));
-        }
-        if !(self.band.is_finite() && self.band > 0.0) {
-            return Err(bad(
-                "band",
-                self.band,
-                "must be finite and greater than zero",
-            ));
-        }
+        c.at_least("window_s", self.window_s, self.sample_s)?;
+        c.positive("band", self.band)?;
         Ok(())
     }
 }
@@ -205,7 +179,7 @@ pub struct Trace {
 }
 
 /// Runs `spec` on its own for `options.duration_s`.
-pub fn trace(spec: &ToolSpec, options: &TraceOptions) -> Result<Trace, ToolParamError> {
+pub fn trace(spec: &ToolSpec, options: &TraceOptions) -> Result<Trace, FieldError> {
     trace_with_progress(spec, options, |_| {})
 }
 
@@ -214,7 +188,7 @@ pub fn trace_with_progress(
     spec: &ToolSpec,
     options: &TraceOptions,
     mut progress: impl FnMut(f64),
-) -> Result<Trace, ToolParamError> {
+) -> Result<Trace, FieldError> {
     options.validate()?;
     let mut corer = Corer::new(spec)?;
     let n = (options.duration_s / options.sample_s).round().max(1.0) as usize;

@@ -37,7 +37,7 @@ pub enum ExperimentError {
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
     #[error(transparent)]
-    Tool(#[from] crate::corer::ToolParamError),
+    Invalid(#[from] crate::check::FieldError),
     #[error(transparent)]
     Tick(#[from] TickError),
 }

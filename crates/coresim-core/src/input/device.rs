@@ -3,7 +3,9 @@
 //! (its "specifications": max force, max stiffness, max damping). [`ScriptedDevice`] plays a
 //! trajectory from a RON file, standing in for a person's hand in tests and scripted experiments.
 
+use crate::check::Checker;
 use crate::math::DVec3;
+use crate::number::shown;
 use crate::scenario::ScenarioError;
 use serde::Deserialize;
 use std::path::Path;
@@ -129,53 +131,34 @@ pub struct ScriptedDevice {
 impl ScriptedDevice {
     /// Validates `spec` (from `file`): every error names the field path and value.
     pub fn new(spec: &TrajectorySpec, file: &str) -> Result<Self, ScenarioError> {
-        let invalid = |field: String, value: String, reason: &str| ScenarioError::Invalid {
-            file: file.to_string(),
-            field,
-            value,
-            reason: reason.to_string(),
-        };
+        let c = Checker::new(file);
         let l = spec.limits;
-        for (name, v) in [
-            ("max_force_n", l.max_force_n),
-            ("max_stiffness_n_per_m", l.max_stiffness_n_per_m),
-            ("max_damping_ns_per_m", l.max_damping_ns_per_m),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(invalid(
-                    format!("limits.{name}"),
-                    v.to_string(),
-                    "must be > 0",
-                ));
-            }
-        }
+        let limits = c.at("limits");
+        limits.positive("max_force_n", l.max_force_n)?;
+        limits.positive("max_stiffness_n_per_m", l.max_stiffness_n_per_m)?;
+        limits.positive("max_damping_ns_per_m", l.max_damping_ns_per_m)?;
+        let waypoints = c.at("waypoints");
         if spec.waypoints.is_empty() {
-            return Err(invalid(
-                "waypoints".into(),
-                "[]".into(),
-                "needs at least one waypoint",
-            ));
+            return Err(waypoints.custom("", "[]", "needs at least one waypoint"));
         }
         for (i, w) in spec.waypoints.iter().enumerate() {
+            let at = waypoints.index(i);
             let p = DVec3::from_array(w.position_m);
-            if !p.is_finite() || p.abs().max_element() > MAX_WORKSPACE_M {
-                return Err(invalid(
-                    format!("waypoints[{i}].position_m"),
-                    format!("{p:?}"),
-                    &format!(
-                        "must be finite and within ±{MAX_WORKSPACE_M} m of the workspace origin"
-                    ),
-                ));
-            }
+            at.ensure(
+                p.is_finite() && p.abs().max_element() <= MAX_WORKSPACE_M,
+                "position_m",
+                p,
+                &format!("must be finite and within ±{MAX_WORKSPACE_M} m of the workspace origin"),
+            )?;
             let before = if i == 0 {
                 -f64::INFINITY
             } else {
                 spec.waypoints[i - 1].t_s
             };
             if !w.t_s.is_finite() || w.t_s <= before || w.t_s < 0.0 {
-                return Err(invalid(
-                    format!("waypoints[{i}].t_s"),
-                    w.t_s.to_string(),
+                return Err(at.custom(
+                    "t_s",
+                    shown(w.t_s),
                     "must be finite, ≥ 0 and after the previous waypoint's",
                 ));
             }

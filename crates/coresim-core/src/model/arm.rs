@@ -4,7 +4,7 @@ use super::layout::ArmJoints;
 use super::limits::Limits;
 use super::rock::Rock;
 use super::terrain::Terrain;
-use super::validate::Checker;
+use crate::check::Checker;
 use crate::control::{Anchor, ArmArray, ArmController, ForceTask, JointPd, MAX_ARM_JOINTS, Osc};
 use crate::dynamics::{BodyJacobian, Configuration, Coords, Kinematics, Tree};
 use crate::math::{DVec3, Pose};
@@ -256,7 +256,7 @@ pub fn anchor_to_start(
     if let Some(spec) = &s.rock {
         let tip = pose.transform_point(model.tool.tip);
         model.rock = Some(Rock::compile(
-            &Checker { file },
+            &Checker::new(file),
             spec,
             &model.terrain,
             tip,

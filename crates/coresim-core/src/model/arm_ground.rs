@@ -5,8 +5,8 @@
 //! an arm in the ground is an error; during a run each such point meets a frictionless, implicit
 //! spring–damper (`sim::stage::arm_ground`).
 
-use super::validate::Checker;
 use super::{Terrain, ToolBody};
+use crate::check::Checker;
 use crate::dynamics::{Configuration, Kinematics, Tree};
 use crate::math::DVec3;
 use crate::scenario::{ArmSpec, ScenarioError};

@@ -10,8 +10,8 @@ use super::ik::{self, IkArm};
 use super::layout::{Layout, MAX_ARM_JOINTS};
 use super::plausibility::{MAX_KD_NMS_PER_RAD, MAX_KP_NM_PER_RAD, MAX_MU};
 use super::terrain::{Footprint, build_terrain, place_on};
-use super::validate::Checker;
 use super::{Contact, ForcePoint, Friction, Model, SoilMap, SoilRegion, TractionLaw};
+use crate::check::Checker;
 use crate::control::ArmArray;
 use crate::dynamics::Configuration;
 use crate::math::{DVec2, DVec3};
@@ -22,7 +22,7 @@ use crate::soil::WheelSoil;
 /// rover. The run's script (pushes, tool, duration) is compiled by `runtime::RunScript::compile`, and the
 /// rover is settled by `runtime::prepare`. `file` names the source in errors.
 pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
-    let c = Checker { file };
+    let c = Checker::new(file);
     if s.tick_rate_hz == 0 || 1_000_000_000 % s.tick_rate_hz != 0 {
         return Err(c.custom(
             "tick_rate_hz",
@@ -39,9 +39,7 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
             description,
             file: from,
         } => {
-            let dc = Checker {
-                file: from.as_deref().unwrap_or(file),
-            };
+            let dc = Checker::new(from.as_deref().unwrap_or(file));
             compile_description(&dc, description)?
         }
         Rover::File(path) | Rover::Urdf(UrdfSource { path, .. }) => {
@@ -93,24 +91,25 @@ pub fn compile(s: &Scenario, file: &str) -> Result<Model, ScenarioError> {
     c.positive("contact.stiffness_n_per_m", s.contact.stiffness_n_per_m)?;
     c.non_negative("contact.damping_ns_per_m", s.contact.damping_ns_per_m)?;
 
-    let soil_law = |field: &str, spec: &crate::soil::SoilSpec| {
-        let soil = spec
-            .compile()
-            .map_err(|e| c.custom(field, format!("{spec:?}"), &e.to_string()))?;
-        let wheel = WheelSoil {
-            radius_m: rover.wheel_radius_m,
-            width_m: rover.wheel_width_m,
-            contact_angle: s.soil_contact_angle,
+    let soil_law =
+        |field: &str, spec: &crate::soil::SoilSpec| -> Result<TractionLaw, ScenarioError> {
+            let soil = spec.compile().map_err(|e| {
+                c.custom::<ScenarioError>(field, format!("{spec:?}"), &e.to_string())
+            })?;
+            let wheel = WheelSoil {
+                radius_m: rover.wheel_radius_m,
+                width_m: rover.wheel_width_m,
+                contact_angle: s.soil_contact_angle,
+            };
+            wheel.validate(&soil).map_err(|e| {
+                c.custom::<ScenarioError>(
+                    "soil_contact_angle",
+                    format!("{:?}", s.soil_contact_angle),
+                    &e.to_string(),
+                )
+            })?;
+            Ok(TractionLaw::Soil { soil, wheel })
         };
-        wheel.validate(&soil).map_err(|e| {
-            c.custom(
-                "soil_contact_angle",
-                format!("{:?}", s.soil_contact_angle),
-                &e.to_string(),
-            )
-        })?;
-        Ok(TractionLaw::Soil { soil, wheel })
-    };
     let traction = match &s.soil {
         None => TractionLaw::Coulomb,
         Some(spec) => soil_law("soil", spec)?,
@@ -290,7 +289,7 @@ pub fn force_point(
         PointSpec::ToolTip => ForcePoint::ToolTip,
         PointSpec::Chassis => ForcePoint::Chassis,
         PointSpec::Wheel(name) => ForcePoint::Wheel(layout.wheel_index(name).ok_or_else(|| {
-            c.custom(
+            c.custom::<ScenarioError>(
                 field,
                 format!("Wheel({name:?})"),
                 &format!("unknown wheel; one of {}", layout.wheel_list()),

@@ -11,8 +11,8 @@
 use super::layout::{ArmJoints, Layout, MAX_ARM_JOINTS, MIN_ARM_JOINTS};
 use super::mass_props::MassProps;
 use super::plausibility::MAX_ROVER_LENGTH_M;
-use super::validate::Checker;
 use super::{Body, BodyRole, ToolBody, VisualShape, Wheel};
+use crate::check::Checker;
 use crate::dynamics::{DynBody, Tree};
 use crate::math::{DVec3, Pose};
 use crate::scenario::{ArmSpec, LinkSpec, RoverSpec, ScenarioError};

@@ -13,7 +13,7 @@
 
 use super::Model;
 use super::layout::{ArmJoints, MAX_ARM_JOINTS};
-use super::validate::Checker;
+use crate::check::Checker;
 use crate::control::ArmArray;
 use crate::dynamics::{BodyJacobian, Kinematics, MAX_DOFS, Tree, cholesky_solve};
 use crate::math::{DQuat, DVec3, Pose};

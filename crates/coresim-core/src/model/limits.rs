@@ -2,7 +2,7 @@
 //! enforced in the dynamics as implicit unilateral springs (`sim::stage::limits`).
 
 use super::layout::{ArmJoints, MAX_DOFS};
-use super::validate::Checker;
+use crate::check::Checker;
 use crate::control::ArmArray;
 use crate::scenario::{LimitsSpec, ScenarioError};
 

@@ -14,7 +14,6 @@ pub mod reach;
 mod rock;
 mod soil_map;
 pub mod terrain;
-mod validate;
 pub mod wheel_drive;
 
 pub use arm::{PRESS_ON_S, anchor_to_start};
@@ -27,7 +26,6 @@ pub use plausibility::MAX_MU;
 pub use rock::{Rock, RockShape, RockTouch};
 pub use soil_map::{SoilMap, SoilRegion};
 pub use terrain::{Surface, Terrain};
-pub use validate::Checker;
 pub use wheel_drive::WheelDrive;
 
 use std::time::Duration;

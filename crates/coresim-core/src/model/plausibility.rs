@@ -20,7 +20,7 @@
 //! The coring tool's own bounds (rpm, sub-steps, mount stability) are in `corer::validate`.
 
 use super::family::RoverLayout;
-use super::validate::Checker;
+use crate::check::Checker;
 use crate::number::shown;
 use crate::scenario::{Scenario, ScenarioError};
 

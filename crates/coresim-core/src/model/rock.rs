@@ -6,7 +6,7 @@ use parry3d_f64::query::PointQuery;
 use parry3d_f64::shape::{Cuboid, HalfSpace};
 
 use super::terrain::Terrain;
-use super::validate::Checker;
+use crate::check::Checker;
 use crate::math::{DQuat, DVec3, Pose};
 use crate::scenario::{RockPlacementSpec, RockShapeSpec, RockSpec, ScenarioError};
 
@@ -219,14 +219,7 @@ mod tests {
             },
             ..RockSpec::default()
         };
-        Rock::compile(
-            &Checker { file: "t" },
-            &spec,
-            &flat(),
-            DVec3::ZERO,
-            DVec3::X,
-        )
-        .expect("valid")
+        Rock::compile(&Checker::new("t"), &spec, &flat(), DVec3::ZERO, DVec3::X).expect("valid")
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! resolution. `None` in `Model::drive` is every wheel braked, today's plant unchanged.
 
 use super::layout::{Layout, MAX_WHEELS};
-use super::validate::Checker;
+use crate::check::Checker;
 use crate::scenario::{Scenario, ScenarioError, Strategy};
 
 /// Rate at which a driven wheel's servo closes on its commanded angle, 1/s: the wheel turns at
@@ -46,7 +46,7 @@ pub fn compile_drive(
     driven[layout.wheels()..].fill(false);
     for (i, name) in st.wheels.iter().enumerate() {
         let w = layout.wheel_index(name).ok_or_else(|| {
-            c.custom(
+            c.custom::<ScenarioError>(
                 &format!("stabilization.wheels[{i}]"),
                 format!("{name:?}"),
                 &format!(

@@ -6,7 +6,8 @@ use std::path::Path;
 
 use super::script::RunScript;
 use super::settled_cache;
-use crate::model::{Checker, Model, anchor_to_start, compile};
+use crate::check::Checker;
+use crate::model::{Model, anchor_to_start, compile};
 use crate::scenario::{self, ControllerSpec, Scenario, ScenarioError};
 use crate::sim::{Divergence, SETTLE_DAMPING_NS_PER_M, State, settle};
 
@@ -43,7 +44,7 @@ fn prepare_with(s: &Scenario, file: &str, reuse: bool) -> Result<Prepared, Scena
         None => {
             let settling = compile(&variant, file)?;
             let rest = settle(&settling).map_err(|d| {
-                Checker { file }.custom(
+                Checker::new(file).custom::<ScenarioError>(
                     settling_suspect(&d, &settling),
                     "the rover at rest",
                     &format!("cannot stand: {d}"),

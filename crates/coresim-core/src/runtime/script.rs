@@ -5,11 +5,12 @@
 use super::force_source::ForceSource;
 use super::program_source::ProgramSource;
 use super::tool_source::ToolSource;
-use crate::corer::{ToolParamError, ToolSpec};
+use crate::check::Checker;
+use crate::corer::ToolSpec;
 use crate::input::program::LoadPoint;
 use crate::input::program::{MAX_FORCE_N, PointNames, Program, body_names, compile_loads};
 use crate::math::DVec3;
-use crate::model::{Checker, ForcePoint, Model, force_point};
+use crate::model::{ForcePoint, Model, force_point};
 use crate::scenario::{PushSpec, Scenario, ScenarioError};
 use crate::sim::MAX_APPLIED;
 
@@ -59,14 +60,13 @@ impl RunScript {
     /// The script of a parsed scenario for `model` (its body names and tick); every field checked,
     /// errors naming `file` and the field.
     pub fn compile(s: &Scenario, model: &Model, file: &str) -> Result<Self, ScenarioError> {
-        let c = Checker { file };
+        let c = Checker::new(file);
         crate::model::plausibility::run_ticks(s.duration_s, s.tick_rate_hz).map_err(|reason| {
-            c.custom("duration_s", crate::number::shown(s.duration_s), &reason)
+            c.custom::<ScenarioError>("duration_s", crate::number::shown(s.duration_s), &reason)
         })?;
         c.non_negative("tool_start_s", s.tool_start_s)?;
         if let Some(tool) = &s.tool {
-            tool.validate()
-                .map_err(|e| c.custom("tool", format!("{:?}", tool.kind()), &e.to_string()))?;
+            tool.check(&c.at("tool"))?;
         }
         let mut program = Program::default();
         if let Some(p) = &s.push {
@@ -129,7 +129,7 @@ impl RunScript {
     }
 
     /// The force sources that carry the script out: the program, then the tool.
-    pub fn sources(&self) -> Result<Vec<Box<dyn ForceSource>>, ToolParamError> {
+    pub fn sources(&self) -> Result<Vec<Box<dyn ForceSource>>, crate::check::FieldError> {
         let mut out: Vec<Box<dyn ForceSource>> = Vec::new();
         if !self.program.loads.is_empty() {
             out.push(Box::new(ProgramSource(self.program.clone())));

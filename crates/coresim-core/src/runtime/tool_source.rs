@@ -2,7 +2,8 @@
 //! tool tip, in the tool's current frame, as the rock's reaction on the arm.
 
 use super::force_source::ForceSource;
-use crate::corer::{Corer, ToolParamError, ToolSpec};
+use crate::check::FieldError;
+use crate::corer::{Corer, ToolSpec};
 use crate::math::DVec3;
 use crate::model::{ForcePoint, Model};
 use crate::sim::snapshot::Snapshot;
@@ -35,7 +36,7 @@ pub struct ToolSource {
 
 impl ToolSource {
     /// The tool of `spec`, starting to press at `start_s` (s).
-    pub fn new(spec: &ToolSpec, start_s: f64) -> Result<Self, ToolParamError> {
+    pub fn new(spec: &ToolSpec, start_s: f64) -> Result<Self, FieldError> {
         let corer = Corer::new(spec)?;
         Ok(Self {
             fresh: corer.clone(),

@@ -20,11 +20,7 @@ pub enum ScenarioError {
         column: usize,
         message: String,
     },
-    #[error("{file}: field `{field}` = {value}: {reason}")]
-    Invalid {
-        file: String,
-        field: String,
-        value: String,
-        reason: String,
-    },
+    /// A bad value: the file, the field's full path, the value and what it must be.
+    #[error(transparent)]
+    Invalid(#[from] crate::check::FieldError),
 }

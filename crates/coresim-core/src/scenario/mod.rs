@@ -35,6 +35,8 @@ pub use urdf_source::UrdfSource;
 
 use std::path::Path;
 
+use crate::check::Checker;
+
 /// Largest scenario file read, bytes. The bundled ones are under 2 KB; reading stops here, so a device
 /// such as `/dev/zero` or a wrong file is refused instead of filling memory.
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
@@ -106,11 +108,9 @@ pub fn read_rover(s: &mut Scenario, file: &str) -> Result<(), ScenarioError> {
         Some(dir) if p.is_relative() => dir.join(p),
         _ => p.to_path_buf(),
     };
-    let unread = |field: &str, e: ScenarioError| ScenarioError::Invalid {
-        file: file.to_string(),
-        field: field.to_string(),
-        value: format!("{:?}", s.rover),
-        reason: e.to_string(),
+    let c = Checker::new(file);
+    let unread = |field: &str, e: ScenarioError| -> ScenarioError {
+        c.custom(field, format!("{:?}", s.rover), &e.to_string())
     };
     let (description, from) = match &s.rover {
         Rover::File(p) => {

@@ -16,6 +16,7 @@ use std::ops::Range;
 use std::path::Path;
 
 use super::{Scenario, ScenarioError};
+use crate::check::FieldError;
 use edit::{Segment, show};
 
 /// A `--set` refused, or the scenario it edits.
@@ -187,12 +188,12 @@ impl Edited {
             } if from == file => self
                 .owner(offset(&self.text, *line, *column))
                 .map(|flag| (flag, self.syntax_reason(flag, message))),
-            ScenarioError::Invalid {
+            ScenarioError::Invalid(FieldError {
                 file: from,
                 field,
                 value,
                 reason,
-            } if from == file => self
+            }) if from == file => self
                 .flags
                 .iter()
                 .rev()
@@ -268,12 +269,23 @@ impl Edited {
 /// (`friction.static_mu` refused after `--set friction=(..)`; `tool` refused after
 /// `--set tool.preload_n=..`).
 fn related(field: &str, path: &str) -> bool {
+    // An error's path names the variants it passes (`tool.RotaryFriction.rpm`); a flag's does not.
+    let field = &without_variants(field);
     let inside = |inner: &str, outer: &str| {
         inner
             .strip_prefix(outer)
             .is_some_and(|rest| rest.starts_with(['.', '[']))
     };
     field == path || inside(field, path) || inside(path, field)
+}
+
+/// `field` without its variant segments (those that start with a capital letter).
+fn without_variants(field: &str) -> String {
+    let kept: Vec<&str> = field
+        .split('.')
+        .filter(|s| !s.starts_with(|c: char| c.is_ascii_uppercase()))
+        .collect();
+    kept.join(".")
 }
 
 /// The byte offset of RON's `line` and `column` (both from 1, the column in characters) in `text`.

@@ -1,12 +1,13 @@
 //! A tool spec on its own in a file (`coresim tool --spec FILE.ron`): exactly what a scenario's `tool:`
 //! field holds, e.g. `RotaryFriction((preload_n: 155.0, drill: (bit_mass_kg: 0.5)))`. Parsed with the
-//! same types (unknown fields refused) and checked by the same validator, [`ToolSpec::validate`], as a
+//! same types (unknown fields refused) and checked by the same validator, [`ToolSpec::check`], as a
 //! scenario's tool.
 
 use std::path::Path;
 
 use super::ScenarioError;
-use crate::corer::{ToolParamError, ToolSpec};
+use crate::check::Checker;
+use crate::corer::ToolSpec;
 
 /// Reads, parses and validates a tool spec file. Syntax errors and unknown fields carry the file, line
 /// and column; bad values the file, the field path and the value.
@@ -18,22 +19,6 @@ pub fn load_tool(path: &Path) -> Result<ToolSpec, ScenarioError> {
 /// Parses and validates tool spec text; `file` names it in errors.
 pub fn parse_tool(text: &str, file: &str) -> Result<ToolSpec, ScenarioError> {
     let spec: ToolSpec = super::from_ron(text, file)?;
-    spec.validate().map_err(|e| invalid(file, e))?;
+    spec.check(&Checker::new(file))?;
     Ok(spec)
-}
-
-fn invalid(file: &str, e: ToolParamError) -> ScenarioError {
-    match e {
-        ToolParamError::Invalid {
-            tool,
-            field,
-            value,
-            reason,
-        } => ScenarioError::Invalid {
-            file: file.to_string(),
-            field: format!("{tool}.{field}"),
-            value: value.to_string(),
-            reason,
-        },
-    }
 }

@@ -22,6 +22,7 @@ use super::rover_description::{
     BodyDescription, JointDescription, MassPart, RoverDescription, WheelDescription,
 };
 use super::{ScenarioError, UrdfSource};
+use crate::check::Checker;
 use crate::math::{DMat3, DVec3};
 
 /// Reads the URDF `text` (from `file`, for messages) as the rover `source` describes it.
@@ -67,15 +68,6 @@ pub fn read(
     })
 }
 
-fn invalid(file: &str, field: &str, value: impl std::fmt::Display, reason: &str) -> ScenarioError {
-    ScenarioError::Invalid {
-        file: file.to_string(),
-        field: field.to_string(),
-        value: value.to_string(),
-        reason: reason.to_string(),
-    }
-}
-
 /// The URDF's links as a tree, with each link's frame at zero joint angles.
 struct Tree<'a> {
     robot: &'a Robot,
@@ -98,8 +90,7 @@ impl<'a> Tree<'a> {
         let mut by_name = HashMap::new();
         for (i, link) in robot.links.iter().enumerate() {
             if by_name.insert(link.name.as_str(), i).is_some() {
-                return Err(invalid(
-                    file,
+                return Err(Checker::new(file).custom(
                     &format!("link {}", link.name),
                     &link.name,
                     "names a link already named: link names must be unique",
@@ -107,15 +98,14 @@ impl<'a> Tree<'a> {
             }
         }
         if robot.links.is_empty() {
-            return Err(invalid(file, "robot", &robot.name, "has no <link>"));
+            return Err(Checker::new(file).custom("robot", &robot.name, "has no <link>"));
         }
         let mut joint_names = HashMap::new();
         let mut joint_of: Vec<Option<usize>> = vec![None; robot.links.len()];
         for (j, joint) in robot.joints.iter().enumerate() {
             let field = format!("joint {}", joint.name);
             if joint_names.insert(joint.name.as_str(), j).is_some() {
-                return Err(invalid(
-                    file,
+                return Err(Checker::new(file).custom(
                     &field,
                     &joint.name,
                     "names a joint already named: joint names must be unique",
@@ -123,8 +113,7 @@ impl<'a> Tree<'a> {
             }
             let link = |end: &str, name: &str| {
                 by_name.get(name).copied().ok_or_else(|| {
-                    invalid(
-                        file,
+                    Checker::new(file).custom::<ScenarioError>(
                         &format!("{field}.{end}"),
                         name,
                         "names no link of the URDF",
@@ -134,8 +123,7 @@ impl<'a> Tree<'a> {
             link("parent", &joint.parent.link)?;
             let child = link("child", &joint.child.link)?;
             if let Some(other) = joint_of[child] {
-                return Err(invalid(
-                    file,
+                return Err(Checker::new(file).custom(
                     &format!("{field}.child"),
                     &joint.child.link,
                     &format!(
@@ -148,16 +136,14 @@ impl<'a> Tree<'a> {
         }
         let mut roots = (0..robot.links.len()).filter(|&l| joint_of[l].is_none());
         let root = roots.next().ok_or_else(|| {
-            invalid(
-                file,
+            Checker::new(file).custom::<ScenarioError>(
                 "robot",
                 &robot.name,
                 "has no root link: its joints make a loop",
             )
         })?;
         if let Some(second) = roots.next() {
-            return Err(invalid(
-                file,
+            return Err(Checker::new(file).custom(
                 &format!("link {}", robot.links[second].name),
                 &robot.links[second].name,
                 &format!(
@@ -185,8 +171,7 @@ impl<'a> Tree<'a> {
                     break;
                 }
                 if up.contains(&parent) {
-                    return Err(invalid(
-                        file,
+                    return Err(Checker::new(file).custom(
                         &format!("joint {}", robot.joints[j].name),
                         &robot.joints[j].name,
                         "makes a loop: following the parents leads back to its child",
@@ -264,8 +249,7 @@ impl<'a> Tree<'a> {
             JointType::Fixed => false,
             JointType::Revolute | JointType::Continuous => true,
             ref other => {
-                return Err(invalid(
-                    self.file,
+                return Err(Checker::new(self.file).custom(
                     &format!("{field}.type"),
                     kind(other),
                     "a rover's joints are revolute, continuous or fixed",
@@ -273,8 +257,7 @@ impl<'a> Tree<'a> {
             }
         };
         if let (false, Some(m)) = (moving, &joint.mimic) {
-            return Err(invalid(
-                self.file,
+            return Err(Checker::new(self.file).custom(
                 &format!("{field}.mimic"),
                 &m.joint,
                 "a fixed joint cannot mimic another: make it revolute",
@@ -285,8 +268,7 @@ impl<'a> Tree<'a> {
         }
         let axis = self.rotation[l] * DVec3::from_array(joint.axis.xyz.0);
         if axis.length() == 0.0 {
-            return Err(invalid(
-                self.file,
+            return Err(Checker::new(self.file).custom(
                 &format!("{field}.axis"),
                 format!("{:?}", joint.axis.xyz.0),
                 "must not be zero",
@@ -301,8 +283,7 @@ impl<'a> Tree<'a> {
             });
         };
         if let Some(offset) = mimic.offset.filter(|o| *o != 0.0) {
-            return Err(invalid(
-                self.file,
+            return Err(Checker::new(self.file).custom(
                 &format!("{field}.mimic.offset"),
                 offset,
                 "must be 0: a coupled joint turns by a ratio of the other's angle, both 0 together",
@@ -328,8 +309,7 @@ impl<'a> Tree<'a> {
             return Ok(Vec::new());
         }
         if !(mass_kg > 0.0 && mass_kg.is_finite()) {
-            return Err(invalid(
-                self.file,
+            return Err(Checker::new(self.file).custom(
                 &format!("link {}.inertial.mass", link.name),
                 mass_kg,
                 "must be a finite number > 0 kg (leave <inertial> out of a massless link)",
@@ -346,8 +326,7 @@ impl<'a> Tree<'a> {
     /// The wheels `source` names, with their links.
     fn wheels(&self, source: &UrdfSource) -> Result<Vec<(usize, WheelDescription)>, ScenarioError> {
         if source.wheels.is_empty() {
-            return Err(invalid(
-                self.file,
+            return Err(Checker::new(self.file).custom(
                 "rover.wheels",
                 "[]",
                 "names no wheel: list the wheel links",
@@ -356,13 +335,15 @@ impl<'a> Tree<'a> {
         let mut wheels = Vec::with_capacity(source.wheels.len());
         for (k, name) in source.wheels.iter().enumerate() {
             let field = format!("rover.wheels[{k}]");
-            let l = *self
-                .by_name
-                .get(name.as_str())
-                .ok_or_else(|| invalid(self.file, &field, name, "names no link of the URDF"))?;
+            let l = *self.by_name.get(name.as_str()).ok_or_else(|| {
+                Checker::new(self.file).custom::<ScenarioError>(
+                    &field,
+                    name,
+                    "names no link of the URDF",
+                )
+            })?;
             if self.joint_of[l].is_none() {
-                return Err(invalid(
-                    self.file,
+                return Err(Checker::new(self.file).custom(
                     &field,
                     name,
                     "is the root link (the chassis): a wheel hangs on a joint",
@@ -370,8 +351,7 @@ impl<'a> Tree<'a> {
             }
             let c = frames::collision_cylinder(&self.robot.links[l], self.rotation[l]).ok_or_else(
                 || {
-                    invalid(
-                        self.file,
+                    Checker::new(self.file).custom::<ScenarioError>(
                         &field,
                         name,
                         "the wheel's link needs a <collision> cylinder: its radius and length \
@@ -380,8 +360,7 @@ impl<'a> Tree<'a> {
                 },
             )?;
             if c.center.length() > 1e-9 {
-                return Err(invalid(
-                    self.file,
+                return Err(Checker::new(self.file).custom(
                     &field,
                     name,
                     &format!(

@@ -3,6 +3,7 @@
 //! a device's limits with errors naming the file, field and value.
 
 use super::{CouplingError, CouplingParams, Guidance, Mapping, VirtualCoupling};
+use crate::check::Checker;
 use crate::input::device::DeviceLimits;
 use crate::input::program::{LoadPoint, LoadPointSpec, PointNames, resolve_point};
 use crate::math::{DQuat, DVec3};
@@ -77,22 +78,16 @@ impl CouplingSpec {
         names: &PointNames,
         limits: DeviceLimits,
     ) -> Result<(LoadPoint, VirtualCoupling), ScenarioError> {
-        let invalid = |name: &str, value: String, reason: String| ScenarioError::Invalid {
-            file: file.to_string(),
-            field: format!("{field}.{name}"),
-            value,
-            reason,
-        };
+        let root = Checker::new(file);
+        let c = root.at(field);
         let point = resolve_point(&self.point, file, &format!("{field}.point"), names)?;
         let deg = DVec3::from_array(self.workspace_rotation_deg);
-        if !deg.is_finite() {
-            let reason = "every angle must be finite".to_string();
-            return Err(invalid(
-                "workspace_rotation_deg",
-                format!("{deg:?}"),
-                reason,
-            ));
-        }
+        c.ensure(
+            deg.is_finite(),
+            "workspace_rotation_deg",
+            deg,
+            "every angle must be finite",
+        )?;
         let r = deg * (std::f64::consts::PI / 180.0);
         let rotation =
             DQuat::from_rotation_z(r.z) * DQuat::from_rotation_y(r.y) * DQuat::from_rotation_x(r.x);
@@ -126,7 +121,7 @@ impl CouplingSpec {
                 "mapping.rotation" => "workspace_rotation_deg",
                 other => other,
             };
-            invalid(name, e.value, e.reason)
+            c.custom::<ScenarioError>(name, e.value, &e.reason)
         })?;
         Ok((point, coupling))
     }

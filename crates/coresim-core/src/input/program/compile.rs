@@ -4,6 +4,7 @@
 use super::segment::{Segment, Shape, Timeline};
 use super::spec::{LoadPointSpec, LoadSpec, SegmentSpec};
 use super::{Load, LoadPoint, PointNames};
+use crate::check::Checker;
 use crate::math::DVec3;
 use crate::scenario::ScenarioError;
 
@@ -21,7 +22,7 @@ const SEAM_S: f64 = 1e-9;
 
 /// Refuses an oscillation (`amplitude` about `offset`) whose peak exceeds `bound` (`unit`).
 fn peak_within(
-    ctx: &Ctx,
+    c: &Checker,
     field: &str,
     amplitude: DVec3,
     offset: DVec3,
@@ -29,7 +30,7 @@ fn peak_within(
     unit: &str,
 ) -> Result<(), ScenarioError> {
     if amplitude.length() + offset.length() > bound {
-        return Err(ctx.invalid(
+        return Err(c.custom(
             &format!("{field}.amplitude"),
             format!("{amplitude:?}"),
             &format!("with the offset the peak exceeds the bound {bound:.0e} {unit}"),
@@ -38,52 +39,26 @@ fn peak_within(
     Ok(())
 }
 
-struct Ctx<'a> {
-    file: &'a str,
-    tick_s: f64,
-}
-
-impl Ctx<'_> {
-    fn invalid(&self, field: &str, value: impl std::fmt::Display, reason: &str) -> ScenarioError {
-        ScenarioError::Invalid {
-            file: self.file.to_string(),
-            field: field.to_string(),
-            value: value.to_string(),
-            reason: reason.to_string(),
-        }
-    }
-
-    fn finite(&self, field: &str, x: f64) -> Result<f64, ScenarioError> {
-        if x.is_finite() {
-            Ok(x)
-        } else {
-            Err(self.invalid(field, x, "must be a finite number"))
-        }
-    }
-
-    fn vector(
-        &self,
-        field: &str,
-        v: [f64; 3],
-        bound: f64,
-        unit: &str,
-    ) -> Result<DVec3, ScenarioError> {
-        let v = DVec3::from_array(v);
-        if !v.is_finite() {
-            return Err(self.invalid(field, format!("{v:?}"), "every component must be finite"));
-        }
-        if v.length() > bound {
-            return Err(self.invalid(
-                field,
-                format!("{v:?}"),
-                &format!(
-                    "magnitude {:.4e} {unit} exceeds the bound {bound:.0e} {unit}",
-                    v.length()
-                ),
-            ));
-        }
-        Ok(v)
-    }
+/// `v` as a vector whose every component is finite and whose magnitude is at most `bound` (`unit`).
+fn vector(
+    c: &Checker,
+    field: &str,
+    v: [f64; 3],
+    bound: f64,
+    unit: &str,
+) -> Result<DVec3, ScenarioError> {
+    let v = DVec3::from_array(v);
+    c.ensure(v.is_finite(), field, v, "every component must be finite")?;
+    c.ensure(
+        v.length() <= bound,
+        field,
+        v,
+        &format!(
+            "magnitude {:.4e} {unit} exceeds the bound {bound:.0e} {unit}",
+            v.length()
+        ),
+    )?;
+    Ok(v)
 }
 
 /// Compiles `loads` (found at `field`, e.g. `loads` in a program file or `pushes` in a scenario).
@@ -96,23 +71,24 @@ pub(super) fn loads(
     names: &PointNames,
     tick_s: f64,
 ) -> Result<Vec<Load>, ScenarioError> {
-    let ctx = Ctx { file, tick_s };
+    let c = Checker::new(file);
     if !(tick_s.is_finite() && tick_s > 0.0) {
-        return Err(ctx.invalid("tick", tick_s, "the physics tick must be > 0 s"));
+        return Err(c.custom("tick", tick_s, "the physics tick must be > 0 s"));
     }
     loads
         .iter()
         .enumerate()
-        .map(|(i, spec)| load(&ctx, spec, &format!("{field}[{i}]"), i, names))
+        .map(|(i, spec)| load(&c, spec, &format!("{field}[{i}]"), i, names, tick_s))
         .collect()
 }
 
 fn load(
-    ctx: &Ctx,
+    c: &Checker,
     spec: &LoadSpec,
     field: &str,
     index: usize,
     names: &PointNames,
+    tick_s: f64,
 ) -> Result<Load, ScenarioError> {
     Ok(Load {
         name: if spec.name.is_empty() {
@@ -120,21 +96,23 @@ fn load(
         } else {
             spec.name.clone()
         },
-        point: point(ctx, &spec.point, &format!("{field}.point"), names)?,
+        point: point(c, &spec.point, &format!("{field}.point"), names)?,
         frame: spec.frame,
         force: timeline(
-            ctx,
+            c,
             &spec.force,
             &format!("{field}.force"),
             MAX_FORCE_N,
             "N",
+            tick_s,
         )?,
         torque: timeline(
-            ctx,
+            c,
             &spec.torque,
             &format!("{field}.torque"),
             MAX_TORQUE_NM,
             "N·m",
+            tick_s,
         )?,
     })
 }
@@ -146,23 +124,18 @@ pub(super) fn resolve_point(
     field: &str,
     names: &PointNames,
 ) -> Result<LoadPoint, ScenarioError> {
-    // A point never reads the tick.
-    let ctx = Ctx {
-        file,
-        tick_s: f64::NAN,
-    };
-    point(&ctx, spec, field, names)
+    point(&Checker::new(file), spec, field, names)
 }
 
 fn point(
-    ctx: &Ctx,
+    c: &Checker,
     spec: &LoadPointSpec,
     field: &str,
     names: &PointNames,
 ) -> Result<LoadPoint, ScenarioError> {
     let find = |list: &[String], name: &str, what: &str| {
         list.iter().position(|n| *n == name).ok_or_else(|| {
-            ctx.invalid(
+            c.custom::<ScenarioError>(
                 field,
                 format!("{spec:?}"),
                 &format!(
@@ -178,27 +151,34 @@ fn point(
         LoadPointSpec::Wheel(name) => LoadPoint::Wheel(find(names.wheels, name, "wheel")?),
         LoadPointSpec::Body { name, offset_m } => LoadPoint::Body {
             body: find(names.bodies, name, "body")?,
-            offset_m: ctx.vector(&format!("{field}.offset_m"), *offset_m, MAX_OFFSET_M, "m")?,
+            offset_m: vector(
+                c,
+                &format!("{field}.offset_m"),
+                *offset_m,
+                MAX_OFFSET_M,
+                "m",
+            )?,
         },
     })
 }
 
 fn timeline(
-    ctx: &Ctx,
+    c: &Checker,
     specs: &[SegmentSpec],
     field: &str,
     bound: f64,
     unit: &str,
+    tick_s: f64,
 ) -> Result<Timeline, ScenarioError> {
     let mut segments: Vec<Segment> = Vec::with_capacity(specs.len());
     for (i, spec) in specs.iter().enumerate() {
         let field = format!("{field}[{i}]");
         let previous = segments.last().copied();
-        let segment = segment(ctx, spec, &field, previous, bound, unit)?;
+        let segment = segment(c, spec, &field, previous, (bound, unit), tick_s)?;
         if let Some(p) = previous {
             let end = p.start_s + p.duration_s;
             if segment.start_s < end - SEAM_S {
-                return Err(ctx.invalid(
+                return Err(c.custom(
                     &format!("{field}.start_s"),
                     segment.start_s,
                     &format!(
@@ -215,21 +195,21 @@ fn timeline(
 
 /// Start and end (s) of a continuous segment: start ≥ 0, end > start, end finite unless `open`.
 fn span(
-    ctx: &Ctx,
+    c: &Checker,
     field: &str,
     start_s: f64,
     end_s: f64,
     open: bool,
 ) -> Result<(f64, f64), ScenarioError> {
-    let start = ctx.finite(&format!("{field}.start_s"), start_s)?;
+    let start = c.finite(&format!("{field}.start_s"), start_s)?;
     if start < 0.0 {
-        return Err(ctx.invalid(&format!("{field}.start_s"), start, "must be ≥ 0 s"));
+        return Err(c.custom(&format!("{field}.start_s"), start, "must be ≥ 0 s"));
     }
     if end_s.is_nan() || (end_s.is_infinite() && !open) {
-        return Err(ctx.invalid(&format!("{field}.end_s"), end_s, "must be a finite time, s"));
+        return Err(c.custom(&format!("{field}.end_s"), end_s, "must be a finite time, s"));
     }
     if end_s <= start {
-        return Err(ctx.invalid(
+        return Err(c.custom(
             &format!("{field}.end_s"),
             end_s,
             &format!("must be after start_s ({start} s)"),
@@ -238,11 +218,11 @@ fn span(
     Ok((start, end_s - start))
 }
 
-fn frequency(ctx: &Ctx, field: &str, f_hz: f64) -> Result<f64, ScenarioError> {
-    let nyquist = 0.5 / ctx.tick_s;
-    let f = ctx.finite(field, f_hz)?;
+fn frequency(c: &Checker, field: &str, f_hz: f64, tick_s: f64) -> Result<f64, ScenarioError> {
+    let nyquist = 0.5 / tick_s;
+    let f = c.finite(field, f_hz)?;
     if f <= 0.0 || f > nyquist {
-        return Err(ctx.invalid(
+        return Err(c.custom(
             field,
             f,
             &format!("must be in (0, {nyquist}] Hz (half the tick rate, above which it aliases)"),
@@ -252,23 +232,23 @@ fn frequency(ctx: &Ctx, field: &str, f_hz: f64) -> Result<f64, ScenarioError> {
 }
 
 fn segment(
-    ctx: &Ctx,
+    c: &Checker,
     spec: &SegmentSpec,
     field: &str,
     previous: Option<Segment>,
-    bound: f64,
-    unit: &str,
+    (bound, unit): (f64, &str),
+    tick_s: f64,
 ) -> Result<Segment, ScenarioError> {
-    let vector = |name: &str, v: [f64; 3]| ctx.vector(&format!("{field}.{name}"), v, bound, unit);
+    let vec3 = |name: &str, v: [f64; 3]| vector(c, &format!("{field}.{name}"), v, bound, unit);
     let phase = |deg: f64| {
-        ctx.finite(&format!("{field}.phase_deg"), deg)
+        c.finite(&format!("{field}.phase_deg"), deg)
             .map(f64::to_radians)
     };
     let (start_s, duration_s, shape) = match *spec {
         SegmentSpec::Hold { start_s, end_s } => {
-            let (start, duration) = span(ctx, field, start_s, end_s, true)?;
+            let (start, duration) = span(c, field, start_s, end_s, true)?;
             let Some(p) = previous else {
-                return Err(ctx.invalid(
+                return Err(c.custom(
                     field,
                     "Hold",
                     "a Hold keeps the previous segment's end value, and there is none",
@@ -281,8 +261,8 @@ fn segment(
             end_s,
             value,
         } => {
-            let (start, duration) = span(ctx, field, start_s, end_s, true)?;
-            (start, duration, Shape::Constant(vector("value", value)?))
+            let (start, duration) = span(c, field, start_s, end_s, true)?;
+            (start, duration, Shape::Constant(vec3("value", value)?))
         }
         SegmentSpec::Ramp {
             start_s,
@@ -290,8 +270,8 @@ fn segment(
             from,
             to,
         } => {
-            let (start, duration) = span(ctx, field, start_s, end_s, false)?;
-            let (from, to) = (vector("from", from)?, vector("to", to)?);
+            let (start, duration) = span(c, field, start_s, end_s, false)?;
+            let (from, to) = (vec3("from", from)?, vec3("to", to)?);
             (
                 start,
                 duration,
@@ -309,11 +289,11 @@ fn segment(
             phase_deg,
             offset,
         } => {
-            let (start, duration) = span(ctx, field, start_s, end_s, true)?;
-            let (amplitude, offset) = (vector("amplitude", amplitude)?, vector("offset", offset)?);
-            peak_within(ctx, field, amplitude, offset, bound, unit)?;
+            let (start, duration) = span(c, field, start_s, end_s, true)?;
+            let (amplitude, offset) = (vec3("amplitude", amplitude)?, vec3("offset", offset)?);
+            peak_within(c, field, amplitude, offset, bound, unit)?;
             let omega = std::f64::consts::TAU
-                * frequency(ctx, &format!("{field}.frequency_hz"), frequency_hz)?;
+                * frequency(c, &format!("{field}.frequency_hz"), frequency_hz, tick_s)?;
             (
                 start,
                 duration,
@@ -334,11 +314,11 @@ fn segment(
             phase_deg,
             offset,
         } => {
-            let (start, duration) = span(ctx, field, start_s, end_s, false)?;
-            let (amplitude, offset) = (vector("amplitude", amplitude)?, vector("offset", offset)?);
-            peak_within(ctx, field, amplitude, offset, bound, unit)?;
-            let f0 = frequency(ctx, &format!("{field}.f0_hz"), f0_hz)?;
-            let f1 = frequency(ctx, &format!("{field}.f1_hz"), f1_hz)?;
+            let (start, duration) = span(c, field, start_s, end_s, false)?;
+            let (amplitude, offset) = (vec3("amplitude", amplitude)?, vec3("offset", offset)?);
+            peak_within(c, field, amplitude, offset, bound, unit)?;
+            let f0 = frequency(c, &format!("{field}.f0_hz"), f0_hz, tick_s)?;
+            let f1 = frequency(c, &format!("{field}.f1_hz"), f1_hz, tick_s)?;
             let shape = Shape::Chirp {
                 offset,
                 amplitude,
@@ -353,22 +333,22 @@ fn segment(
             width_s,
             area,
         } => {
-            let tick = ctx.tick_s;
-            let start = ctx.finite(&format!("{field}.start_s"), start_s)?;
+            let tick = tick_s;
+            let start = c.finite(&format!("{field}.start_s"), start_s)?;
             if start < 0.0 {
-                return Err(ctx.invalid(&format!("{field}.start_s"), start, "must be ≥ 0 s"));
+                return Err(c.custom(&format!("{field}.start_s"), start, "must be ≥ 0 s"));
             }
-            let width = ctx.finite(&format!("{field}.width_s"), width_s)?;
+            let width = c.finite(&format!("{field}.width_s"), width_s)?;
             if width <= 0.0 {
-                return Err(ctx.invalid(&format!("{field}.width_s"), width, "must be > 0 s"));
+                return Err(c.custom(&format!("{field}.width_s"), width, "must be > 0 s"));
             }
             let area_field = format!("{field}.area");
-            let area = ctx.vector(&area_field, area, bound, &format!("{unit}·s"))?;
+            let area = vector(c, &area_field, area, bound, &format!("{unit}·s"))?;
             let first_tick = (start / tick - SEAM_S / tick).ceil() as i64;
             let ticks = ((width / tick).round() as i64).max(1);
             let value = area / (ticks as f64 * tick);
             if value.length() > bound {
-                return Err(ctx.invalid(
+                return Err(c.custom(
                     &area_field,
                     format!("{area:?}"),
                     &format!(

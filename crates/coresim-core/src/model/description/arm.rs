@@ -3,11 +3,11 @@
 
 use super::parts::{mass_part, vec3};
 use super::{Coordinates, Names, Placed};
+use crate::check::Checker;
 use crate::dynamics::Tree;
 use crate::model::ToolBody;
 use crate::model::arm_ground::ArmPoint;
 use crate::model::mass_props::MassProps;
-use crate::model::validate::Checker;
 use crate::scenario::{JointDescription, RoverDescription, ScenarioError};
 
 /// The arm's groups (base to tool), the last one, the tool's body and mass properties, and the points
@@ -44,10 +44,9 @@ pub(super) fn arm(
         }
     }
     let last = *arm_groups.last().expect("3 or more joints");
-    let tool_body = *names
-        .by_name
-        .get(d.arm.tool.as_str())
-        .ok_or_else(|| c.custom("rover.arm.tool", &d.arm.tool, "names no body of the rover"))?;
+    let tool_body = *names.by_name.get(d.arm.tool.as_str()).ok_or_else(|| {
+        c.custom::<ScenarioError>("rover.arm.tool", &d.arm.tool, "names no body of the rover")
+    })?;
     if placed[tool_body].group != last
         || !matches!(d.bodies[tool_body].joint, JointDescription::Fixed { .. })
     {
@@ -63,7 +62,7 @@ pub(super) fn arm(
     let mount = vec3(c, "rover.arm.tool_mount_m", d.arm.tool_mount_m)?;
     let tip = vec3(c, "rover.arm.tool_tip_m", d.arm.tool_tip_m)?;
     let axis = (tip - mount).try_normalize().ok_or_else(|| {
-        c.custom(
+        c.custom::<ScenarioError>(
             "rover.arm.tool_tip_m",
             format!("{:?}", d.arm.tool_tip_m),
             "is at the mount: the tool axis runs from the mount to the tip",
@@ -98,7 +97,7 @@ pub(super) fn arm(
     for (k, gp) in d.arm.ground_points.iter().enumerate() {
         let f = format!("rover.arm.ground_points[{k}]");
         let body = *names.by_name.get(gp.body.as_str()).ok_or_else(|| {
-            c.custom(&format!("{f}.body"), &gp.body, "names no body of the rover")
+            c.custom::<ScenarioError>(&format!("{f}.body"), &gp.body, "names no body of the rover")
         })?;
         let p = placed[body];
         arm_points.push(ArmPoint {

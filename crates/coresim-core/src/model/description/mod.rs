@@ -14,8 +14,8 @@ use std::collections::HashMap;
 use super::family::RoverLayout;
 use super::layout::{ArmJoints, Layout, MAX_ARM_JOINTS, MAX_VISUAL_BODIES, MIN_ARM_JOINTS};
 use super::mass_props::MassProps;
-use super::validate::Checker;
 use super::{Body, BodyRole};
+use crate::check::Checker;
 use crate::dynamics::{DynBody, MAX_BODIES, MAX_DOFS, Tree};
 use crate::math::{DMat3, DQuat, DVec3, Pose};
 use crate::scenario::{JointDescription, MassPart, RoverDescription, ScenarioError};
@@ -164,7 +164,7 @@ fn coordinates<'a>(c: &Checker, d: &'a RoverDescription) -> Result<Coordinates<'
     let mut arm_bodies = Vec::with_capacity(d.arm.joints.len());
     for (k, j) in d.arm.joints.iter().enumerate() {
         let body = *revolute.get(j.as_str()).ok_or_else(|| {
-            c.custom(
+            c.custom::<ScenarioError>(
                 &format!("rover.d.arm.joints[{k}]"),
                 j,
                 "names no revolute joint of the bodies",

@@ -2,7 +2,7 @@
 
 use std::collections::HashMap;
 
-use crate::model::validate::Checker;
+use crate::check::Checker;
 use crate::scenario::{RoverDescription, ScenarioError};
 
 /// Body names and each body's parent index, checked: unique names, parents that exist and come

@@ -1,9 +1,9 @@
 //! A description's values checked one by one: vectors, directions, mass parts and shapes.
 
+use crate::check::Checker;
 use crate::math::{DMat3, DVec3};
 use crate::model::VisualShape;
 use crate::model::mass_props::MassProps;
-use crate::model::validate::Checker;
 use crate::scenario::{MassPart, ScenarioError, VisualDescription};
 
 /// A vector field, each component finite.

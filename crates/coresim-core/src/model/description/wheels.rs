@@ -1,9 +1,9 @@
 //! The description's wheels: each on a body, one size for all.
 
 use super::{Names, Placed};
+use crate::check::Checker;
 use crate::model::Wheel;
 use crate::model::layout::MAX_WHEELS;
-use crate::model::validate::Checker;
 use crate::scenario::{RoverDescription, ScenarioError};
 
 use super::parts::unit;
@@ -39,7 +39,7 @@ pub(super) fn wheels(
     for (w, spec) in d.wheels.iter().enumerate() {
         let f = format!("rover.wheels[{w}]");
         let body = *names.by_name.get(spec.body.as_str()).ok_or_else(|| {
-            c.custom(
+            c.custom::<ScenarioError>(
                 &format!("{f}.body"),
                 &spec.body,
                 "names no body of the rover",

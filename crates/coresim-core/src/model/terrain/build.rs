@@ -9,8 +9,8 @@ use super::generate::{boulder_points, generate};
 use super::heightmap::{Grid, HeightMap};
 use super::rock::Rock;
 use super::{Surface, Terrain, downhill_of, plane_axes};
+use crate::check::Checker;
 use crate::math::{DMat3, DQuat, DVec2, DVec3, Pose};
-use crate::model::validate::Checker;
 use crate::number::shown;
 use crate::scenario::{
     DemSource, GeneratedSpec, HeightFieldSpec, Scenario, ScenarioError, SurfaceSpec,
@@ -62,7 +62,7 @@ fn height_map(s: &Scenario, h: &HeightFieldSpec, c: &Checker) -> Result<HeightMa
         }
     };
     let dem_err = |p: &str, e: dem::DemError| {
-        c.custom(
+        c.custom::<ScenarioError>(
             &format!("{FIELD}.source.path"),
             format!("{p:?}"),
             &e.to_string(),
@@ -206,7 +206,7 @@ fn rock(
     c.finite(&format!("{field}.yaw_deg"), r.yaw_deg)?;
     let at = DVec2::from(r.at_m);
     let ground = terrain.ground_z(at).ok_or_else(|| {
-        c.custom(
+        c.custom::<ScenarioError>(
             &format!("{field}.at_m"),
             format!("{:?}", r.at_m),
             "is off the terrain",

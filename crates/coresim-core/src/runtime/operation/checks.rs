@@ -2,8 +2,9 @@
 //! value).
 
 use super::plan::{Kind, Phase};
+use crate::check::Checker;
 use crate::math::DVec3;
-use crate::model::{Checker, PRESS_ON_S};
+use crate::model::PRESS_ON_S;
 use crate::scenario::{PhaseSpec, ScenarioError};
 
 pub(super) fn vec3(c: &Checker, field: &str, v: [f64; 3]) -> Result<DVec3, ScenarioError> {

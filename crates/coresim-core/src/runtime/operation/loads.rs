@@ -24,7 +24,8 @@ use std::f64::consts::PI;
 
 use super::load_ramp;
 use super::plan::{Kind, Phase, Plan};
-use crate::corer::{Corer, ToolParamError, ToolSpec};
+use crate::check::FieldError;
+use crate::corer::{Corer, ToolSpec};
 use crate::math::DVec3;
 use crate::model::{ForcePoint, Model};
 use crate::runtime::force_source::ForceSource;
@@ -84,7 +85,7 @@ pub struct OperationSource {
 }
 
 impl OperationSource {
-    pub fn new(plan: &Plan) -> Result<Self, ToolParamError> {
+    pub fn new(plan: &Plan) -> Result<Self, FieldError> {
         let corer = match &plan.tool {
             Some(p) => Some(Corer::new(&ToolSpec::RotaryPercussive(p.clone()))?),
             None => None,

@@ -3,11 +3,12 @@
 //! ([`super::schedule`]) then fixes the arm's motion at the settled start.
 
 use super::checks;
+use crate::check::Checker;
 use crate::control::ArmController;
 use crate::corer::{RotaryPercussiveParams, ToolSpec};
 use crate::math::DVec3;
+use crate::model::Model;
 use crate::model::reach::{self, Deck, Variant, Verdict};
-use crate::model::{Checker, Model};
 use crate::scenario::{
     ContainerSpec, PhaseSpec, RockPlacementSpec, Rover, Scenario, ScenarioError,
 };
@@ -127,7 +128,7 @@ impl Plan {
         if s.operation.is_empty() {
             return Ok(None);
         }
-        let c = Checker { file };
+        let c = Checker::new(file);
         if !matches!(model.controller, ArmController::Osc(_)) {
             return Err(c.custom(
                 "arm.controller",

@@ -5,7 +5,8 @@
 
 use urdf_rs::{Joint, JointType};
 
-use super::{Tree, frames, invalid, kind};
+use super::{Tree, frames, kind};
+use crate::check::Checker;
 use crate::math::DVec3;
 use crate::scenario::{ArmDescription, ArmGroundPoint, ScenarioError, UrdfSource};
 
@@ -13,15 +14,23 @@ impl Tree<'_> {
     /// The arm: the revolute joints from `source.arm_base` out to `source.tool_link`.
     pub(super) fn arm(&self, source: &UrdfSource) -> Result<ArmDescription, ScenarioError> {
         let link = |field: &str, name: &str| {
-            self.by_name
-                .get(name)
-                .copied()
-                .ok_or_else(|| invalid(self.file, field, name, "names no link of the URDF"))
+            self.by_name.get(name).copied().ok_or_else(|| {
+                Checker::new(self.file).custom::<ScenarioError>(
+                    field,
+                    name,
+                    "names no link of the URDF",
+                )
+            })
         };
         let tool = link("rover.tool_link", &source.tool_link)?;
         let base = link("rover.arm_base", &source.arm_base)?;
-        let not_at_tool =
-            |why: String| invalid(self.file, "rover.tool_link", &source.tool_link, &why);
+        let not_at_tool = |why: String| {
+            Checker::new(self.file).custom::<ScenarioError>(
+                "rover.tool_link",
+                &source.tool_link,
+                &why,
+            )
+        };
         let Some(tool_joint) = self.joint_of[tool].map(|j| &self.robot.joints[j]) else {
             return Err(not_at_tool(
                 "is the root link: the tool hangs on a fixed joint".into(),
@@ -32,8 +41,7 @@ impl Tree<'_> {
         let mut at = self.parent_link(tool_joint);
         while at != base {
             let Some(j) = self.joint_of[at] else {
-                return Err(invalid(
-                    self.file,
+                return Err(Checker::new(self.file).custom(
                     "rover.arm_base",
                     &source.arm_base,
                     &format!(
@@ -51,8 +59,7 @@ impl Tree<'_> {
             match (&joint.joint_type, &joint.mimic) {
                 (JointType::Fixed, _) => {}
                 (_, Some(m)) => {
-                    return Err(invalid(
-                        self.file,
+                    return Err(Checker::new(self.file).custom(
                         &format!("joint {}", joint.name),
                         &m.joint,
                         "is on the arm and mimics another joint: each arm joint has its own angle",
@@ -62,8 +69,7 @@ impl Tree<'_> {
             }
         }
         let Some(&last_joint) = joints.last() else {
-            return Err(invalid(
-                self.file,
+            return Err(Checker::new(self.file).custom(
                 "rover.arm_base",
                 &source.arm_base,
                 &format!(

@@ -1,4 +1,5 @@
 use super::*;
+use crate::check::FieldError;
 
 /// A small rover: four wheels on the body, a three-joint arm (yaw, pitch, roll) and its tool.
 const ROVER: &str = r#"<?xml version="1.0"?>
@@ -47,12 +48,12 @@ fn line_of(text: &str, marker: &str) -> usize {
 /// The field, value and reason of a refusal.
 fn refusal(text: &str, source: &UrdfSource) -> (String, String, String) {
     match read(text, "tester.urdf", source) {
-        Err(ScenarioError::Invalid {
+        Err(ScenarioError::Invalid(FieldError {
             file,
             field,
             value,
             reason,
-        }) => {
+        })) => {
             assert_eq!(file, "tester.urdf");
             (field, value, reason)
         }
