@@ -6,6 +6,7 @@ use super::spec::{LoadPointSpec, LoadSpec, SegmentSpec};
 use super::{Load, LoadPoint, PointNames};
 use crate::check::Checker;
 use crate::math::DVec3;
+use crate::number::shown;
 use crate::scenario::ScenarioError;
 
 /// Largest force a segment may reach, N. Rocky 8 weighs 229 N on Mars and nothing coresim models
@@ -73,7 +74,7 @@ pub(super) fn loads(
 ) -> Result<Vec<Load>, ScenarioError> {
     let c = Checker::new(file);
     if !(tick_s.is_finite() && tick_s > 0.0) {
-        return Err(c.custom("tick", tick_s, "the physics tick must be > 0 s"));
+        return Err(c.custom("tick", shown(tick_s), "the physics tick must be > 0 s"));
     }
     loads
         .iter()
@@ -180,7 +181,7 @@ fn timeline(
             if segment.start_s < end - SEAM_S {
                 return Err(c.custom(
                     &format!("{field}.start_s"),
-                    segment.start_s,
+                    shown(segment.start_s),
                     &format!(
                         "starts before the previous segment ends ({end} s): segments must be in time \
                          order and must not overlap"
@@ -203,15 +204,19 @@ fn span(
 ) -> Result<(f64, f64), ScenarioError> {
     let start = c.finite(&format!("{field}.start_s"), start_s)?;
     if start < 0.0 {
-        return Err(c.custom(&format!("{field}.start_s"), start, "must be ≥ 0 s"));
+        return Err(c.custom(&format!("{field}.start_s"), shown(start), "must be ≥ 0 s"));
     }
     if end_s.is_nan() || (end_s.is_infinite() && !open) {
-        return Err(c.custom(&format!("{field}.end_s"), end_s, "must be a finite time, s"));
+        return Err(c.custom(
+            &format!("{field}.end_s"),
+            shown(end_s),
+            "must be a finite time, s",
+        ));
     }
     if end_s <= start {
         return Err(c.custom(
             &format!("{field}.end_s"),
-            end_s,
+            shown(end_s),
             &format!("must be after start_s ({start} s)"),
         ));
     }
@@ -224,7 +229,7 @@ fn frequency(c: &Checker, field: &str, f_hz: f64, tick_s: f64) -> Result<f64, Sc
     if f <= 0.0 || f > nyquist {
         return Err(c.custom(
             field,
-            f,
+            shown(f),
             &format!("must be in (0, {nyquist}] Hz (half the tick rate, above which it aliases)"),
         ));
     }
@@ -336,11 +341,11 @@ fn segment(
             let tick = tick_s;
             let start = c.finite(&format!("{field}.start_s"), start_s)?;
             if start < 0.0 {
-                return Err(c.custom(&format!("{field}.start_s"), start, "must be ≥ 0 s"));
+                return Err(c.custom(&format!("{field}.start_s"), shown(start), "must be ≥ 0 s"));
             }
             let width = c.finite(&format!("{field}.width_s"), width_s)?;
             if width <= 0.0 {
-                return Err(c.custom(&format!("{field}.width_s"), width, "must be > 0 s"));
+                return Err(c.custom(&format!("{field}.width_s"), shown(width), "must be > 0 s"));
             }
             let area_field = format!("{field}.area");
             let area = vector(c, &area_field, area, bound, &format!("{unit}·s"))?;
