@@ -83,6 +83,9 @@ fn the_old_validators_are_gone_not_wrapped() {
         "ToolParamError",
         "enum Rule",
         "fn inconsistent(",
+        // input::coupling's error and its closure.
+        "CouplingError",
+        "let err = |field",
         // render::validate's ensure and its own error fields.
         "fn ensure<",
         "InvalidFrame {",

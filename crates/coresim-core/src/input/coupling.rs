@@ -34,8 +34,10 @@
 //! fixture through the coupled point (e.g. the tool axis through the tool tip when engaging).
 
 use super::device::{DeviceLimits, DeviceState};
+use crate::check::{Checker, FieldError};
 use crate::math::{DQuat, DVec3};
 use crate::model::ForcePoint;
+use crate::number::shown;
 use crate::sim::Spring;
 
 mod spec;
@@ -120,14 +122,8 @@ pub struct CouplingParams {
     pub guidance_stiffness_n_per_m: f64,
 }
 
-/// A coupling that cannot be built: the field, its value and why.
-#[derive(Debug, thiserror::Error, PartialEq)]
-#[error("coupling `{field}` = {value}: {reason}")]
-pub struct CouplingError {
-    pub field: &'static str,
-    pub value: String,
-    pub reason: String,
-}
+/// What errors of a coupling built from [`CouplingParams`] (not from a file) name as its origin.
+pub const ORIGIN: &str = "coupling";
 
 /// This tick's coupling as the step needs it: anchor (world), stiffness and damping (isotropic).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -236,57 +232,47 @@ impl VirtualCoupling {
     /// Checks `params` against what the device can render: the stiffness and damping the device
     /// feels are the rover-side values times `scale · force_scale` (a handle motion `δ` moves the
     /// proxy `scale·δ`, the rover force `k·scale·δ`, the device force `force_scale·k·scale·δ`).
-    pub fn new(params: CouplingParams, limits: DeviceLimits) -> Result<Self, CouplingError> {
-        let err = |field, value: f64, reason: String| CouplingError {
-            field,
-            value: value.to_string(),
-            reason,
-        };
+    pub fn new(params: CouplingParams, limits: DeviceLimits) -> Result<Self, FieldError> {
+        Self::checked(params, limits, &Checker::new(ORIGIN))
+    }
+
+    /// [`VirtualCoupling::new`], errors naming the fields below `c` (a coupling spec's place in its
+    /// file; the spec checks its own workspace mapping first, so `mapping.*` never fails there).
+    pub(crate) fn checked(
+        params: CouplingParams,
+        limits: DeviceLimits,
+        c: &Checker,
+    ) -> Result<Self, FieldError> {
         let p = &params;
-        let non_negative = [
-            ("stiffness_n_per_m", p.stiffness_n_per_m),
-            ("damping_ns_per_m", p.damping_ns_per_m),
-            ("force_scale", p.force_scale),
-            ("homing_s", p.homing_s),
-            ("guidance_stiffness_n_per_m", p.guidance_stiffness_n_per_m),
-        ];
-        for (field, v) in non_negative {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(err(field, v, "must be finite and ≥ 0".into()));
-            }
-        }
+        c.non_negative("stiffness_n_per_m", p.stiffness_n_per_m)?;
+        c.non_negative("damping_ns_per_m", p.damping_ns_per_m)?;
+        c.non_negative("force_scale", p.force_scale)?;
+        c.non_negative("homing_s", p.homing_s)?;
+        c.non_negative("guidance_stiffness_n_per_m", p.guidance_stiffness_n_per_m)?;
         let m = &p.mapping;
-        if !(m.scale.is_finite() && m.scale > 0.0) {
-            return Err(err(
-                "mapping.scale",
-                m.scale,
-                "must be finite and > 0".into(),
-            ));
-        }
-        if !m.offset_m.is_finite() {
-            return Err(CouplingError {
-                field: "mapping.offset_m",
-                value: format!("{:?}", m.offset_m),
-                reason: "must be finite".into(),
-            });
-        }
-        if !(m.rotation.is_finite() && m.rotation.is_normalized()) {
-            return Err(CouplingError {
-                field: "mapping.rotation",
-                value: format!("{:?}", m.rotation),
-                reason: "must be a unit quaternion".into(),
-            });
-        }
+        c.positive("mapping.scale", m.scale)?;
+        c.ensure(
+            m.offset_m.is_finite(),
+            "mapping.offset_m",
+            m.offset_m,
+            "must be finite",
+        )?;
+        c.ensure(
+            m.rotation.is_finite() && m.rotation.is_normalized(),
+            "mapping.rotation",
+            m.rotation,
+            "must be a unit quaternion",
+        )?;
         if let Some(g) = &p.guidance {
-            check_guidance(g)?;
+            check_guidance(c, g)?;
         }
         let to_device = m.scale * p.force_scale;
         let device_k = p.stiffness_n_per_m * to_device;
         if device_k > limits.max_stiffness_n_per_m {
-            return Err(err(
+            return Err(c.custom(
                 "stiffness_n_per_m",
-                p.stiffness_n_per_m,
-                format!(
+                shown(p.stiffness_n_per_m),
+                &format!(
                     "× workspace scale {} × force scale {} = {device_k} N/m at the device, above its max \
                      stiffness {} N/m; lower the stiffness, the scale or the force scale",
                     m.scale, p.force_scale, limits.max_stiffness_n_per_m
@@ -295,10 +281,10 @@ impl VirtualCoupling {
         }
         let device_c = p.damping_ns_per_m * to_device;
         if device_c > limits.max_damping_ns_per_m {
-            return Err(err(
+            return Err(c.custom(
                 "damping_ns_per_m",
-                p.damping_ns_per_m,
-                format!(
+                shown(p.damping_ns_per_m),
+                &format!(
                     "× workspace scale {} × force scale {} = {device_c} N·s/m at the device, above its \
                      max damping {} N·s/m",
                     m.scale, p.force_scale, limits.max_damping_ns_per_m
@@ -306,10 +292,10 @@ impl VirtualCoupling {
             ));
         }
         if p.guidance_stiffness_n_per_m > limits.max_stiffness_n_per_m {
-            return Err(err(
+            return Err(c.custom(
                 "guidance_stiffness_n_per_m",
-                p.guidance_stiffness_n_per_m,
-                format!(
+                shown(p.guidance_stiffness_n_per_m),
+                &format!(
                     "above the device's max stiffness {} N/m",
                     limits.max_stiffness_n_per_m
                 ),
@@ -325,9 +311,9 @@ impl VirtualCoupling {
     }
 
     /// Replaces the fixture (e.g. the tool axis through the tool tip, at engage); `None` frees it.
-    pub fn set_guidance(&mut self, guidance: Option<Guidance>) -> Result<(), CouplingError> {
+    pub fn set_guidance(&mut self, guidance: Option<Guidance>) -> Result<(), FieldError> {
         if let Some(g) = &guidance {
-            check_guidance(g)?;
+            check_guidance(&Checker::new(ORIGIN), g)?;
         }
         self.params.guidance = guidance;
         Ok(())
@@ -442,17 +428,16 @@ impl VirtualCoupling {
     }
 }
 
-fn check_guidance(g: &Guidance) -> Result<(), CouplingError> {
+fn check_guidance(c: &Checker, g: &Guidance) -> Result<(), FieldError> {
     let (point, axis) = match *g {
         Guidance::Plane { point_m, normal } => (point_m, normal),
         Guidance::Line { point_m, direction } => (point_m, direction),
     };
-    if !(point.is_finite() && axis.is_finite() && axis.length() > 1e-12) {
-        return Err(CouplingError {
-            field: "guidance",
-            value: format!("{g:?}"),
-            reason: "needs a finite point and a finite, non-zero normal or direction".into(),
-        });
-    }
+    c.ensure(
+        point.is_finite() && axis.is_finite() && axis.length() > 1e-12,
+        "guidance",
+        g,
+        "needs a finite point and a finite, non-zero normal or direction",
+    )?;
     Ok(())
 }

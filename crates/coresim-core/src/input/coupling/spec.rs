@@ -2,7 +2,7 @@
 //! with a default, units in the names, angles in degrees), compiled into a [`VirtualCoupling`] for
 //! a device's limits with errors naming the file, field and value.
 
-use super::{CouplingError, CouplingParams, Guidance, Mapping, VirtualCoupling};
+use super::{CouplingParams, Guidance, Mapping, VirtualCoupling};
 use crate::check::Checker;
 use crate::input::device::DeviceLimits;
 use crate::input::program::{LoadPoint, LoadPointSpec, PointNames, resolve_point};
@@ -81,6 +81,15 @@ impl CouplingSpec {
         let root = Checker::new(file);
         let c = root.at(field);
         let point = resolve_point(&self.point, file, &format!("{field}.point"), names)?;
+        // The workspace mapping, by the names the file gives it; the coupling checks the rest.
+        c.positive("workspace_scale", self.workspace_scale)?;
+        let offset_m = DVec3::from_array(self.workspace_offset_m);
+        c.ensure(
+            offset_m.is_finite(),
+            "workspace_offset_m",
+            offset_m,
+            "must be finite",
+        )?;
         let deg = DVec3::from_array(self.workspace_rotation_deg);
         c.ensure(
             deg.is_finite(),
@@ -104,7 +113,7 @@ impl CouplingSpec {
         let params = CouplingParams {
             mapping: Mapping {
                 scale: self.workspace_scale,
-                offset_m: DVec3::from_array(self.workspace_offset_m),
+                offset_m,
                 rotation,
             },
             stiffness_n_per_m: self.stiffness_n_per_m,
@@ -114,15 +123,7 @@ impl CouplingSpec {
             guidance,
             guidance_stiffness_n_per_m: self.guidance_stiffness_n_per_m,
         };
-        let coupling = VirtualCoupling::new(params, limits).map_err(|e: CouplingError| {
-            let name = match e.field {
-                "mapping.scale" => "workspace_scale",
-                "mapping.offset_m" => "workspace_offset_m",
-                "mapping.rotation" => "workspace_rotation_deg",
-                other => other,
-            };
-            c.custom::<ScenarioError>(name, e.value, &e.reason)
-        })?;
+        let coupling = VirtualCoupling::checked(params, limits, &c)?;
         Ok((point, coupling))
     }
 }

@@ -230,7 +230,7 @@ fn gains_beyond_the_device_are_refused_with_a_clear_error() {
     let e = VirtualCoupling::new(p, LIMITS).unwrap_err().to_string();
     assert_eq!(
         e,
-        "coupling `stiffness_n_per_m` = 30000: × workspace scale 5 × force scale 0.1 = 15000 N/m at the \
+        "coupling: field `stiffness_n_per_m` = 30000: × workspace scale 5 × force scale 0.1 = 15000 N/m at the \
          device, above its max stiffness 14500 N/m; lower the stiffness, the scale or the force scale"
     );
     p.stiffness_n_per_m = 29_000.0; // exactly 14 500 N/m at the device: accepted
@@ -366,7 +366,7 @@ fn a_coupling_file_states_only_what_it_changes_and_bad_values_name_the_field() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("field `device.coupling.workspace_scale` = -1: must be finite and > 0"),
+        e.contains("field `device.coupling.workspace_scale` = -1: must be > 0"),
         "{e}"
     );
     let e = from_file("Coupling(point: Body(name: \"forearm\", offset_m: (0, 0, 0)))")
