@@ -24,6 +24,8 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::controls::{Button, InputEvent, Modifiers, parse_key};
+use crate::check::{Checker, FieldError};
+use crate::number::shown;
 
 /// One event as the file writes it.
 #[derive(Clone, Debug, Deserialize)]
@@ -106,18 +108,20 @@ pub struct WindowScript {
     pub last_frame: u64,
 }
 
-/// A script that cannot be used, naming the file, the field and the value.
+/// A script that cannot be used: one that cannot be read or parsed (the file and why), or a bad value
+/// (the file, the field and the value).
 #[derive(Debug, thiserror::Error)]
-#[error("{file}: {message}")]
-pub struct ScriptError {
-    pub file: String,
-    pub message: String,
+pub enum ScriptError {
+    #[error("{file}: {message}")]
+    Read { file: String, message: String },
+    #[error(transparent)]
+    Invalid(#[from] FieldError),
 }
 
 impl WindowScript {
     pub fn load(path: &Path) -> Result<Self, ScriptError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ScriptError {
+        let text = std::fs::read_to_string(path).map_err(|e| ScriptError::Read {
             file: file.clone(),
             message: e.to_string(),
         })?;
@@ -126,24 +130,21 @@ impl WindowScript {
 
     /// Parses and checks `text`; `file` names it in errors.
     pub fn parse(text: &str, file: &str) -> Result<Self, ScriptError> {
-        let fail = |message: String| ScriptError {
-            file: file.into(),
-            message,
-        };
         // Optional fields are written bare (`camera: "side"`), without `Some(...)`.
         let ron = ron::Options::default()
             .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-        let spec: ScriptSpec = ron.from_str(text).map_err(|e| fail(e.to_string()))?;
-        if spec.ticks_per_frame == 0 {
-            return Err(fail("field `ticks_per_frame` = 0: must be >= 1".into()));
+        let spec: ScriptSpec = ron.from_str(text).map_err(|e| ScriptError::Read {
+            file: file.into(),
+            message: e.to_string(),
+        })?;
+        let c = Checker::new(file);
+        c.at_least("ticks_per_frame", spec.ticks_per_frame as f64, 1.0)?;
+        if let Some((w, h)) = spec.size {
+            let side = 1..=8192;
+            let ok = side.contains(&w) && side.contains(&h);
+            c.ensure(ok, "size", (w, h), "each side must be in 1..=8192")?;
         }
-        if let Some((w, h)) = spec.size
-            && (w == 0 || h == 0 || w > 8192 || h > 8192)
-        {
-            return Err(fail(format!(
-                "field `size` = ({w}, {h}): each side must be in 1..=8192"
-            )));
-        }
+        let listed = c.at("events");
         let mut events = Vec::new();
         let mut pointer = (0.0, 0.0);
         // The modifiers `Hold` set, in frame order: a `Key` restores them after itself.
@@ -151,28 +152,17 @@ impl WindowScript {
         let mut order: Vec<(usize, &TimedSpec)> = spec.events.iter().enumerate().collect();
         order.sort_by_key(|(_, e)| e.frame);
         for (i, t) in order {
-            let field = |name: &str| format!("field `events[{i}].event` {name}");
-            let finite = |x: f64, y: f64| {
-                if x.is_finite() && y.is_finite() {
-                    Ok(())
-                } else {
-                    Err(fail(format!(
-                        "{} = ({x}, {y}): must be finite",
-                        field("x, y")
-                    )))
-                }
-            };
+            let index = listed.index(i);
+            let c = index.at("event");
             match &t.event {
                 EventSpec::Move { x, y } => {
-                    finite(*x, *y)?;
+                    point(&c, "Move", *x, *y)?;
                     pointer = (*x, *y);
                     events.push((t.frame, InputEvent::PointerMoved { x: *x, y: *y }));
                 }
                 EventSpec::Glide { x, y, frames } => {
-                    finite(*x, *y)?;
-                    if *frames == 0 {
-                        return Err(fail(format!("{} = 0: must be >= 1", field("frames"))));
-                    }
+                    point(&c, "Glide", *x, *y)?;
+                    c.at_least("Glide.frames", *frames as f64, 1.0)?;
                     let (x0, y0) = pointer;
                     for k in 1..=*frames {
                         let s = k as f64 / *frames as f64;
@@ -186,22 +176,18 @@ impl WindowScript {
                 }
                 EventSpec::Press(b) => events.push((t.frame, InputEvent::Pressed(*b))),
                 EventSpec::Release(b) => events.push((t.frame, InputEvent::Released(*b))),
-                EventSpec::Wheel(lines) if lines.is_finite() => {
-                    events.push((t.frame, InputEvent::Wheel(*lines)))
-                }
                 EventSpec::Wheel(lines) => {
-                    return Err(fail(format!(
-                        "{} = {lines}: must be finite",
-                        field("Wheel")
-                    )));
+                    c.finite("Wheel", *lines)?;
+                    events.push((t.frame, InputEvent::Wheel(*lines)))
                 }
                 EventSpec::Key(name) => {
                     let (key, shift) = parse_key(name).ok_or_else(|| {
-                        fail(format!(
-                            "{} = {name:?}: unknown key (space, right, escape, f1, f12, one character; \
-                             shift+ before any)",
-                            field("Key")
-                        ))
+                        c.custom::<ScriptError>(
+                            "Key",
+                            format!("{name:?}"),
+                            "unknown key (space, right, escape, f1, f12, one character; shift+ \
+                             before any)",
+                        )
                     })?;
                     // The key with the modifiers its name gives, then back to those held.
                     let with = Modifiers { shift, ctrl: false };
@@ -221,10 +207,11 @@ impl WindowScript {
                         },
                         "none" => Modifiers::default(),
                         _ => {
-                            return Err(fail(format!(
-                                "{} = {name:?}: expected shift, ctrl or none",
-                                field("Hold")
-                            )));
+                            return Err(c.custom(
+                                "Hold",
+                                format!("{name:?}"),
+                                "expected shift, ctrl or none",
+                            ));
                         }
                     };
                     held = mods;
@@ -232,12 +219,12 @@ impl WindowScript {
                 }
                 EventSpec::Close => events.push((t.frame, InputEvent::Close)),
                 EventSpec::Resize { width, height } => {
-                    if *width == 0 || *height == 0 {
-                        return Err(fail(format!(
-                            "{} = ({width}, {height}): must be >= 1",
-                            field("Resize")
-                        )));
-                    }
+                    c.ensure(
+                        *width >= 1 && *height >= 1,
+                        "Resize",
+                        (width, height),
+                        "each side must be >= 1",
+                    )?;
                     let (width, height) = (*width, *height);
                     events.push((t.frame, InputEvent::Resize { width, height }));
                 }
@@ -262,6 +249,19 @@ impl WindowScript {
             .iter()
             .take_while(move |(f, _)| *f == frame)
             .map(|(_, e)| *e)
+    }
+}
+
+/// A pointer position `(x, y)` of event `what` at `c`: both finite.
+fn point(c: &Checker, what: &str, x: f64, y: f64) -> Result<(), FieldError> {
+    if x.is_finite() && y.is_finite() {
+        Ok(())
+    } else {
+        Err(c.custom(
+            what,
+            format!("(x: {}, y: {})", shown(x), shown(y)),
+            "must be finite",
+        ))
     }
 }
 
@@ -339,7 +339,18 @@ mod tests {
         let e = WindowScript::parse("(ticks_per_frame: 0, events: [])", "d.ron")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("ticks_per_frame` = 0"), "{e}");
+        assert_eq!(e, "d.ron: field `ticks_per_frame` = 0: must be at least 1");
+        let e = WindowScript::parse(
+            "(events: [(frame: 1, event: Move(x: 1, y: 2)), (frame: 2, event: Glide(x: 1, y: inf, \
+             frames: 2))])",
+            "d.ron",
+        )
+        .unwrap_err()
+        .to_string();
+        assert_eq!(
+            e,
+            "d.ron: field `events[1].event.Glide` = (x: 1, y: inf): must be finite"
+        );
         let e = WindowScript::parse("(evnts: [])", "d.ron")
             .unwrap_err()
             .to_string();

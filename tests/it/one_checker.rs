@@ -86,6 +86,8 @@ fn the_old_validators_are_gone_not_wrapped() {
         // input::coupling's error and its closure.
         "CouplingError",
         "let err = |field",
+        // window::script's closures, which wrote the field into a message by hand.
+        "format!(\"field `events[",
         // render::validate's ensure and its own error fields.
         "fn ensure<",
         "InvalidFrame {",
