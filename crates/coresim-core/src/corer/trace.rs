@@ -123,7 +123,16 @@ impl TraceOptions {
                 "asks for more than 2·10⁷ samples",
             ));
         }
-        c.at_least("window_s", self.window_s, self.sample_s)?;
+        if !(self.window_s.is_finite() && self.window_s >= self.sample_s) {
+            return Err(c.custom(
+                "window_s",
+                shown(self.window_s),
+                &format!(
+                    "must be finite and at least one sample long ({} s)",
+                    shown(self.sample_s)
+                ),
+            ));
+        }
         c.positive("band", self.band)?;
         Ok(())
     }
