@@ -157,23 +157,44 @@ pub fn run_to_rest(
     extra: Vec<Box<dyn ForceSource>>,
     ticks: u64,
 ) -> Result<(Outcome, State), ExperimentError> {
-    rest_run(prepared, extra, ticks, false)
+    rest_run(prepared, &prepared.start, extra, ticks, false)
 }
 
 /// [`run_to_rest`]'s outcome alone, the run stopped at the first slip or tip: that event decides the
 /// outcome (a tip before the slip tips, a slip first slips, whatever follows), so the outcome is the
-/// same and a failing run costs only its ticks up to the event (a bisection's half of its runs).
+/// same and a failing run costs only its ticks up to the event (a bisection's half of its runs). The
+/// run has already reached `from` (`prepared.start`, or a [`quiet_start`] on the way): its ticks
+/// before `from` are taken as run, so the outcome is the same to the bit as one from the start.
 pub fn outcome_to_rest(
     prepared: &Prepared,
+    from: &State,
     extra: Vec<Box<dyn ForceSource>>,
     ticks: u64,
 ) -> Result<Outcome, ExperimentError> {
-    rest_run(prepared, extra, ticks, true).map(|(o, _)| o)
+    rest_run(prepared, from, extra, ticks, true).map(|(o, _)| o)
 }
 
-/// [`run_to_rest`], stopping at the first slip or tip if `stop_at_event`.
+/// The start run on for `ticks` (fewer than a rest window before the run's end) with no loads, when
+/// the scenario's script has no force sources: what every run of `prepared` whose extra sources load
+/// nothing before then has reached by then, so a search's runs can share it (the bisections' pushes
+/// begin at 0.5 s). `None` when the script has sources (their state cannot be shared) or the rover
+/// diverges on its own.
+pub fn quiet_start(prepared: &Prepared, ticks: u64) -> Result<Option<State>, ExperimentError> {
+    let mut sources = prepared.script.sources()?;
+    if !sources.is_empty() {
+        return Ok(None);
+    }
+    let mut state = prepared.start.clone();
+    Ok(stretch(prepared, &mut state, &mut sources, ticks, false)?
+        .is_none()
+        .then_some(state))
+}
+
+/// [`run_to_rest`] from `from` (the start, or a [`quiet_start`] on the way), stopping at the first slip
+/// or tip if `stop_at_event`.
 fn rest_run(
     prepared: &Prepared,
+    from: &State,
     extra: Vec<Box<dyn ForceSource>>,
     ticks: u64,
     stop_at_event: bool,
@@ -181,14 +202,19 @@ fn rest_run(
     let model = &prepared.model;
     let rate_hz = f64::from(model.tick_rate_hz);
     let window = ((REST_WINDOW_S * rate_hz).round() as u64).min(ticks);
-    let mut state = prepared.start.clone();
+    let done = from.tick - prepared.start.tick;
+    assert!(
+        done <= ticks - window,
+        "a shared start ({done} ticks) must end before the rest window"
+    );
+    let mut state = from.clone();
     let mut sources = prepared.script.sources()?;
     sources.extend(extra);
     let mut divergence = stretch(
         prepared,
         &mut state,
         &mut sources,
-        ticks - window,
+        ticks - window - done,
         stop_at_event,
     )?;
     let (e1, e2) = (model.terrain.downhill, model.terrain.across);

@@ -7,13 +7,14 @@
 
 use glam::DVec2;
 
-use super::outcome::{ExperimentError, Outcome, outcome_to_rest, run_to_rest};
+use super::outcome::{ExperimentError, Outcome, outcome_to_rest, quiet_start, run_to_rest};
 use super::pool::map_in_order;
 use crate::dynamics::{Kinematics, center_of_mass, forward};
 use crate::math::DVec3;
 use crate::model::ForcePoint;
 use crate::runtime::{ForceSource, Prepared, Push, ScriptedPush, prepare};
 use crate::scenario::Scenario;
+use crate::sim::State;
 use crate::statics::{DeadLoad, PlanarContact, planar_slip_limit};
 
 /// Push timing: start, ramp and hold, s. Slow enough to load the contacts quasi-statically.
@@ -107,17 +108,26 @@ pub fn pushed(
     p: &Prepared,
     direction: DVec3,
     force_n: f64,
-) -> Result<(Outcome, crate::sim::State), ExperimentError> {
+) -> Result<(Outcome, State), ExperimentError> {
     run_to_rest(p, push_source(direction, force_n), push_ticks(p))
 }
 
-/// [`pushed`]'s outcome alone: a run that slips or tips stops there ([`outcome_to_rest`]).
+/// [`pushed`]'s outcome alone, from `from` (the start or [`quiet_push_start`]): a run that slips or
+/// tips stops there ([`outcome_to_rest`]).
 fn pushed_outcome(
     p: &Prepared,
+    from: &State,
     direction: DVec3,
     force_n: f64,
 ) -> Result<Outcome, ExperimentError> {
-    outcome_to_rest(p, push_source(direction, force_n), push_ticks(p))
+    outcome_to_rest(p, from, push_source(direction, force_n), push_ticks(p))
+}
+
+/// Where every push run of `p` stands a tick before its push begins (the push loads nothing until
+/// then), run once for a whole search ([`quiet_start`]); the start itself when that cannot be shared.
+fn quiet_push_start(p: &Prepared) -> Result<State, ExperimentError> {
+    let before = (PUSH_START_S * f64::from(p.model.tick_rate_hz)).floor() as u64;
+    Ok(quiet_start(p, before.saturating_sub(1))?.unwrap_or_else(|| p.start.clone()))
 }
 
 /// The ramped-and-held push of `force_n` (N) along `direction` at the tool tip.
@@ -187,7 +197,8 @@ pub fn held_force(
     top_n: f64,
     iterations: u32,
 ) -> Result<(f64, f64, Failure), SearchError> {
-    let run = |f: f64| pushed_outcome(p, direction, f);
+    let from = quiet_push_start(p)?;
+    let run = |f: f64| pushed_outcome(p, &from, direction, f);
     let failed = |force_n: f64, o: &Outcome| SearchError::Failed {
         force_n,
         outcome: o.describe(),
