@@ -6,9 +6,9 @@ mod common;
 
 use std::hint::black_box;
 
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
-use coresim::runtime::{ForceSource, Prepared, Push, ScriptedPush, tick_once};
+use coresim::runtime::{ForceSource, Prepared, ProgramSource, tick_once};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 use common::bundled;
@@ -43,13 +43,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| tick_once(black_box(&rough), &mut rough_state, &mut none).expect("tick"))
     });
 
-    let push = Push {
-        point: ForcePoint::ToolTip,
-        force_n: DVec3::new(-160.0, 0.0, 0.0),
-        start_s: 0.0,
-        ramp_s: 0.0,
-    };
-    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
+    let push = Program::ramp_hold(LoadPoint::ToolTip, DVec3::new(-160.0, 0.0, 0.0), 0.0, 0.0);
+    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(push))];
     // Start from a rover already sliding, and rewind every 2 s so it never runs away.
     let mut start = start;
     for _ in 0..500 {

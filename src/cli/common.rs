@@ -4,10 +4,10 @@ use std::path::Path;
 
 use anyhow::Context;
 
-use crate::input::program::{Frame, LoadPointSpec, LoadSpec, SegmentSpec};
+use crate::input::program::{LoadPointSpec, LoadSpec};
 use crate::math::DVec3;
 use crate::runtime::{Prepared, prepare};
-use crate::scenario::{self, PointSpec, PushSpec, Scenario};
+use crate::scenario::{self, Scenario};
 
 /// Loads a scenario file with the command line's `--set` flags `sets`, applies its other overrides to
 /// it, and prepares it.
@@ -110,11 +110,11 @@ pub struct ScenarioOverrides {
     pub stabilization: Option<String>,
 }
 
-/// A `--push-at` or "@POINT" name as a scenario point.
-fn push_point(flag: &str, name: &str, wheels: Option<&[String]>) -> anyhow::Result<PointSpec> {
+/// A `--push-at` or "@POINT" name as a load's point (a wheel's centre for a wheel name).
+fn push_point(flag: &str, name: &str, wheels: Option<&[String]>) -> anyhow::Result<LoadPointSpec> {
     Ok(match name {
-        "tool" => PointSpec::ToolTip,
-        "chassis" => PointSpec::Chassis,
+        "tool" => LoadPointSpec::ToolTip,
+        "chassis" => LoadPointSpec::Chassis,
         w => {
             let wheels = wheels.unwrap_or_default();
             anyhow::ensure!(
@@ -122,55 +122,15 @@ fn push_point(flag: &str, name: &str, wheels: Option<&[String]>) -> anyhow::Resu
                 "{flag} {w:?}: expected tool, chassis or one of the rover's wheels, {}",
                 wheels.join(", ")
             );
-            PointSpec::Wheel(w.to_string())
+            LoadPointSpec::WheelCentre(w.to_string())
         }
     })
 }
 
-/// A push as a load of a force program (`pushes`): zero, ramped over `ramp_s`, then held; a wheel push
-/// acts at the wheel's centre, as `push` does.
-fn push_as_load(p: &PushSpec, index: usize) -> LoadSpec {
-    let point = match &p.point {
-        PointSpec::ToolTip => LoadPointSpec::ToolTip,
-        PointSpec::Chassis => LoadPointSpec::Chassis,
-        PointSpec::Wheel(w) => LoadPointSpec::Body {
-            name: format!("wheel_{w}"),
-            offset_m: [0.0; 3],
-        },
-    };
-    let force = if p.ramp_s > 0.0 {
-        vec![
-            SegmentSpec::Ramp {
-                start_s: p.start_s,
-                end_s: p.start_s + p.ramp_s,
-                from: [0.0; 3],
-                to: p.force_n,
-            },
-            SegmentSpec::Hold {
-                start_s: p.start_s + p.ramp_s,
-                end_s: f64::INFINITY,
-            },
-        ]
-    } else {
-        vec![SegmentSpec::Step {
-            start_s: p.start_s,
-            end_s: f64::INFINITY,
-            value: p.force_n,
-        }]
-    };
-    LoadSpec {
-        name: format!("--push {}", index + 1),
-        point,
-        frame: Frame::World,
-        force,
-        torque: Vec::new(),
-    }
-}
-
 impl ScenarioOverrides {
     /// Edits the scenario: `--soil` replaces its ground (keeping its `soil_contact_angle`), `--push`
-    /// its pushes (the first as `push`, the others as loads of `pushes`). Flag values are checked here
-    /// so errors name the flag.
+    /// its pushes (`push` goes; each `--push` is a load of `pushes`, a `RampHold`). Flag values are
+    /// checked here so errors name the flag.
     pub fn apply(&self, s: &mut Scenario) -> anyhow::Result<()> {
         if let Some(name) = &self.soil {
             let spec = crate::soil::SoilSpec::Preset(name.clone());
@@ -221,19 +181,16 @@ impl ScenarioOverrides {
                 crate::number::shown(force.length()),
                 crate::input::program::MAX_FORCE_N
             );
-            pushes.push(PushSpec {
+            pushes.push(LoadSpec::ramp_hold(
+                format!("--push {}", pushes.len() + 1),
                 point,
-                force_n: force.to_array(),
-                start_s: self.push_start,
-                ramp_s: self.ramp,
-            });
+                force.to_array(),
+                self.push_start,
+                self.ramp,
+            ));
         }
-        s.pushes = pushes[1..]
-            .iter()
-            .enumerate()
-            .map(|(i, p)| push_as_load(p, i + 1))
-            .collect();
-        s.push = Some(pushes.swap_remove(0));
+        s.push = None;
+        s.pushes = pushes;
         Ok(())
     }
 }

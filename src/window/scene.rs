@@ -79,6 +79,7 @@ pub fn spring_line(at: Vec3, proxy: Vec3) -> [Primitive; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::input::program::{LoadPoint, Program};
     use crate::math::DVec3;
     use crate::render::extract::Extractor;
     use crate::render::{Camera, CameraPreset};
@@ -98,15 +99,10 @@ mod tests {
             .join("assets/scenarios/rocky8_flat.ron");
         let p = crate::runtime::prepare_file(&path).unwrap();
         // 0.3 s under a sideways push on the chassis, so every contact has a friction part.
-        let push = crate::runtime::Push {
-            point: crate::model::ForcePoint::Chassis,
-            force_n: DVec3::new(-40.0, 15.0, 0.0),
-            start_s: 0.0,
-            ramp_s: 0.1,
-        };
+        let push = Program::ramp_hold(LoadPoint::Chassis, DVec3::new(-40.0, 15.0, 0.0), 0.0, 0.1);
         let mut state = p.start.clone();
         let mut sources: Vec<Box<dyn crate::runtime::ForceSource>> =
-            vec![Box::new(crate::runtime::ScriptedPush(push))];
+            vec![Box::new(crate::runtime::ProgramSource(push))];
         crate::runtime::simulate(&p.model, &mut state, &mut sources, 300, |_| {}).unwrap();
         let snap = &state.snapshot;
         let contacts: Vec<_> = snap.wheels.iter().filter(|w| w.in_contact).collect();

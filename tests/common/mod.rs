@@ -8,9 +8,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Output};
 use std::time::{Duration, Instant};
 
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
-use coresim::runtime::{ForceSource, Prepared, Push, ScriptedPush, prepare, simulate};
+use coresim::runtime::{ForceSource, Prepared, ProgramSource, prepare, simulate};
 use coresim::scenario::{self, Scenario};
 use coresim::sim::State;
 
@@ -56,34 +56,29 @@ pub fn prepared_from(s: &Scenario, name: &str) -> Prepared {
 }
 
 /// Runs `p` from its start (with its own push and tool, if any) for `seconds` with an optional extra
-/// push, calling `observe` after each tick.
-pub fn run(p: &Prepared, push: Option<Push>, seconds: f64, observe: impl FnMut(&State)) -> State {
+/// program (a push), calling `observe` after each tick.
+pub fn run(
+    p: &Prepared,
+    push: Option<Program>,
+    seconds: f64,
+    observe: impl FnMut(&State),
+) -> State {
     let mut state = p.start.clone();
     let mut sources = p.script.sources().expect("valid tool");
-    sources.extend(push.map(|p| Box::new(ScriptedPush(p)) as Box<dyn ForceSource>));
+    sources.extend(push.map(|p| Box::new(ProgramSource(p)) as Box<dyn ForceSource>));
     let ticks = (seconds * f64::from(p.model.tick_rate_hz)).round() as u64;
     simulate(&p.model, &mut state, &mut sources, ticks, observe).expect("run completes");
     state
 }
 
 /// A force at the tool tip, ramped in over 2 s from t = 0.5 s so the contacts load quasi-statically.
-pub fn tool_push(force: DVec3) -> Push {
-    Push {
-        point: ForcePoint::ToolTip,
-        force_n: force,
-        start_s: 0.5,
-        ramp_s: 2.0,
-    }
+pub fn tool_push(force: DVec3) -> Program {
+    Program::ramp_hold(LoadPoint::ToolTip, force, 0.5, 2.0)
 }
 
 /// A backward pull on the chassis of `force_n` (N), ramped in over 2 s from t = 0.5 s.
-pub fn chassis_pull(force_n: f64) -> Push {
-    Push {
-        point: ForcePoint::Chassis,
-        force_n: DVec3::new(-force_n, 0.0, 0.0),
-        start_s: 0.5,
-        ramp_s: 2.0,
-    }
+pub fn chassis_pull(force_n: f64) -> Program {
+    Program::ramp_hold(LoadPoint::Chassis, DVec3::new(-force_n, 0.0, 0.0), 0.5, 2.0)
 }
 
 /// Runs the `coresim` binary as a user would.

@@ -5,12 +5,12 @@ use crate::common;
 use std::sync::Arc;
 
 use coresim::math::DVec3;
-use coresim::runtime::{self, ForceSource, RunOptions, ScriptedPush};
+use coresim::runtime::{self, ForceSource, ProgramSource, RunOptions};
 
 fn record(path: &std::path::Path) -> Vec<u8> {
     let p = common::prepared("rocky8_flat.ron");
     let model = Arc::new(p.model);
-    let sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(common::tool_push(
+    let sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(common::tool_push(
         DVec3::new(-150.0, 20.0, 0.0),
     )))];
     let opts = RunOptions {

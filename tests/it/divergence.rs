@@ -4,9 +4,10 @@ use crate::common;
 
 use std::sync::Arc;
 
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
 use coresim::model::ForcePoint;
-use coresim::runtime::{self, ForceSource, RunError, RunOptions, ScriptedPush, TickError};
+use coresim::runtime::{self, ForceSource, ProgramSource, RunError, RunOptions, TickError};
 use coresim::sim::{ExternalLoad, Inputs, LoadError};
 
 #[test]
@@ -14,13 +15,8 @@ fn an_absurd_force_stops_the_run_with_a_diagnosis_and_keeps_the_record() {
     let dir = common::scratch("divergence");
     let path = dir.join("run.csv");
     let p = common::prepared("rocky8_flat.ron");
-    let push = coresim::runtime::Push {
-        point: ForcePoint::ToolTip,
-        force_n: DVec3::new(0.0, 0.0, 1.0e9),
-        start_s: 0.1,
-        ramp_s: 0.0,
-    };
-    let sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
+    let push = Program::ramp_hold(LoadPoint::ToolTip, DVec3::new(0.0, 0.0, 1.0e9), 0.1, 0.0);
+    let sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(push))];
     let opts = RunOptions {
         record: Some(path.clone()),
         ..RunOptions::new(2000)

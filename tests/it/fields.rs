@@ -176,8 +176,8 @@ fn every_schema_field_has_a_row() {
         RotaryPercussiveParams, UltrasonicParams,
     };
     use coresim::scenario::{
-        ArmSpec, ContactSpec, ContainerSpec, FrictionSpec, LimitsSpec, LinkSpec, OscSpec, PushSpec,
-        RockSpec, RoverSpec, TerrainSpec,
+        ArmSpec, ContactSpec, ContainerSpec, FrictionSpec, LimitsSpec, LinkSpec, OscSpec, RockSpec,
+        RoverSpec, TerrainSpec,
     };
     let horizontal = asset("rocky8_core_horizontal.ron");
     let all = listed(&horizontal, &owned(&EVERYTHING));
@@ -191,7 +191,10 @@ fn every_schema_field_has_a_row() {
     complete::<FrictionSpec>(&all, "friction");
     complete::<ContactSpec>(&all, "contact");
     complete::<RockSpec>(&all, "rock");
-    complete::<PushSpec>(&all, "push");
+    // `push` is read as a load; its rows are the fields it is written with.
+    let mut written = coresim::scenario::push::FIELDS.to_vec();
+    written.sort_unstable();
+    assert_eq!(names_in(&all, "push"), written, "the rows at `push`");
     complete::<LimitsSpec>(&all, "limits");
     complete::<RotaryPercussiveParams>(&all, "tool");
     complete::<DrillParams>(&all, "tool.drill");

@@ -5,9 +5,10 @@
 use crate::common;
 
 use coresim::dynamics::effective_mass;
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
 use coresim::model::ForcePoint;
-use coresim::runtime::{ForceSource, Push, ScriptedPush, simulate};
+use coresim::runtime::{ForceSource, ProgramSource, simulate};
 use coresim::sim::probe::{point_jacobian, tick_matrix};
 
 use common::coresim;
@@ -17,7 +18,7 @@ use common::json;
 const SEVERAL: &str = r#"Program(loads: [
     Load(name: "chassis", point: Chassis, force: [Ramp(start_s: 0.2, end_s: 0.7, to: (-25.0, 10.0, 0.0)), Hold(start_s: 0.7)]),
     Load(name: "tool", point: ToolTip, force: [Step(start_s: 0.4, value: (12.0, -18.0, -5.0))]),
-    Load(name: "wheel", point: Wheel("rr"), force: [Step(start_s: 0.6, value: (-8.0, -6.0, 0.0))]),
+    Load(name: "wheel", point: ContactPatch("rr"), force: [Step(start_s: 0.6, value: (-8.0, -6.0, 0.0))]),
     Load(name: "elbow", point: Body(name: "arm_elbow", offset_m: (0.1, 0.0, 0.0)), frame: Body, force: [Step(start_s: 0.3, value: (0.0, 0.0, -7.0))]),
 ])"#;
 
@@ -114,13 +115,8 @@ fn the_effective_mass_at_the_tool_tip_is_what_one_tick_of_the_dynamics_responds_
         effective_mass(&tick_matrix(&p.model, &p.start), p.model.tree.nv(), &jac).expect("Λ");
     let tip_velocity = |force: DVec3| {
         let mut state = p.start.clone();
-        let push = Push {
-            point: ForcePoint::ToolTip,
-            force_n: force,
-            start_s: 0.0,
-            ramp_s: 0.0,
-        };
-        let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
+        let push = Program::ramp_hold(LoadPoint::ToolTip, force, 0.0, 0.0);
+        let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(push))];
         simulate(&p.model, &mut state, &mut sources, 1, |_| {}).unwrap();
         state.snapshot.tool_tip_velocity
     };

@@ -6,10 +6,9 @@ use crate::common;
 
 use std::path::Path;
 
-use coresim::input::program::{self, PointNames, Program, body_names};
+use coresim::input::program::{self, LoadPoint, PointNames, Program, body_names};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
-use coresim::runtime::{ForceSource, ProgramSource, Push, ScriptedPush, simulate};
+use coresim::runtime::{ForceSource, ProgramSource, simulate};
 use coresim::sim::State;
 
 fn compile(text: &str, model: &coresim::model::Model) -> Program {
@@ -38,14 +37,9 @@ fn the_bundled_ramp_program_runs_exactly_as_the_old_push() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/programs/ramp_tool.ron");
     let text = std::fs::read_to_string(path).unwrap();
     let program = compile(&text, &p.model);
-    let push = Push {
-        point: ForcePoint::ToolTip,
-        force_n: DVec3::new(-130.0, 0.0, 0.0),
-        start_s: 0.5,
-        ramp_s: 5.0,
-    };
+    let push = Program::ramp_hold(LoadPoint::ToolTip, DVec3::new(-130.0, 0.0, 0.0), 0.5, 5.0);
     let a = run(&p, Box::new(ProgramSource(program)), 6.0);
-    let b = run(&p, Box::new(ScriptedPush(push)), 6.0);
+    let b = run(&p, Box::new(ProgramSource(push)), 6.0);
     let slip = a.events.slip.expect("130 N is past the 106 N slip limit");
     assert_eq!(Some(slip), b.events.slip);
     assert_eq!(
@@ -62,7 +56,7 @@ fn a_wheel_load_acts_at_the_contact_patch_and_a_body_frame_load_turns_with_its_b
     let p = common::prepared("rocky8_tool_vertical.ron");
     let program = compile(
         "Program(loads: [
-            Load(point: Wheel(\"lf\"), force: [Step(start_s: 0, value: (0, 0, -20))]),
+            Load(point: ContactPatch(\"lf\"), force: [Step(start_s: 0, value: (0, 0, -20))]),
             Load(point: ToolTip, frame: Body, force: [Step(start_s: 0, value: (0, 0, 5))]),
         ])",
         &p.model,

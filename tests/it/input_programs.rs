@@ -37,7 +37,7 @@ fn every_bundled_program_parses_and_validates() {
 fn the_bundled_ramp_is_the_demo_push() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/programs/ramp_tool.ron");
     let program = compiled(&path);
-    let push = Program::from_push(LoadPoint::ToolTip, DVec3::new(-130.0, 0.0, 0.0), 0.5, 5.0);
+    let push = Program::ramp_hold(LoadPoint::ToolTip, DVec3::new(-130.0, 0.0, 0.0), 0.5, 5.0);
     assert_eq!(program.loads[0].point, push.loads[0].point);
     for k in 0..8000 {
         let t = k as f64 * 1e-3;

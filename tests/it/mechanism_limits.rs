@@ -3,13 +3,12 @@
 
 use crate::common;
 
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
-use coresim::runtime::Push;
 use coresim::scenario::Scenario;
 
 /// Peak |differential| and |bogie| angles, rad, under `push`, and whether a suspension stop engaged.
-fn peak_suspension(s: &Scenario, push: Push, seconds: f64) -> (f64, f64, bool) {
+fn peak_suspension(s: &Scenario, push: Program, seconds: f64) -> (f64, f64, bool) {
     let p = common::prepared_from(s, "limits");
     let (mut rocker, mut bogie, mut stop) = (0.0_f64, 0.0_f64, false);
     common::run(&p, Some(push), seconds, |st| {
@@ -24,13 +23,8 @@ fn peak_suspension(s: &Scenario, push: Push, seconds: f64) -> (f64, f64, bool) {
 }
 
 /// A backward push of 250 N at the tool tip: past the 106 N slip limit; ramped in over 1 s.
-fn past_slip() -> Push {
-    Push {
-        point: ForcePoint::ToolTip,
-        force_n: DVec3::new(-250.0, 0.0, 0.0),
-        start_s: 0.3,
-        ramp_s: 1.0,
-    }
+fn past_slip() -> Program {
+    Program::ramp_hold(LoadPoint::ToolTip, DVec3::new(-250.0, 0.0, 0.0), 0.3, 1.0)
 }
 
 #[test]

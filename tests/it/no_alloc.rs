@@ -7,11 +7,11 @@ use common::counting_alloc::allocations_during;
 #[test]
 fn a_tick_with_contacts_a_push_and_slip_does_not_allocate() {
     use coresim::math::DVec3;
-    use coresim::runtime::{ForceSource, ScriptedPush, tick_once};
+    use coresim::runtime::{ForceSource, ProgramSource, tick_once};
     let p = common::prepared("rocky8_flat.ron");
     let (model, mut state) = (p.model, p.start);
     // Push hard enough to slip, so stick, slide and transitions all run while counting.
-    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(common::tool_push(
+    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(common::tool_push(
         DVec3::new(-200.0, 0.0, 0.0),
     )))];
     // The counter sees allocations at all.

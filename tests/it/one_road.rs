@@ -7,6 +7,7 @@ use coresim::cli::ScenarioOverrides;
 use coresim::experiments::Outcome;
 use coresim::experiments::min_mass::{MinMassError, min_mass, outcome_at};
 use coresim::experiments::slip_boundary::{Failure, point, sweep};
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
 use coresim::model::TractionLaw;
 use coresim::soil::{ContactAngle, SoilSpec};
@@ -141,12 +142,7 @@ fn break_away_precedes_slip_and_a_ramp_overshoots_the_held_slip_force() {
     let held = point(&s, "flat", 0.5, DVec3::NEG_X, 9)
         .expect("point")
         .slip_force_n;
-    let ramp = coresim::runtime::Push {
-        point: coresim::model::ForcePoint::ToolTip,
-        force_n: DVec3::new(-130.0, 0.0, 0.0),
-        start_s: 0.5,
-        ramp_s: 5.0,
-    };
+    let ramp = Program::ramp_hold(LoadPoint::ToolTip, DVec3::new(-130.0, 0.0, 0.0), 0.5, 5.0);
     let state = common::run(&p, Some(ramp), 6.0, |_| {});
     let (b, sl) = (state.events.breakaway.unwrap(), state.events.slip.unwrap());
     let (fb, fs) = (b.applied_force_n.length(), sl.applied_force_n.length());

@@ -8,8 +8,9 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::runtime::{self, Pacing, RunControl, RunOptions, ScriptedPush};
+use coresim::runtime::{self, Pacing, ProgramSource, RunControl, RunOptions};
 
 fn options(
     ticks: u64,
@@ -63,15 +64,10 @@ fn pause_holds_simulated_time_and_steps_take_exactly_the_ticks_asked() {
 fn reset_restores_the_start_state_bit_for_bit() {
     // The percussive tool on its mount keeps state of its own (drill, hole): the reset must clear it too.
     let p = common::prepared("rocky8_core_vertical.ron");
-    let push = runtime::Push {
-        point: coresim::model::ForcePoint::Chassis,
-        force_n: DVec3::new(-40.0, 5.0, 0.0),
-        start_s: 0.1,
-        ramp_s: 0.2,
-    };
+    let push = Program::ramp_hold(LoadPoint::Chassis, DVec3::new(-40.0, 5.0, 0.0), 0.1, 0.2);
     let sources = || {
         let mut s = p.script.sources().unwrap();
-        s.push(Box::new(ScriptedPush(push)));
+        s.push(Box::new(ProgramSource(push.clone())));
         s
     };
     let n = 700;

@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex};
 
 use coresim::math::DVec3;
 use coresim::model::Model;
-use coresim::runtime::{ForceSource, ScriptedPush, ToolSource, tick_once};
+use coresim::runtime::{ForceSource, ProgramSource, ToolSource, tick_once};
 use coresim::sim::snapshot::Snapshot;
 use coresim::sim::{Inputs, LoadError, State};
 
@@ -49,7 +49,7 @@ fn save_continue_restore_continue_is_bit_identical_with_a_push() {
     let p = common::prepared("rocky8_flat.ron");
     let model = &p.model;
     let push = common::tool_push(DVec3::new(-150.0, 20.0, 0.0));
-    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
+    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(push))];
     let mut state = p.start.clone();
     continue_run(model, &mut state, &mut sources, 1500);
     let saved = state.clone();

@@ -59,7 +59,8 @@ fn a_total_mass_below_the_parts_is_explained() {
 
 #[test]
 fn an_unknown_wheel_name_lists_the_valid_ones() {
-    let e = error_of("Scenario(push: Some((point: Wheel(\"xx\"), force_n: (1.0, 0.0, 0.0))))");
+    let e =
+        error_of("Scenario(push: Some((point: WheelCentre(\"xx\"), force_n: (1.0, 0.0, 0.0))))");
     assert!(
         e.contains("push.point") && e.contains("lf, lm, lr, rf, rm, rr"),
         "{e}"

@@ -4,9 +4,9 @@
 
 use crate::common;
 
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
-use coresim::runtime::{ForceSource, Push, ScriptedPush, simulate};
+use coresim::runtime::{ForceSource, ProgramSource, simulate};
 use coresim::scenario::ControllerSpec;
 
 /// (chassis displacement, m; peak lateral drift of the tip from the hole, m; peak tilt, rad; peak
@@ -23,12 +23,12 @@ fn slip_event(accommodation: bool, three_dof: bool, shove: DVec3) -> (f64, f64, 
     let hole = p.start.snapshot.tool_tip;
     let axis = p.start.snapshot.tool_axis;
     let pulse = |force_n: DVec3, start_s: f64| -> Box<dyn ForceSource> {
-        Box::new(ScriptedPush(Push {
-            point: ForcePoint::Chassis,
+        Box::new(ProgramSource(Program::ramp_hold(
+            LoadPoint::Chassis,
             force_n,
             start_s,
-            ramp_s: 0.05,
-        }))
+            0.05,
+        )))
     };
     let mut sources = p.script.sources().expect("script");
     sources.push(pulse(shove, 1.5));

@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use coresim::experiments::slip_boundary::{self, Failure, point, pushed, sweep, with_friction};
 use coresim::experiments::{Outcome, REST_DRIFT_MPS, run_for};
 use coresim::math::DVec3;
-use coresim::runtime::{ScriptedPush, prepare};
+use coresim::runtime::{ProgramSource, prepare};
 
 #[test]
 fn the_simulated_boundary_follows_the_quasi_static_limit_and_rises_with_friction() {
@@ -118,7 +118,7 @@ fn a_soft_grip_that_creeps_past_the_rigid_limit_does_not_hold() {
     // 110 N: no wheel slides 5 mm within the push's 5 s (the events alone would say it holds), but the
     // rover is still moving; watched until it rests or stops slowing, it does not hold.
     let prepared = prepare(&with_friction(&s, 0.5), "soft grip").unwrap();
-    let push = || vec![Box::new(ScriptedPush(slip_boundary::push(DVec3::NEG_X, 110.0))) as _];
+    let push = || vec![Box::new(ProgramSource(slip_boundary::push(DVec3::NEG_X, 110.0))) as _];
     assert_eq!(run_for(&prepared, push(), 5000).unwrap().0, Outcome::Holds);
     let (watched, _) = pushed(&prepared, DVec3::NEG_X, 110.0).unwrap();
     assert!(

@@ -7,9 +7,9 @@ use crate::common;
 
 use coresim::experiments::stabilize::{StrategyRun, compare, under};
 use coresim::experiments::{CoringRun, run_coring};
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
-use coresim::runtime::{HOLE_CLEARANCE_M, Push, prepare};
+use coresim::runtime::{HOLE_CLEARANCE_M, ProgramSource, prepare};
 use coresim::scenario::{self, Strategy};
 
 fn strategy<'a>(runs: &'a [StrategyRun], name: &str) -> &'a StrategyRun {
@@ -201,22 +201,18 @@ fn a_sticking_driven_wheel_holds_at_most_its_torque_limit_and_moves_in_whole_ste
 fn push_back_uses_the_models_wheels_on_a_four_wheel_rover() {
     let mut s = common::scenario("rocky8_4wheel_flat.ron");
     s.duration_s = 3.0;
-    let shove = Push {
-        point: ForcePoint::Chassis,
-        force_n: DVec3::new(-150.0, 0.0, 0.0),
-        start_s: 0.5,
-        ramp_s: 0.05,
-    };
+    let shove = Program::ramp_hold(LoadPoint::Chassis, DVec3::new(-150.0, 0.0, 0.0), 0.5, 0.05);
     let slip_after = |strategy| {
         let p = prepare(&under(&s, strategy), "4wheel").expect("compiles");
         assert_eq!(p.model.wheels.len(), 4);
         let mut sources = p.script.sources().expect("script");
-        sources.push(Box::new(coresim::runtime::ScriptedPush(shove)));
-        sources.push(Box::new(coresim::runtime::ScriptedPush(Push {
-            force_n: -shove.force_n,
-            start_s: 0.7,
-            ..shove
-        })));
+        sources.push(Box::new(ProgramSource(shove.clone())));
+        sources.push(Box::new(ProgramSource(Program::ramp_hold(
+            LoadPoint::Chassis,
+            DVec3::new(150.0, 0.0, 0.0),
+            0.7,
+            0.05,
+        ))));
         let mut state = p.start.clone();
         coresim::runtime::simulate(&p.model, &mut state, &mut sources, 3000, |_| {}).expect("run");
         let turned = state

@@ -5,9 +5,9 @@ use crate::common;
 
 use std::path::Path;
 
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
-use coresim::runtime::{ForceSource, Push, ScriptedPush, TickError, prepare, simulate};
+use coresim::runtime::{ForceSource, ProgramSource, TickError, prepare, simulate};
 use coresim::scenario::{self, Scenario};
 
 /// A scenario file in `dir` naming a DEM `source` (RON), refused: the message.
@@ -100,13 +100,8 @@ fn a_rover_pushed_to_the_terrains_edge_stops_there_with_a_message() {
     });
     let p = common::prepared_from(&s, "small.ron");
     let mut state = p.start.clone();
-    let push = Push {
-        point: ForcePoint::Chassis,
-        force_n: DVec3::new(-250.0, 0.0, 0.0),
-        start_s: 0.0,
-        ramp_s: 0.0,
-    };
-    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
+    let push = Program::ramp_hold(LoadPoint::Chassis, DVec3::new(-250.0, 0.0, 0.0), 0.0, 0.0);
+    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(push))];
     let err = simulate(&p.model, &mut state, &mut sources, 5000, |_| {}).unwrap_err();
     let TickError::Diverged(d) = err else {
         panic!("stopped for another reason: {err}")

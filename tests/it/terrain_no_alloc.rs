@@ -7,7 +7,7 @@ use common::counting_alloc::allocations_during;
 #[test]
 fn a_tick_on_rough_ground_with_rocks_and_soil_regions_does_not_allocate() {
     use coresim::math::DVec3;
-    use coresim::runtime::{ForceSource, ScriptedPush, tick_once};
+    use coresim::runtime::{ForceSource, ProgramSource, tick_once};
     let mut s = common::scenario("rocky8_rough.ron");
     s.soil = Some(coresim::soil::SoilSpec::Preset("VK2".into()));
     s.terrain.soil_regions = common::scenario("rocky8_mixed_soil.ron")
@@ -15,7 +15,7 @@ fn a_tick_on_rough_ground_with_rocks_and_soil_regions_does_not_allocate() {
         .soil_regions;
     let p = common::prepared_from(&s, "rough + soil regions");
     let (model, mut state) = (p.model, p.start);
-    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(common::tool_push(
+    let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(common::tool_push(
         DVec3::new(-200.0, 0.0, 0.0),
     )))];
     let (allocations, ()) = allocations_during(|| {

@@ -50,3 +50,19 @@ pub struct Wrench {
     /// Torque, N·m.
     pub torque: DVec3,
 }
+
+/// The one "ramp, then hold": how far along a linear ramp from 0 to 1 the time `t_s` is, for a ramp
+/// that starts at `start_s` and lasts `ramp_s` (all s). Zero before the start, `(t − start)/ramp` on
+/// the ramp, one from its end on (and from the start on for `ramp_s ≤ 0`, a step). Every scripted
+/// ramp (a program's `Ramp` and `RampHold`, the scenario's `push`, `--push --ramp`, the tool's
+/// press-on, the arm's preload) is its final value times this.
+pub fn ramp(t_s: f64, start_s: f64, ramp_s: f64) -> f64 {
+    let x = t_s - start_s;
+    if x < 0.0 {
+        0.0
+    } else if ramp_s <= 0.0 || x >= ramp_s {
+        1.0
+    } else {
+        x / ramp_s
+    }
+}

@@ -49,8 +49,7 @@ pub struct ForceTask {
 impl ForceTask {
     /// The commanded preload at `t_s`, N.
     pub fn at(&self, t_s: f64) -> f64 {
-        let x = (t_s - self.start_s) / self.ramp_s;
-        self.preload_n * x.clamp(0.0, 1.0)
+        self.preload_n * crate::math::ramp(t_s, self.start_s, self.ramp_s)
     }
 }
 

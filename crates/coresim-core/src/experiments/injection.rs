@@ -11,9 +11,10 @@ use serde::Serialize;
 
 use super::outcome::{ExperimentError, run_for};
 use crate::dynamics::effective_mass;
+use crate::input::program::{LoadPoint, Program};
 use crate::math::{DMat3, DVec3};
 use crate::model::ForcePoint;
-use crate::runtime::{ForceSource, Prepared, Push, ScriptedPush};
+use crate::runtime::{ForceSource, Prepared, ProgramSource};
 use crate::sim::probe::{mass_matrix, point_jacobian, point_position, tick_matrix};
 
 /// Size of the steady probe force, N: small against the rover's weight, large against rounding.
@@ -65,13 +66,13 @@ pub fn point_report(
     let wheels = model.wheels.len();
     let mut grf_per_newton: [Vec<[f64; 3]>; 3] = std::array::from_fn(|_| vec![[0.0; 3]; wheels]);
     for (axis, out) in grf_per_newton.iter_mut().enumerate() {
-        let push = Push {
-            point,
-            force_n: DVec3::AXES[axis] * PROBE_N,
-            start_s: 0.0,
-            ramp_s: 0.0,
-        };
-        let probe: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
+        let push = Program::ramp_hold(
+            LoadPoint::at(point, &model.layout.wheel_bodies),
+            DVec3::AXES[axis] * PROBE_N,
+            0.0,
+            0.0,
+        );
+        let probe: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(push))];
         let (_, pushed) = run_for(&quiet, probe, ticks)?;
         for w in 0..wheels {
             let d = pushed.snapshot.wheels[w].force - reference.snapshot.wheels[w].force;

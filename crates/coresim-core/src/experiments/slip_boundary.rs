@@ -10,15 +10,18 @@ use glam::DVec2;
 use super::outcome::{ExperimentError, Outcome, outcome_to_rest, run_to_rest};
 use super::pool::map_in_order;
 use crate::dynamics::{Kinematics, center_of_mass, forward};
+use crate::input::program::{LoadPoint, Program};
 use crate::math::DVec3;
-use crate::model::ForcePoint;
-use crate::runtime::{ForceSource, Prepared, Push, ScriptedPush, prepare};
+use crate::runtime::{ForceSource, Prepared, ProgramSource, prepare};
 use crate::scenario::Scenario;
 use crate::statics::{DeadLoad, PlanarContact, planar_slip_limit};
 
-/// Push timing: start, ramp and hold, s. Slow enough to load the contacts quasi-statically.
-const PUSH_START_S: f64 = 0.5;
-const PUSH_RAMP_S: f64 = 2.0;
+/// When the sweep's push starts, s. Its timing (start, ramp, hold) is slow enough to load the
+/// contacts quasi-statically.
+pub const PUSH_START_S: f64 = 0.5;
+/// How long the sweep's push ramps in, s.
+pub const PUSH_RAMP_S: f64 = 2.0;
+/// How long the sweep's push is held before the rest check, s.
 const PUSH_HOLD_S: f64 = 2.5;
 
 /// How the rover fails at the boundary.
@@ -91,14 +94,14 @@ pub fn with_friction(scenario: &Scenario, mu: f64) -> Scenario {
     s
 }
 
-/// The sweep's push: ramped in over 2 s from 0.5 s, then held.
-pub fn push(direction: DVec3, force_n: f64) -> Push {
-    Push {
-        point: ForcePoint::ToolTip,
-        force_n: direction * force_n,
-        start_s: PUSH_START_S,
-        ramp_s: PUSH_RAMP_S,
-    }
+/// The sweep's push, a one-load program at the tool tip: ramped in over 2 s from 0.5 s, then held.
+pub fn push(direction: DVec3, force_n: f64) -> Program {
+    Program::ramp_hold(
+        LoadPoint::ToolTip,
+        direction * force_n,
+        PUSH_START_S,
+        PUSH_RAMP_S,
+    )
 }
 
 /// Runs a ramped-and-held push of `force_n` (N) along unit `direction` at the tool tip; a push that
@@ -122,7 +125,7 @@ fn pushed_outcome(
 
 /// The ramped-and-held push of `force_n` (N) along `direction` at the tool tip.
 fn push_source(direction: DVec3, force_n: f64) -> Vec<Box<dyn ForceSource>> {
-    vec![Box::new(ScriptedPush(push(direction, force_n)))]
+    vec![Box::new(ProgramSource(push(direction, force_n)))]
 }
 
 /// Ticks of a push run before its rest check.

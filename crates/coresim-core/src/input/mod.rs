@@ -4,8 +4,9 @@
 //! the link are wired by `runtime::DeviceSource` (`--device`) like this:
 //!
 //! - [`program`]: compiled with [`program::compile_loads`] / [`program::Program::compile`] against
-//!   the model's `layout.wheel_names`, [`program::body_names`] and the model's tick; the old single push is
-//!   [`program::Program::from_push`] (`LoadPoint::at(push.point, ..)`). `runtime::ProgramSource` evaluates each
+//!   the model's `layout.wheel_names`, [`program::body_names`] and the model's tick; the scenario's
+//!   `push` is one load of a `RampHold` segment ([`program::LoadSpec::ramp_hold`]; in code,
+//!   [`program::Program::ramp_hold`]). `runtime::ProgramSource` evaluates each
 //!   [`program::Load::value_at`] at the tick's time, turns a `Frame::Body` vector into the world
 //!   with the body's pose from the last snapshot, and writes `ForcePoint` loads (a wheel's contact
 //!   patch as a `ForcePoint::Body` on the wheel).

@@ -7,15 +7,15 @@ use super::arm_ground::check_placement;
 use super::description::compile_description;
 use super::family::compile_family;
 use super::ik::{self, IkArm};
-use super::layout::{Layout, MAX_ARM_JOINTS};
+use super::layout::MAX_ARM_JOINTS;
 use super::plausibility::{MAX_KD_NMS_PER_RAD, MAX_KP_NM_PER_RAD, MAX_MU};
 use super::terrain::{Footprint, build_terrain, place_on};
 use super::validate::Checker;
-use super::{Contact, ForcePoint, Friction, Model, SoilMap, SoilRegion, TractionLaw};
+use super::{Contact, Friction, Model, SoilMap, SoilRegion, TractionLaw};
 use crate::control::ArmArray;
 use crate::dynamics::Configuration;
 use crate::math::{DVec2, DVec3};
-use crate::scenario::{PointSpec, Rover, Scenario, ScenarioError, UrdfSource};
+use crate::scenario::{Rover, Scenario, ScenarioError, UrdfSource};
 use crate::soil::WheelSoil;
 
 /// Compiles the plant of a parsed scenario: validates every field it reads and lays out and places the
@@ -277,24 +277,4 @@ fn arm_array<T: Copy + Default>(values: impl Iterator<Item = T>) -> ArmArray<T> 
         *slot = v;
     }
     out
-}
-
-/// Resolves a point name against the rover's layout.
-pub fn force_point(
-    c: &Checker,
-    layout: &Layout,
-    field: &str,
-    p: &PointSpec,
-) -> Result<ForcePoint, ScenarioError> {
-    Ok(match p {
-        PointSpec::ToolTip => ForcePoint::ToolTip,
-        PointSpec::Chassis => ForcePoint::Chassis,
-        PointSpec::Wheel(name) => ForcePoint::Wheel(layout.wheel_index(name).ok_or_else(|| {
-            c.custom(
-                field,
-                format!("Wheel({name:?})"),
-                &format!("unknown wheel; one of {}", layout.wheel_list()),
-            )
-        })?),
-    })
 }

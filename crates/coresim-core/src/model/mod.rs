@@ -18,7 +18,7 @@ mod validate;
 pub mod wheel_drive;
 
 pub use arm::{PRESS_ON_S, anchor_to_start};
-pub use compile::{compile, force_point};
+pub use compile::compile;
 pub use layout::Layout;
 
 pub use family::wheel_names as family_wheel_names;

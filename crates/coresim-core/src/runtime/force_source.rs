@@ -1,10 +1,8 @@
 //! Sources of external force, sampled once per tick before the step.
 
-use super::script::Push;
-use crate::math::DVec3;
 use crate::model::Model;
 use crate::sim::snapshot::Snapshot;
-use crate::sim::{ExternalLoad, Inputs, LoadError};
+use crate::sim::{Inputs, LoadError};
 
 /// Something that applies forces to the rover each tick and may read back the last snapshot (the
 /// reaction), as a haptic device would. `apply` runs on the physics thread: it must not block or allocate.
@@ -22,28 +20,4 @@ pub trait ForceSource: Send {
     /// The run went back to its start state (a window's reset): forget what was accumulated since, so the
     /// run from here repeats the run from the start. Sources that are functions of time need nothing.
     fn reset(&mut self) {}
-}
-
-/// A constant or ramped force at a point, from the scenario or `--push`.
-#[derive(Clone, Copy, Debug)]
-pub struct ScriptedPush(pub Push);
-
-impl ForceSource for ScriptedPush {
-    fn apply(
-        &mut self,
-        _model: &Model,
-        time_s: f64,
-        _last: &Snapshot,
-        inputs: &mut Inputs,
-    ) -> Result<(), LoadError> {
-        let force = self.0.force_at(time_s);
-        if force == DVec3::ZERO {
-            return Ok(());
-        }
-        inputs.push(ExternalLoad {
-            point: self.0.point,
-            force,
-            torque: DVec3::ZERO,
-        })
-    }
 }

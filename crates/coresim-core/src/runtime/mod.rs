@@ -34,7 +34,7 @@ pub use coring::{
 };
 pub use device_source::{Device, DeviceReport, DeviceSource};
 pub use diagnosis::{fell_behind, likely_cause};
-pub use force_source::{ForceSource, ScriptedPush};
+pub use force_source::ForceSource;
 pub use interrupt::{Interrupted, StopFlag};
 pub use latest::LatestSnapshot;
 pub use mcap_recorder::{ARROW_M_PER_N, McapRecorder, TOPICS as MCAP_TOPICS};
@@ -45,6 +45,6 @@ pub use program_source::{ProgramSource, point_at, resolve as resolve_load_point}
 pub use recorder::{CsvRecorder, csv_header};
 pub use replay::{Replay, ReplayError};
 pub use run_watch::RunWatch;
-pub use script::{Push, RunScript};
+pub use script::RunScript;
 pub use summary::{EventSummary, Events as SummaryEvents, Summary};
 pub use tool_source::ToolSource;

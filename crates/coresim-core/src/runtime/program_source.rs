@@ -22,7 +22,7 @@ pub fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (ForcePoint,
     match point {
         LoadPoint::ToolTip => (ForcePoint::ToolTip, rotation(model.layout.tool_body)),
         LoadPoint::Chassis => (ForcePoint::Chassis, rotation(CHASSIS)),
-        LoadPoint::Wheel(w) => {
+        LoadPoint::ContactPatch(w) => {
             let b = model.layout.wheel_bodies[w];
             let pose = last.body_poses[b];
             let contact = &last.wheels[w];

@@ -6,38 +6,10 @@ use super::force_source::ForceSource;
 use super::program_source::ProgramSource;
 use super::tool_source::ToolSource;
 use crate::corer::{ToolParamError, ToolSpec};
-use crate::input::program::LoadPoint;
-use crate::input::program::{MAX_FORCE_N, PointNames, Program, body_names, compile_loads};
-use crate::math::DVec3;
-use crate::model::{Checker, ForcePoint, Model, force_point};
-use crate::scenario::{PushSpec, Scenario, ScenarioError};
+use crate::input::program::{PointNames, Program, body_names, compile_load, compile_loads};
+use crate::model::{Checker, Model};
+use crate::scenario::{Scenario, ScenarioError};
 use crate::sim::MAX_APPLIED;
-
-/// A scripted force: zero before `start_s`, then a linear ramp to `force_n` over `ramp_s`, then held.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Push {
-    pub point: ForcePoint,
-    /// Final force, N, world.
-    pub force_n: DVec3,
-    /// s.
-    pub start_s: f64,
-    /// s (0: a step).
-    pub ramp_s: f64,
-}
-
-impl Push {
-    /// The force at time `t_s` (s), N.
-    pub fn force_at(&self, t_s: f64) -> DVec3 {
-        let x = t_s - self.start_s;
-        if x < 0.0 {
-            DVec3::ZERO
-        } else if self.ramp_s <= 0.0 || x >= self.ramp_s {
-            self.force_n
-        } else {
-            self.force_n * (x / self.ramp_s)
-        }
-    }
-}
 
 /// What a run does.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,18 +40,15 @@ impl RunScript {
             tool.validate()
                 .map_err(|e| c.custom("tool", format!("{:?}", tool.kind()), &e.to_string()))?;
         }
-        let mut program = Program::default();
-        if let Some(p) = &s.push {
-            let p = compile_push(&c, model, p)?;
-            program = Program::from_push(
-                LoadPoint::at(p.point, &model.layout.wheel_bodies),
-                p.force_n,
-                p.start_s,
-                p.ramp_s,
-            );
-        }
         let bodies = body_names(model);
         let names = PointNames::of(model, &bodies);
+        let mut program = Program::default();
+        if let Some(push) = &s.push {
+            let load = compile_load(push, file, "push", &names, model.dt_s);
+            program
+                .loads
+                .push(load.map_err(crate::scenario::push::as_written)?);
+        }
         program.loads.extend(compile_loads(
             &s.pushes, file, "pushes", &names, model.dt_s,
         )?);
@@ -141,27 +110,4 @@ impl RunScript {
         }
         Ok(out)
     }
-}
-
-fn compile_push(c: &Checker, model: &Model, p: &PushSpec) -> Result<Push, ScenarioError> {
-    for (i, v) in p.force_n.iter().enumerate() {
-        c.finite(&format!("push.force_n[{i}]"), *v)?;
-    }
-    let force = DVec3::from_array(p.force_n);
-    if force.length() > MAX_FORCE_N {
-        return Err(c.custom(
-            "push.force_n",
-            format!("{:?}", p.force_n.map(crate::number::shown)),
-            &format!(
-                "magnitude {} N exceeds the bound {MAX_FORCE_N:e} N (the bound on every applied force)",
-                crate::number::shown(force.length())
-            ),
-        ));
-    }
-    Ok(Push {
-        point: force_point(c, &model.layout, "push.point", &p.point)?,
-        force_n: DVec3::from_array(p.force_n),
-        start_s: c.non_negative("push.start_s", p.start_s)?,
-        ramp_s: c.non_negative("push.ramp_s", p.ramp_s)?,
-    })
 }

@@ -91,7 +91,7 @@ impl ForceSource for ToolSource {
             (pressed.min(1.0), load.axial_force_n - self.preload_n)
         } else {
             (
-                ((time_s - self.start_s) / PRESS_ON_S).min(1.0),
+                crate::math::ramp(time_s, self.start_s, PRESS_ON_S),
                 load.axial_force_n,
             )
         };

@@ -9,6 +9,7 @@ mod error;
 pub mod fields;
 mod list;
 pub mod operation;
+pub mod push;
 mod rover_description;
 mod rover_source;
 pub mod set;

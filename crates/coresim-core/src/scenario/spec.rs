@@ -40,9 +40,13 @@ pub struct Scenario {
     pub tool: Option<crate::corer::ToolSpec>,
     /// When the tool starts pressing, s.
     pub tool_start_s: f64,
-    /// An optional scripted force: zero, a linear ramp, then held (the command line's `--push` replaces
-    /// it and `pushes`). The one-load case of `pushes`.
-    pub push: Option<PushSpec>,
+    /// An optional scripted force, read as the first load of `pushes` (see `scenario::push`): zero
+    /// until `start_s` (s), a linear ramp over `ramp_s` (s; 0: a step) to `force_n` (N, world frame;
+    /// magnitude at most 1e5 N, `input::program::MAX_FORCE_N`), then held. RON: `push: Some((point:
+    /// ToolTip, force_n: (-40, 0, 0), start_s: 0.5, ramp_s: 1.0))`. The command line's `--push`
+    /// replaces it and `pushes`.
+    #[serde(deserialize_with = "super::push::read")]
+    pub push: Option<crate::input::program::LoadSpec>,
     /// The rock face the tool presses on (`None`: the tool's load is an ideal force at the tip).
     pub rock: Option<super::RockSpec>,
     /// Rocker, bogie and arm joint stops and arm rate limits.
@@ -311,31 +315,4 @@ impl Default for ContactSpec {
             damping_ns_per_m: 1.2e3,
         }
     }
-}
-
-/// Where an external force acts.
-#[derive(Clone, Debug, Deserialize, PartialEq)]
-pub enum PointSpec {
-    /// The tip of the coring tool.
-    ToolTip,
-    /// The chassis centre of mass.
-    Chassis,
-    /// A wheel centre, by name: lf, lm, lr, rf, rm, rr.
-    Wheel(String),
-}
-
-/// A scripted force: zero until `start_s`, then ramps linearly to `force_n` over `ramp_s` (0: a step).
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PushSpec {
-    pub point: PointSpec,
-    /// Final force, N, world frame; magnitude at most 1e5 N (`input::program::MAX_FORCE_N`, the bound on
-    /// every applied force).
-    pub force_n: [f64; 3],
-    /// Start time, s.
-    #[serde(default)]
-    pub start_s: f64,
-    /// Ramp duration, s.
-    #[serde(default)]
-    pub ramp_s: f64,
 }

@@ -338,8 +338,8 @@ fn from_file(text: &str) -> Result<(LoadPoint, VirtualCoupling), crate::scenario
 fn a_coupling_file_states_only_what_it_changes_and_bad_values_name_the_field() {
     let (point, _) = from_file("Coupling()").expect("the defaults fit the default device");
     assert_eq!(point, LoadPoint::ToolTip);
-    let (point, _) = from_file("Coupling(point: Wheel(\"rf\"), guidance: Some(Line(point_m: (0, 0, 0), direction: (1, 0, 0))))").unwrap();
-    assert_eq!(point, LoadPoint::Wheel(3));
+    let (point, _) = from_file("Coupling(point: ContactPatch(\"rf\"), guidance: Some(Line(point_m: (0, 0, 0), direction: (1, 0, 0))))").unwrap();
+    assert_eq!(point, LoadPoint::ContactPatch(3));
     // The device frame turned 90° about z: the device's +x moves the proxy along world +y.
     let (_, mut turned) =
         from_file("Coupling(workspace_rotation_deg: (0, 0, 90), homing_s: 0)").unwrap();

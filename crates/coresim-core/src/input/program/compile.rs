@@ -107,6 +107,17 @@ pub(super) fn loads(
         .collect()
 }
 
+/// Compiles one load found at `field` (the scenario's `push`).
+pub(super) fn one(
+    spec: &LoadSpec,
+    file: &str,
+    field: &str,
+    names: &PointNames,
+    tick_s: f64,
+) -> Result<Load, ScenarioError> {
+    load(&Ctx { file, tick_s }, spec, field, 0, names)
+}
+
 fn load(
     ctx: &Ctx,
     spec: &LoadSpec,
@@ -175,7 +186,25 @@ fn point(
     Ok(match spec {
         LoadPointSpec::ToolTip => LoadPoint::ToolTip,
         LoadPointSpec::Chassis => LoadPoint::Chassis,
-        LoadPointSpec::Wheel(name) => LoadPoint::Wheel(find(names.wheels, name, "wheel")?),
+        LoadPointSpec::ContactPatch(name) => {
+            LoadPoint::ContactPatch(find(names.wheels, name, "wheel")?)
+        }
+        LoadPointSpec::WheelCentre(name) => LoadPoint::Body {
+            body: names.wheel_bodies[find(names.wheels, name, "wheel")?],
+            offset_m: DVec3::ZERO,
+        },
+        LoadPointSpec::Wheel(name) => {
+            return Err(ctx.invalid(
+                field,
+                format!("{spec:?}"),
+                &format!(
+                    "`Wheel` no longer names a point (it meant the contact patch in programs and \
+                     the wheel's centre in `push`): write ContactPatch({name:?}) or \
+                     WheelCentre({name:?}); wheels: {}",
+                    names.wheels.join(", ")
+                ),
+            ));
+        }
         LoadPointSpec::Body { name, offset_m } => LoadPoint::Body {
             body: find(names.bodies, name, "body")?,
             offset_m: ctx.vector(&format!("{field}.offset_m"), *offset_m, MAX_OFFSET_M, "m")?,
@@ -194,7 +223,8 @@ fn timeline(
     for (i, spec) in specs.iter().enumerate() {
         let field = format!("{field}[{i}]");
         let previous = segments.last().copied();
-        let segment = segment(ctx, spec, &field, previous, bound, unit)?;
+        let mut pieces = segment(ctx, spec, &field, previous, bound, unit)?;
+        let segment = pieces[0];
         if let Some(p) = previous {
             let end = p.start_s + p.duration_s;
             if segment.start_s < end - SEAM_S {
@@ -208,7 +238,8 @@ fn timeline(
                 ));
             }
         }
-        segments.push(segment);
+        pieces[0].joined = joined(previous, &segment);
+        segments.extend(pieces);
     }
     Ok(Timeline { segments })
 }
@@ -258,13 +289,22 @@ fn segment(
     previous: Option<Segment>,
     bound: f64,
     unit: &str,
-) -> Result<Segment, ScenarioError> {
+) -> Result<Vec<Segment>, ScenarioError> {
     let vector = |name: &str, v: [f64; 3]| ctx.vector(&format!("{field}.{name}"), v, bound, unit);
     let phase = |deg: f64| {
         ctx.finite(&format!("{field}.phase_deg"), deg)
             .map(f64::to_radians)
     };
     let (start_s, duration_s, shape) = match *spec {
+        SegmentSpec::RampHold {
+            start_s,
+            ramp_s,
+            to,
+        } => {
+            let start = non_negative(ctx, &format!("{field}.start_s"), start_s)?;
+            let ramp = non_negative(ctx, &format!("{field}.ramp_s"), ramp_s)?;
+            return Ok(super::segment::ramp_hold(start, ramp, vector("to", to)?));
+        }
         SegmentSpec::Hold { start_s, end_s } => {
             let (start, duration) = span(ctx, field, start_s, end_s, true)?;
             let Some(p) = previous else {
@@ -387,15 +427,29 @@ fn segment(
             (first_tick as f64 * tick, ticks as f64 * tick, shape)
         }
     };
-    let joined = previous.is_some_and(|p| {
-        !matches!(p.shape, Shape::Impulse { .. })
-            && !matches!(shape, Shape::Impulse { .. })
-            && (start_s - (p.start_s + p.duration_s)).abs() <= SEAM_S
-    });
-    Ok(Segment {
+    Ok(vec![Segment {
         start_s,
         duration_s,
-        joined,
+        joined: false,
         shape,
+    }])
+}
+
+/// Whether `segment` starts where `previous` ends (within [`SEAM_S`]), so it skips its lower bound
+/// test; impulses, on the tick grid, never join.
+fn joined(previous: Option<Segment>, segment: &Segment) -> bool {
+    previous.is_some_and(|p| {
+        !matches!(p.shape, Shape::Impulse { .. })
+            && !matches!(segment.shape, Shape::Impulse { .. })
+            && (segment.start_s - (p.start_s + p.duration_s)).abs() <= SEAM_S
     })
+}
+
+/// A finite time ≥ 0 s.
+fn non_negative(ctx: &Ctx, field: &str, x: f64) -> Result<f64, ScenarioError> {
+    let x = ctx.finite(field, x)?;
+    if x < 0.0 {
+        return Err(ctx.invalid(field, x, "must be ≥ 0 s"));
+    }
+    Ok(x)
 }

@@ -21,7 +21,7 @@ pub use spec::{Frame, LoadPointSpec, LoadSpec, ProgramSpec, SegmentSpec};
 use crate::math::{DVec3, Wrench};
 use crate::model::{ForcePoint, Model};
 use crate::scenario::ScenarioError;
-use segment::{Segment, Shape, Timeline};
+use segment::Timeline;
 use std::path::Path;
 
 /// Names a program's points are resolved against, in index order.
@@ -57,8 +57,8 @@ pub enum LoadPoint {
     ToolTip,
     Chassis,
     /// A wheel's contact patch, by wheel index (the wiring resolves it each tick from the
-    /// snapshot's contact point; `ForcePoint::Wheel` is the wheel's centre).
-    Wheel(usize),
+    /// snapshot's contact point).
+    ContactPatch(usize),
     /// A point fixed to body `body`, `offset_m` (m) from its origin in its frame.
     Body {
         body: usize,
@@ -135,44 +135,18 @@ impl Program {
         compile_loads(&spec.loads, file, "loads", names, tick_s).map(|loads| Self { loads })
     }
 
-    /// The old single push (`runtime::Push`) as a one-load program: zero before `start_s`, a linear
-    /// ramp from zero to `force_n` (N, world) over `ramp_s` (s), then held; `ramp_s ≤ 0` is a step.
-    /// Gives exactly the values of `Push::force_at` (same arithmetic, same boundary tests); pass
-    /// `LoadPoint::at(push.point, ..)` for the point.
-    pub fn from_push(point: LoadPoint, force_n: DVec3, start_s: f64, ramp_s: f64) -> Self {
-        let held = Shape::Constant(force_n);
-        let segments = if ramp_s > 0.0 {
-            vec![
-                Segment {
-                    start_s,
-                    duration_s: ramp_s,
-                    joined: false,
-                    shape: Shape::Ramp {
-                        from: DVec3::ZERO,
-                        delta: force_n,
-                    },
-                },
-                Segment {
-                    start_s: start_s + ramp_s,
-                    duration_s: f64::INFINITY,
-                    joined: true,
-                    shape: held,
-                },
-            ]
-        } else {
-            vec![Segment {
-                start_s,
-                duration_s: f64::INFINITY,
-                joined: false,
-                shape: held,
-            }]
-        };
+    /// One load at `point`: zero before `start_s`, a linear ramp from zero to `force_n` (N, world)
+    /// over `ramp_s` (s), then held (`ramp_s ≤ 0`: a step); a `RampHold` segment, as the scenario's
+    /// `push` and `--push` compile to. For code that applies a push (the experiments, tests).
+    pub fn ramp_hold(point: LoadPoint, force_n: DVec3, start_s: f64, ramp_s: f64) -> Self {
         Self {
             loads: vec![Load {
                 name: "push".to_string(),
                 point,
                 frame: Frame::World,
-                force: Timeline { segments },
+                force: Timeline {
+                    segments: segment::ramp_hold(start_s, ramp_s, force_n),
+                },
                 torque: Timeline::default(),
             }],
         }
@@ -189,6 +163,17 @@ pub fn compile_loads(
     tick_s: f64,
 ) -> Result<Vec<Load>, ScenarioError> {
     compile::loads(loads, file, field, names, tick_s)
+}
+
+/// Compiles one load found at `field` of `file` (the scenario's `push`), errors naming `field`.
+pub fn compile_load(
+    load: &LoadSpec,
+    file: &str,
+    field: &str,
+    names: &PointNames,
+    tick_s: f64,
+) -> Result<Load, ScenarioError> {
+    compile::one(load, file, field, names, tick_s)
 }
 
 /// Resolves one point (as a device coupling names it) against `names`; errors name `file` and

@@ -52,7 +52,9 @@ impl Segment {
     fn value(&self, tau_s: f64) -> DVec3 {
         match self.shape {
             Shape::Constant(v) => v,
-            Shape::Ramp { from, delta } => from + delta * (tau_s / self.duration_s),
+            Shape::Ramp { from, delta } => {
+                from + delta * crate::math::ramp(tau_s, 0.0, self.duration_s)
+            }
             Shape::Sine {
                 offset,
                 amplitude,
@@ -109,6 +111,38 @@ impl Segment {
             Place::In(self.value(tau.max(0.0)))
         }
     }
+}
+
+/// The segments of a `RampHold` (the scenario's `push`, `--push`): from `start_s` (s) a ramp from
+/// zero to `to` over `ramp_s` (s), then `to` held to the end of the run, joined at the seam so no
+/// rounding gap opens there; `ramp_s ≤ 0` is a step to `to`.
+pub fn ramp_hold(start_s: f64, ramp_s: f64, to: DVec3) -> Vec<Segment> {
+    let held = Shape::Constant(to);
+    if ramp_s <= 0.0 {
+        return vec![Segment {
+            start_s,
+            duration_s: f64::INFINITY,
+            joined: false,
+            shape: held,
+        }];
+    }
+    vec![
+        Segment {
+            start_s,
+            duration_s: ramp_s,
+            joined: false,
+            shape: Shape::Ramp {
+                from: DVec3::ZERO,
+                delta: to,
+            },
+        },
+        Segment {
+            start_s: start_s + ramp_s,
+            duration_s: f64::INFINITY,
+            joined: true,
+            shape: held,
+        },
+    ]
 }
 
 enum Place {

@@ -33,17 +33,50 @@ pub struct LoadSpec {
     pub torque: Vec<SegmentSpec>,
 }
 
-/// Where a load acts.
+impl LoadSpec {
+    /// The load `name` of one [`SegmentSpec::RampHold`] force at `point`: zero before `start_s` (s), a
+    /// ramp from zero to `force_n` (N, world) over `ramp_s` (s; 0: a step), then held. The scenario's
+    /// `push` and each `--push` are this.
+    pub fn ramp_hold(
+        name: String,
+        point: LoadPointSpec,
+        force_n: [f64; 3],
+        start_s: f64,
+        ramp_s: f64,
+    ) -> Self {
+        Self {
+            name,
+            point,
+            frame: Frame::World,
+            force: vec![SegmentSpec::RampHold {
+                start_s,
+                ramp_s,
+                to: force_n,
+            }],
+            torque: Vec::new(),
+        }
+    }
+}
+
+/// Where a load acts: a named site (tool tip, chassis, a wheel's centre, a point of a body) or a
+/// wheel's contact patch, which moves over the wheel as it rolls.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 pub enum LoadPointSpec {
     /// The tip of the coring tool.
     ToolTip,
     /// The chassis centre of mass.
     Chassis,
-    /// A wheel's contact patch, by wheel name (`lf`, `lm`, `lr`, `rf`, `rm`, `rr`).
-    Wheel(String),
+    /// A wheel's contact patch, by wheel name (`lf`, `lm`, `lr`, `rf`, `rm`, `rr`): where it
+    /// touches the ground at the start of each tick (in the air, the point straight below its
+    /// centre).
+    ContactPatch(String),
+    /// A wheel's centre (the origin of its body), by wheel name.
+    WheelCentre(String),
     /// A point fixed to a named body, at `offset_m` (m) in that body's frame from its origin.
     Body { name: String, offset_m: [f64; 3] },
+    /// Refused with what to write instead: it meant the contact patch in programs and couplings
+    /// and the wheel's centre in the scenario's `push`; write `ContactPatch` or `WheelCentre`.
+    Wheel(String),
 }
 
 /// The frame a load's vectors are written in.
@@ -53,7 +86,7 @@ pub enum Frame {
     #[default]
     World,
     /// The axes of the body the point is fixed to (tool for `ToolTip`, chassis, the wheel for
-    /// `Wheel`, the named body for `Body`): the load turns with it.
+    /// `ContactPatch` and `WheelCentre`, the named body for `Body`): the load turns with it.
     Body,
 }
 
@@ -87,6 +120,15 @@ pub enum SegmentSpec {
         end_s: f64,
         #[serde(default)]
         from: [f64; 3],
+        to: [f64; 3],
+    },
+    /// Zero before `start_s`, then linear from zero to `to` (N or N·m) over `ramp_s` (s; 0, the
+    /// default: a step), then `to` held until the run ends (so it is a timeline's last segment).
+    /// The scenario's `push` and the command line's `--push` are one load of it.
+    RampHold {
+        start_s: f64,
+        #[serde(default)]
+        ramp_s: f64,
         to: [f64; 3],
     },
     /// `offset + amplitude·sin(2π·frequency_hz·τ + phase)`; `amplitude` is a vector (direction and

@@ -6,11 +6,18 @@ const TICK: f64 = 0.001;
 fn with_names<T>(f: impl FnOnce(&PointNames) -> T) -> T {
     let strings = |list: &[&str]| list.iter().map(|s| s.to_string()).collect::<Vec<_>>();
     let wheels = strings(&["lf", "lm", "lr", "rf", "rm", "rr"]);
-    let bodies = strings(&["chassis", "upper_arm", "tool"]);
+    let bodies = strings(&[
+        "chassis",
+        "upper_arm",
+        "tool",
+        "wheel_lf",
+        "wheel_lm",
+        "wheel_lr",
+    ]);
     f(&PointNames {
         wheels: &wheels,
         bodies: &bodies,
-        wheel_bodies: &[],
+        wheel_bodies: &[3, 4, 5, 6, 7, 8],
     })
 }
 
@@ -126,19 +133,25 @@ fn an_impulse_delivers_its_area_when_sampled_at_the_tick_rate() {
 }
 
 #[test]
-fn the_old_push_gives_exactly_the_values_it_gave() {
-    use crate::model::ForcePoint;
-    use crate::runtime::Push;
+fn a_ramp_hold_gives_exactly_the_values_the_old_push_gave() {
+    // What the deleted `runtime::Push` computed, written out as the reference.
+    let old = |f: DVec3, start_s: f64, ramp_s: f64, t: f64| {
+        let x = t - start_s;
+        if x < 0.0 {
+            DVec3::ZERO
+        } else if ramp_s <= 0.0 || x >= ramp_s {
+            f
+        } else {
+            f * (x / ramp_s)
+        }
+    };
+    let force = DVec3::new(-130.0, 3.0, 0.1);
     for (start_s, ramp_s) in [(0.5, 5.0), (0.1, 0.3), (0.0, 0.0), (1.25, 0.0), (0.7, 1e-3)] {
-        let push = Push {
-            point: ForcePoint::ToolTip,
-            force_n: DVec3::new(-130.0, 3.0, 0.1),
-            start_s,
-            ramp_s,
-        };
-        let point = LoadPoint::at(push.point, &[]);
-        let program = Program::from_push(point, push.force_n, start_s, ramp_s);
-        let load = &program.loads[0];
+        let written = one(&format!(
+            "Program(loads: [Load(point: ToolTip, force: [RampHold(start_s: {start_s:?}, \
+             ramp_s: {ramp_s:?}, to: (-130, 3, 0.1))])])"
+        ));
+        let coded = Program::ramp_hold(LoadPoint::ToolTip, force, start_s, ramp_s);
         let boundaries = [
             start_s,
             start_s + ramp_s,
@@ -147,12 +160,14 @@ fn the_old_push_gives_exactly_the_values_it_gave() {
         ];
         let ticks = (0..8000).map(|k| k as f64 * 1e-3);
         for t in ticks.chain(boundaries) {
+            let want = old(force, start_s, ramp_s, t);
             assert_eq!(
-                load.value_at(t).force,
-                push.force_at(t),
-                "t = {t}, {push:?}"
+                written.value_at(t).force,
+                want,
+                "t = {t}, {start_s} {ramp_s}"
             );
-            assert_eq!(load.value_at(t).torque, DVec3::ZERO);
+            assert_eq!(coded.loads[0].value_at(t).force, want, "t = {t}");
+            assert_eq!(written.value_at(t).torque, DVec3::ZERO);
         }
     }
 }
@@ -161,12 +176,12 @@ fn the_old_push_gives_exactly_the_values_it_gave() {
 fn points_resolve_against_the_names_given() {
     let p = program(
         "Program(loads: [
-            Load(point: Wheel(\"rm\"), force: [Step(start_s: 0, value: (1, 0, 0))]),
+            Load(point: ContactPatch(\"rm\"), force: [Step(start_s: 0, value: (1, 0, 0))]),
             Load(name: \"elbow\", point: Body(name: \"upper_arm\", offset_m: (0.1, 0, 0.02)), frame: Body),
         ])",
     )
     .unwrap();
-    assert_eq!(p.loads[0].point, LoadPoint::Wheel(4));
+    assert_eq!(p.loads[0].point, LoadPoint::ContactPatch(4));
     assert_eq!(p.loads[0].name, "load 0");
     assert_eq!(
         p.loads[1].point,
@@ -232,11 +247,13 @@ fn bad_values_are_refused_with_field_path_and_value() {
 
 #[test]
 fn unknown_names_and_fields_are_refused() {
-    let m = error("Program(loads: [Load(point: Wheel(\"xx\"))])");
+    let m = error("Program(loads: [Load(point: ContactPatch(\"xx\"))])");
     assert!(
-        m.contains("`loads[0].point` = Wheel(\"xx\"): unknown wheel `xx`; expected one of lf, lm, lr, rf, rm, rr"),
+        m.contains("`loads[0].point` = ContactPatch(\"xx\"): unknown wheel `xx`; expected one of lf, lm, lr, rf, rm, rr"),
         "{m}"
     );
+    let m = error("Program(loads: [Load(point: WheelCentre(\"xx\"))])");
+    assert!(m.contains("unknown wheel `xx`"), "{m}");
     let m = error("Program(loads: [Load(point: Body(name: \"forearm\", offset_m: (0, 0, 0)))])");
     assert!(
         m.contains("unknown body `forearm`; expected one of chassis, upper_arm, tool"),
@@ -254,28 +271,25 @@ fn unknown_names_and_fields_are_refused() {
 }
 
 #[test]
-fn a_push_point_keeps_its_meaning() {
-    use crate::model::ForcePoint;
-    let wheel_bodies = [5, 6, 7, 8, 9, 10];
+fn a_wheel_is_named_as_its_centre_or_its_contact_patch_and_bare_wheel_says_which_to_write() {
+    let p = program(
+        "Program(loads: [Load(point: WheelCentre(\"lr\")), Load(point: ContactPatch(\"lr\"))])",
+    )
+    .unwrap();
+    // The centre is the wheel body's origin; the patch is resolved each tick.
     assert_eq!(
-        LoadPoint::at(ForcePoint::ToolTip, &wheel_bodies),
-        LoadPoint::ToolTip
-    );
-    // A push at a wheel acted at its centre: the wheel body's origin, not the contact patch.
-    assert_eq!(
-        LoadPoint::at(ForcePoint::Wheel(2), &wheel_bodies),
+        p.loads[0].point,
         LoadPoint::Body {
-            body: 7,
+            body: 5,
             offset_m: DVec3::ZERO
         }
     );
-    let offset = DVec3::new(0.1, 0.0, 0.0);
-    assert_eq!(
-        LoadPoint::at(ForcePoint::Body { body: 12, offset }, &wheel_bodies),
-        LoadPoint::Body {
-            body: 12,
-            offset_m: offset
-        }
+    assert_eq!(p.loads[1].point, LoadPoint::ContactPatch(2));
+    let m = error("Program(loads: [Load(point: Wheel(\"lf\"))])");
+    assert!(
+        m.contains("`loads[0].point`")
+            && m.contains("write ContactPatch(\"lf\") or WheelCentre(\"lf\")"),
+        "{m}"
     );
 }
 

@@ -5,8 +5,9 @@
 use super::arm::arm;
 use super::rover::rover;
 use super::{Bounds, Rows};
+use crate::input::program::{LoadSpec, SegmentSpec};
 use crate::model::plausibility::{MAX_DURATION_S, MAX_GRAVITY_MPS2, MAX_MU, MAX_TICK_RATE_HZ};
-use crate::scenario::{ContactSpec, FrictionSpec, LimitsSpec, PushSpec, Scenario, TerrainSpec};
+use crate::scenario::{ContactSpec, FrictionSpec, LimitsSpec, Scenario, TerrainSpec};
 
 pub(super) const POSITIVE: Bounds = Bounds::positive();
 pub(super) const NON_NEGATIVE: Bounds = Bounds::non_negative();
@@ -245,25 +246,29 @@ fn contact(r: &mut Rows, c: &ContactSpec) {
     );
 }
 
-fn push(r: &mut Rows, p: &PushSpec) {
+/// The push's rows, as it is written (`scenario::push::FIELDS`), from the load it is read as.
+fn push(r: &mut Rows, p: &LoadSpec) {
     r.text(
         "point",
         "ToolTip",
-        "where it acts: ToolTip, Chassis or Wheel(\"lf\")",
+        "where it acts: ToolTip, Chassis, WheelCentre(\"lf\"), ContactPatch(\"lf\") or Body(..)",
     );
+    let Some(&SegmentSpec::RampHold {
+        start_s,
+        ramp_s,
+        to,
+    }) = p.force.first()
+    else {
+        return;
+    };
     r.value(
         "force_n",
-        &p.force_n,
+        &to,
         Bounds::note("magnitude <= 1e5 N"),
         "final force, world frame",
     );
-    r.value("start_s", &p.start_s, NON_NEGATIVE, "when the ramp starts");
-    r.value(
-        "ramp_s",
-        &p.ramp_s,
-        NON_NEGATIVE,
-        "ramp duration (0: a step)",
-    );
+    r.value("start_s", &start_s, NON_NEGATIVE, "when the ramp starts");
+    r.value("ramp_s", &ramp_s, NON_NEGATIVE, "ramp duration (0: a step)");
 }
 
 fn limits(r: &mut Rows, l: &LimitsSpec) {
