@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex, MutexGuard};
 
 use coresim_core::math::DVec3;
-use coresim_core::model::{ForcePoint, Model, plausibility};
+use coresim_core::model::{LoadPoint, Model, plausibility};
 use coresim_core::runtime::{CsvRecorder, ForceSource, prepare, tick_once};
 use coresim_core::scenario;
 use coresim_core::sim::{ExternalLoad, State};
@@ -51,13 +51,17 @@ impl Inner {
     }
 
     /// `--push-at`'s names: tool (its tip), chassis (its centre of mass) or a wheel (its centre).
-    fn point(&self, name: &str) -> PyResult<ForcePoint> {
+    fn point(&self, name: &str) -> PyResult<LoadPoint> {
         let wheels = &self.model.layout.wheel_names;
         Ok(match name {
-            "tool" => ForcePoint::ToolTip,
-            "chassis" => ForcePoint::Chassis,
+            "tool" => LoadPoint::ToolTip,
+            "chassis" => LoadPoint::Chassis,
             w => match wheels.iter().position(|n| n == w) {
-                Some(i) => ForcePoint::Wheel(i),
+                // The wheel's centre: its body's origin, as `--push-at` names it.
+                Some(i) => LoadPoint::Body {
+                    body: self.model.layout.wheel_bodies[i],
+                    offset_m: DVec3::ZERO,
+                },
                 None => {
                     return Err(PyValueError::new_err(format!(
                         "point {w:?}: expected tool, chassis or one of the rover's wheels, {}",

@@ -11,7 +11,7 @@ use anyhow::Context;
 use crate::experiments::injection::{PointReport, point_report};
 use crate::input::program::{self, PointNames, Program, body_names};
 use crate::math::DMat3;
-use crate::model::ForcePoint;
+use crate::model::LoadPoint;
 use crate::runtime::{Summary, prepare, resolve_load_point};
 use crate::scenario;
 
@@ -74,7 +74,7 @@ fn injection_points(
     prepared: &crate::runtime::Prepared,
     program: &Program,
 ) -> anyhow::Result<Vec<PointReport>> {
-    let mut points: Vec<(ForcePoint, String)> = Vec::new();
+    let mut points: Vec<(LoadPoint, String)> = Vec::new();
     for load in &program.loads {
         let (point, _) = resolve_load_point(&prepared.model, &prepared.start.snapshot, load.point);
         match points.iter_mut().find(|(p, _)| *p == point) {

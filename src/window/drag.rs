@@ -6,7 +6,7 @@
 use std::sync::{Arc, Mutex};
 
 use crate::math::DVec3;
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 use crate::runtime::ForceSource;
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{Inputs, LoadError, Spring};
@@ -70,7 +70,7 @@ pub fn proxy_point(
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DragCommand {
     /// The grabbed point (a body and the offset in its frame).
-    pub point: ForcePoint,
+    pub point: LoadPoint,
     /// The proxy, m, world.
     pub proxy_m: DVec3,
 }

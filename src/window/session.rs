@@ -16,7 +16,7 @@ use super::pick::{Pick, pick, ray_through_pixel};
 use super::report::{DragRecord, WindowReport};
 use super::scene::{GrfMode, ground_arrows, spring_line};
 use super::script::WindowScript;
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 use crate::render::camera::ViewCamera;
 use crate::render::extract::Extractor;
 use crate::render::{Camera, Frame, Image};
@@ -259,9 +259,9 @@ impl Session {
             g.proxy = p;
         }
         self.p.drag.set(Some(DragCommand {
-            point: ForcePoint::Body {
+            point: LoadPoint::Body {
                 body: g.pick.body,
-                offset: g.pick.offset,
+                offset_m: g.pick.offset,
             },
             proxy_m: g.proxy,
         }));

@@ -4,7 +4,7 @@
 use crate::common;
 
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
+use coresim::model::LoadPoint;
 use coresim::runtime::{ForceSource, Prepared, simulate};
 use coresim::sim::snapshot::Snapshot;
 use coresim::sim::{Inputs, LoadError, Spring};
@@ -28,7 +28,7 @@ impl ForceSource for Coupled {
 
 fn coupled(
     p: &Prepared,
-    point: ForcePoint,
+    point: LoadPoint,
     anchor: DVec3,
     k: f64,
     c: f64,
@@ -55,7 +55,7 @@ fn a_coupling_spring_at_rest_is_balanced_by_the_ground_and_pulls_by_its_stretch(
     // inside the 105 N the wheels hold.
     let chassis = p.start.snapshot.body_poses[0].position;
     let anchor = chassis + DVec3::new(-2e-3, 1e-3, 0.0);
-    let snap = coupled(&p, ForcePoint::Chassis, anchor, 2.0e4, 400.0, 3.0);
+    let snap = coupled(&p, LoadPoint::Chassis, anchor, 2.0e4, 400.0, 3.0);
     let f = snap.spring_forces[0];
     let grf = snap.grf_sum();
     eprintln!("spring {f:.4?} N, ΣGRF {grf:.4?} N");
@@ -82,7 +82,7 @@ fn a_stiff_coupling_at_the_tool_tip_is_stable_at_one_kilohertz() {
     let p = common::prepared("rocky8_flat.ron");
     let tip = p.start.snapshot.tool_tip;
     let anchor = tip + DVec3::new(0.0, 0.0, 2e-6);
-    let snap = coupled(&p, ForcePoint::ToolTip, anchor, 1.0e7, 0.0, 2.0);
+    let snap = coupled(&p, LoadPoint::ToolTip, anchor, 1.0e7, 0.0, 2.0);
     let f = snap.spring_forces[0];
     assert!(f.is_finite() && f.z > 0.0 && f.length() < 100.0, "{f:?}");
     assert!(
@@ -102,7 +102,7 @@ fn a_bad_spring_is_refused_naming_the_point() {
     let mut inputs = Inputs::default();
     let err = inputs
         .add_spring(Spring {
-            point: ForcePoint::ToolTip,
+            point: LoadPoint::ToolTip,
             anchor_m: DVec3::new(f64::NAN, 0.0, 0.0),
             anchor_velocity_mps: DVec3::ZERO,
             stiffness_n_per_m: 1.0,

@@ -6,7 +6,6 @@ use std::sync::Arc;
 
 use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
 use coresim::runtime::{self, ForceSource, ProgramSource, RunError, RunOptions, TickError};
 use coresim::sim::{ExternalLoad, Inputs, LoadError};
 
@@ -51,7 +50,7 @@ impl ForceSource for NanSource {
         inputs: &mut Inputs,
     ) -> Result<(), LoadError> {
         inputs.push(ExternalLoad {
-            point: ForcePoint::Chassis,
+            point: LoadPoint::Chassis,
             force: DVec3::new(f64::NAN, 0.0, 0.0),
             torque: DVec3::ZERO,
         })

@@ -6,7 +6,7 @@ use crate::common;
 
 use common::counting_alloc::allocations_during;
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
+use coresim::model::LoadPoint;
 use coresim::runtime::{ForceSource, tick_once};
 use coresim::window::DragHandle;
 use coresim::window::drag::{DRAG_STIFFNESS_N_PER_M, DragCommand};
@@ -23,7 +23,10 @@ fn a_held_drag_on_an_arm_link_pulls_by_its_stretch_and_release_ends_it() {
     let at = state.snapshot.body_poses[link].transform_point(offset);
     let proxy = at + DVec3::new(0.0, 0.0, 0.01);
     handle.set(Some(DragCommand {
-        point: ForcePoint::Body { body: link, offset },
+        point: LoadPoint::Body {
+            body: link,
+            offset_m: offset,
+        },
         proxy_m: proxy,
     }));
     let (allocations, ()) = allocations_during(|| {

@@ -7,7 +7,6 @@ use crate::common;
 use coresim::dynamics::effective_mass;
 use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
 use coresim::runtime::{ForceSource, ProgramSource, simulate};
 use coresim::sim::probe::{point_jacobian, tick_matrix};
 
@@ -110,7 +109,7 @@ fn a_ramp_program_at_the_tool_tip_slips_at_the_force_the_sweep_finds() {
 #[test]
 fn the_effective_mass_at_the_tool_tip_is_what_one_tick_of_the_dynamics_responds_with() {
     let p = common::prepared("rocky8_flat.ron");
-    let jac = point_jacobian(&p.model, &p.start, ForcePoint::ToolTip);
+    let jac = point_jacobian(&p.model, &p.start, LoadPoint::ToolTip);
     let lambda =
         effective_mass(&tick_matrix(&p.model, &p.start), p.model.tree.nv(), &jac).expect("Λ");
     let tip_velocity = |force: DVec3| {
@@ -141,7 +140,7 @@ fn the_chassis_presents_at_most_the_whole_rover_and_at_least_the_chassis_in_free
     let p = common::prepared_from(&s, "free flight");
     let mut state = p.start.clone();
     state.base.position.z += 3.0;
-    let jac = point_jacobian(&p.model, &state, ForcePoint::Chassis);
+    let jac = point_jacobian(&p.model, &state, LoadPoint::Chassis);
     let m = coresim::sim::probe::mass_matrix(&p.model, &state);
     let inv = effective_mass(&m, p.model.tree.nv(), &jac)
         .expect("Λ")

@@ -11,7 +11,6 @@ use coresim::input::coupling::CouplingSpec;
 use coresim::input::device::{HapticDevice, ScriptedDevice, load_trajectory};
 use coresim::input::program::{LoadPoint, PointNames, body_names};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
 
 #[test]
 fn a_scripted_hand_pulls_the_tool_through_the_coupling_and_feels_the_reaction() {
@@ -39,7 +38,7 @@ fn a_scripted_hand_pulls_the_tool_through_the_coupling_and_feels_the_reaction() 
         state.inputs.clear();
         state
             .inputs
-            .add_spring(terms.spring(ForcePoint::ToolTip))
+            .add_spring(terms.spring(LoadPoint::ToolTip))
             .unwrap();
         coresim::sim::step(model, &mut state).expect("stable at 1 kHz");
         let rover = state.snapshot.spring_forces[0];

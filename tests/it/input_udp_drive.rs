@@ -17,7 +17,7 @@ use coresim::input::wire::{
     FeedbackDatagram,
 };
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
+use coresim::model::LoadPoint;
 
 #[test]
 fn a_udp_device_pulls_the_tool_and_reads_the_reaction_back() {
@@ -58,7 +58,7 @@ fn a_udp_device_pulls_the_tool_and_reads_the_reaction_back() {
         state.inputs.clear();
         state
             .inputs
-            .add_spring(terms.spring(ForcePoint::ToolTip))
+            .add_spring(terms.spring(LoadPoint::ToolTip))
             .unwrap();
         coresim::sim::step(model, &mut state).expect("stable");
         let s = &state.snapshot;

@@ -42,6 +42,7 @@ mod mcap_log;
 mod mechanism_limits;
 mod min_mass;
 mod no_alloc;
+mod one_load;
 mod one_road;
 mod operation;
 mod physics_core;

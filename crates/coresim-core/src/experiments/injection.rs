@@ -11,9 +11,9 @@ use serde::Serialize;
 
 use super::outcome::{ExperimentError, run_for};
 use crate::dynamics::effective_mass;
-use crate::input::program::{LoadPoint, Program};
+use crate::input::program::Program;
 use crate::math::{DMat3, DVec3};
-use crate::model::ForcePoint;
+use crate::model::LoadPoint;
 use crate::runtime::{ForceSource, Prepared, ProgramSource};
 use crate::sim::probe::{mass_matrix, point_jacobian, point_position, tick_matrix};
 
@@ -49,7 +49,7 @@ fn rows(m: DMat3) -> [[f64; 3]; 3] {
 /// The report for `point` at `prepared`'s start; `name` labels it.
 pub fn point_report(
     prepared: &Prepared,
-    point: ForcePoint,
+    point: LoadPoint,
     name: &str,
 ) -> Result<PointReport, ExperimentError> {
     let (model, start) = (&prepared.model, &prepared.start);
@@ -66,12 +66,7 @@ pub fn point_report(
     let wheels = model.wheels.len();
     let mut grf_per_newton: [Vec<[f64; 3]>; 3] = std::array::from_fn(|_| vec![[0.0; 3]; wheels]);
     for (axis, out) in grf_per_newton.iter_mut().enumerate() {
-        let push = Program::ramp_hold(
-            LoadPoint::at(point, &model.layout.wheel_bodies),
-            DVec3::AXES[axis] * PROBE_N,
-            0.0,
-            0.0,
-        );
+        let push = Program::ramp_hold(point, DVec3::AXES[axis] * PROBE_N, 0.0, 0.0);
         let probe: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(push))];
         let (_, pushed) = run_for(&quiet, probe, ticks)?;
         for w in 0..wheels {

@@ -35,7 +35,7 @@
 
 use super::device::{DeviceLimits, DeviceState};
 use crate::math::{DQuat, DVec3};
-use crate::model::ForcePoint;
+use crate::model::LoadPoint;
 use crate::sim::Spring;
 
 mod spec;
@@ -152,7 +152,7 @@ impl CouplingTerms {
     };
 
     /// These terms as the step's implicit coupling spring at `point` (`Inputs::add_spring`).
-    pub fn spring(&self, point: ForcePoint) -> Spring {
+    pub fn spring(&self, point: LoadPoint) -> Spring {
         Spring {
             point,
             anchor_m: self.anchor_m,

@@ -8,15 +8,15 @@
 //!   `push` is one load of a `RampHold` segment ([`program::LoadSpec::ramp_hold`]; in code,
 //!   [`program::Program::ramp_hold`]). `runtime::ProgramSource` evaluates each
 //!   [`program::Load::value_at`] at the tick's time, turns a `Frame::Body` vector into the world
-//!   with the body's pose from the last snapshot, and writes `ForcePoint` loads (a wheel's contact
-//!   patch as a `ForcePoint::Body` on the wheel).
+//!   with the body's pose from the last snapshot, and writes `LoadPoint` loads (a wheel's contact
+//!   patch as a `LoadPoint::Body` on the wheel).
 //! - [`device`] + [`coupling`]: a runtime source holds a [`device::HapticDevice`] (scripted, the
 //!   UDP link; the window's drag is its own spring source, `window::drag`) and a
 //!   [`coupling::VirtualCoupling`] compiled from a
 //!   [`coupling::CouplingSpec`] (a scenario field or a file) against the device's limits. Per
 //!   tick, before the step: `hand = device.state(t)`, `terms = coupling.update(t, &hand, point)`
 //!   with the coupled point's world position from the last snapshot, then
-//!   `inputs.add_spring(terms.spring(force_point))` (the step's implicit spring). After the step:
+//!   `inputs.add_spring(terms.spring(site))` (the point resolved to its site) (the step's implicit spring). After the step:
 //!   `feedback = coupling.feedback(snapshot.spring_forces[i])`, `device.render(feedback.force_n)`
 //!   (`tests/it/input_coupling_step.rs` does exactly this). Guidance along the tool axis:
 //!   `coupling.set_guidance(Some(Guidance::Line { .. }))` from the snapshot's tool pose on engage.

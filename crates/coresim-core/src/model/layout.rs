@@ -19,7 +19,7 @@ pub use crate::dynamics::MAX_DOFS;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Layout {
     /// Wheel names in wheel order (Rocky 8: `lf, lm, lr, rf, rm, rr`): the CSV's column prefixes, the
-    /// `Wheel(..)` load points, the summary's keys.
+    /// `ContactPatch(..)` and `WheelCentre(..)` load points, the summary's keys.
     pub wheel_names: Vec<String>,
     /// Joint coordinate names in `State::q` order (Rocky 8: `differential, bogie_l, bogie_r,
     /// joint1..joint5`).

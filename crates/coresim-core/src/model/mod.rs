@@ -140,17 +140,22 @@ pub struct Contact {
     pub damping_ns_per_m: f64,
 }
 
-/// Where an external load acts.
+/// Where a load acts, compiled from an `input::program::LoadPointSpec`: a site fixed to a body
+/// (the tool tip, the chassis centre of mass, a point of a body, a wheel's centre as its body's
+/// origin) or a wheel's contact patch. The step takes sites only: a force source turns a contact
+/// patch into the site on its wheel where it was at the start of the tick
+/// (`runtime::resolve_load_point`), and `sim::Inputs` refuses one it did not.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum ForcePoint {
+pub enum LoadPoint {
     /// The tip of the coring tool.
     ToolTip,
     /// The chassis centre of mass.
     Chassis,
-    /// A wheel's centre, by index in `Model::layout.wheel_names` order.
-    Wheel(usize),
-    /// A point fixed to a body: index into `Model::bodies` and the offset in that body's frame, m.
-    Body { body: usize, offset: DVec3 },
+    /// A point fixed to body `body` (index into `Model::bodies`), `offset_m` (m) from its origin in
+    /// its frame.
+    Body { body: usize, offset_m: DVec3 },
+    /// A wheel's contact patch, by index in `Model::layout.wheel_names` order.
+    ContactPatch(usize),
 }
 
 /// Mass properties of the tool, for the force–torque sensor at its mount.

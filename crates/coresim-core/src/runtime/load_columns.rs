@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 use super::columns;
 use crate::input::program::{MAX_FORCE_N, MAX_OFFSET_M, MAX_TORQUE_NM};
 use crate::math::DVec3;
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 use crate::sim::{ExternalLoad, Inputs, LoadError, MAX_APPLIED, MAX_SPRINGS, Spring};
 
 /// Fields per load slot and per spring slot, `_at` included.
@@ -20,26 +20,26 @@ pub fn input_columns(model: &Model) -> usize {
 }
 
 /// Appends where a load acts, as a field, to `out` (allocates nothing beyond `out`'s growth).
-pub fn write_point(model: &Model, p: ForcePoint, out: &mut String) {
+pub fn write_point(model: &Model, p: LoadPoint, out: &mut String) {
     let _ = match p {
-        ForcePoint::ToolTip => write!(out, "tool"),
-        ForcePoint::Chassis => write!(out, "chassis"),
-        ForcePoint::Wheel(w) => write!(out, "wheel:{}", model.layout.wheel_names[w]),
-        ForcePoint::Body { body, offset } => write!(
+        LoadPoint::ToolTip => write!(out, "tool"),
+        LoadPoint::Chassis => write!(out, "chassis"),
+        LoadPoint::Body { body, offset_m } => write!(
             out,
             "body:{}:{}:{}:{}",
-            model.bodies[body].name, offset.x, offset.y, offset.z
+            model.bodies[body].name, offset_m.x, offset_m.y, offset_m.z
         ),
+        LoadPoint::ContactPatch(w) => write!(out, "patch:{}", model.layout.wheel_names[w]),
     };
 }
 
 /// Parses a field written by [`write_point`].
-pub fn parse_point(model: &Model, text: &str) -> Option<ForcePoint> {
+pub fn parse_point(model: &Model, text: &str) -> Option<LoadPoint> {
     let mut parts = text.split(':');
     Some(match parts.next()? {
-        "tool" => ForcePoint::ToolTip,
-        "chassis" => ForcePoint::Chassis,
-        "wheel" => ForcePoint::Wheel(model.layout.wheel_index(parts.next()?)?),
+        "tool" => LoadPoint::ToolTip,
+        "chassis" => LoadPoint::Chassis,
+        "patch" => LoadPoint::ContactPatch(model.layout.wheel_index(parts.next()?)?),
         "body" => {
             let name = parts.next()?;
             let body = model.bodies.iter().position(|b| b.name == name)?;
@@ -51,9 +51,9 @@ pub fn parse_point(model: &Model, text: &str) -> Option<ForcePoint> {
             if !v.iter().all(|x| x.abs() <= MAX_OFFSET_M) {
                 return None;
             }
-            ForcePoint::Body {
+            LoadPoint::Body {
                 body,
-                offset: DVec3::from_array(v),
+                offset_m: DVec3::from_array(v),
             }
         }
         _ => return None,

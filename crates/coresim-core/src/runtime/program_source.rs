@@ -3,10 +3,10 @@
 //! `coresim inject --script` are meant to use.
 
 use super::force_source::ForceSource;
-use crate::input::program::{Frame, LoadPoint, Program};
+use crate::input::program::{Frame, Program};
 use crate::math::{DQuat, DVec3};
 use crate::model::layout::CHASSIS;
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{ExternalLoad, Inputs, LoadError};
 
@@ -14,14 +14,15 @@ use crate::sim::{ExternalLoad, Inputs, LoadError};
 #[derive(Clone, Debug)]
 pub struct ProgramSource(pub Program);
 
-/// The step's point for `point` and the orientation of the body it is fixed to, from the last
+/// The step's site for `point` and the orientation of the body it is fixed to, from the last
 /// snapshot. A wheel's contact patch is the last contact point (or, in the air, the point of the
-/// wheel straight below its centre), fixed to the wheel for this tick.
-pub fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (ForcePoint, DQuat) {
+/// wheel straight below its centre), fixed to the wheel for this tick; a site is itself.
+pub fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (LoadPoint, DQuat) {
     let rotation = |b: usize| last.body_poses[b].rotation;
     match point {
-        LoadPoint::ToolTip => (ForcePoint::ToolTip, rotation(model.layout.tool_body)),
-        LoadPoint::Chassis => (ForcePoint::Chassis, rotation(CHASSIS)),
+        LoadPoint::ToolTip => (point, rotation(model.layout.tool_body)),
+        LoadPoint::Chassis => (point, rotation(CHASSIS)),
+        LoadPoint::Body { body, .. } => (point, rotation(body)),
         LoadPoint::ContactPatch(w) => {
             let b = model.layout.wheel_bodies[w];
             let pose = last.body_poses[b];
@@ -31,27 +32,21 @@ pub fn resolve(model: &Model, last: &Snapshot, point: LoadPoint) -> (ForcePoint,
             } else {
                 pose.position - DVec3::Z * model.wheels[w].radius_m
             };
-            let offset = pose.rotation.inverse() * (world - pose.position);
-            (ForcePoint::Body { body: b, offset }, pose.rotation)
+            let offset_m = pose.rotation.inverse() * (world - pose.position);
+            (LoadPoint::Body { body: b, offset_m }, pose.rotation)
         }
-        LoadPoint::Body { body, offset_m } => (
-            ForcePoint::Body {
-                body,
-                offset: offset_m,
-            },
-            rotation(body),
-        ),
     }
 }
 
-/// Where `point` was at the start of the tick `last` describes, m, world.
-pub fn point_at(model: &Model, last: &Snapshot, point: ForcePoint) -> DVec3 {
+/// Where `point` was at the start of the tick `last` describes, m, world (a contact patch: the site
+/// [`resolve`] gives it).
+pub fn point_at(model: &Model, last: &Snapshot, point: LoadPoint) -> DVec3 {
     match point {
-        ForcePoint::ToolTip => last.tool_tip,
+        LoadPoint::ToolTip => last.tool_tip,
         // The chassis body's frame is its dynamic body's (no offset).
-        ForcePoint::Chassis => last.body_poses[CHASSIS].transform_point(model.tree.bodies[0].com),
-        ForcePoint::Wheel(w) => last.body_poses[model.layout.wheel_bodies[w]].position,
-        ForcePoint::Body { body, offset } => last.body_poses[body].transform_point(offset),
+        LoadPoint::Chassis => last.body_poses[CHASSIS].transform_point(model.tree.bodies[0].com),
+        LoadPoint::Body { body, offset_m } => last.body_poses[body].transform_point(offset_m),
+        LoadPoint::ContactPatch(_) => point_at(model, last, resolve(model, last, point).0),
     }
 }
 

@@ -4,7 +4,7 @@
 use super::force_source::ForceSource;
 use crate::corer::{Corer, ToolParamError, ToolSpec};
 use crate::math::DVec3;
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{ExternalLoad, Inputs, LoadError};
 
@@ -97,7 +97,7 @@ impl ForceSource for ToolSource {
         };
         let force = (-x * axial + y * load.lateral_force_n[0] + z * load.lateral_force_n[1]) * k;
         inputs.push(ExternalLoad {
-            point: ForcePoint::ToolTip,
+            point: LoadPoint::ToolTip,
             force,
             torque: -x * (load.torque_nm * k),
         })

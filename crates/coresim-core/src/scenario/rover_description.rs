@@ -159,7 +159,8 @@ pub enum VisualDescription {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct WheelDescription {
-    /// Short name (`lf`): the records' column prefix and the `Wheel(..)` load point.
+    /// Short name (`lf`): the records' column prefix and the `ContactPatch(..)` and
+    /// `WheelCentre(..)` load points.
     pub name: String,
     /// The wheel's body (its frame origin is the wheel centre).
     pub body: String,

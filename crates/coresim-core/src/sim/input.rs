@@ -4,7 +4,7 @@
 
 use crate::dynamics::{MAX_NV, Vector};
 use crate::math::DVec3;
-use crate::model::ForcePoint;
+use crate::model::LoadPoint;
 
 /// Most external loads applied in one tick.
 pub const MAX_APPLIED: usize = 8;
@@ -17,7 +17,7 @@ pub const MAX_SPRINGS: usize = 2;
 /// `F = k·((a + h·ȧ) − (x + h·v⁺)) + c·(ȧ − v⁺)`, with `x`, `v⁺` the point's position and velocity.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Spring {
-    pub point: ForcePoint,
+    pub point: LoadPoint,
     /// Anchor position at the start of the tick, m, world.
     pub anchor_m: DVec3,
     /// Anchor velocity over the tick, m/s, world.
@@ -48,7 +48,7 @@ impl Spring {
 /// A force and torque applied at a named point for one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ExternalLoad {
-    pub point: ForcePoint,
+    pub point: LoadPoint,
     /// N, world.
     pub force: DVec3,
     /// N·m, world.
@@ -70,7 +70,7 @@ impl Inputs {
     /// No loads.
     pub const EMPTY: Inputs = Inputs {
         loads: [ExternalLoad {
-            point: ForcePoint::Chassis,
+            point: LoadPoint::Chassis,
             force: DVec3::ZERO,
             torque: DVec3::ZERO,
         }; MAX_APPLIED],
@@ -95,7 +95,7 @@ pub struct TooManyLoads;
 #[derive(Debug, thiserror::Error, PartialEq)]
 #[error("external load at {point:?} is not finite: force {force:?} N, torque {torque:?} N·m")]
 pub struct NonFiniteLoad {
-    pub point: ForcePoint,
+    pub point: LoadPoint,
     pub force: DVec3,
     pub torque: DVec3,
 }
@@ -104,8 +104,20 @@ pub struct NonFiniteLoad {
 #[derive(Debug, thiserror::Error, PartialEq)]
 #[error("coupling spring at {point:?} refused: {reason}")]
 pub struct BadSpring {
-    pub point: ForcePoint,
+    pub point: LoadPoint,
     pub reason: &'static str,
+}
+
+/// Returned for a load or spring at a wheel's contact patch its source did not resolve to the site on
+/// the wheel (`runtime::resolve_load_point`): the step takes sites fixed to bodies.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error(
+    "a load at wheel {wheel}'s contact patch reached the step unresolved: resolve it against the last \
+     snapshot first (runtime::resolve_load_point)"
+)]
+pub struct UnresolvedPatch {
+    /// Wheel index.
+    pub wheel: usize,
 }
 
 /// Returned for a generalised force on a coordinate that does not exist or that is not finite.
@@ -146,6 +158,16 @@ pub enum LoadError {
     Generalized(#[from] BadGeneralized),
     #[error(transparent)]
     Spring(#[from] BadSpring),
+    #[error(transparent)]
+    Unresolved(#[from] UnresolvedPatch),
+}
+
+/// Refuses a contact patch (see [`UnresolvedPatch`]).
+fn site(point: LoadPoint) -> Result<(), UnresolvedPatch> {
+    match point {
+        LoadPoint::ContactPatch(wheel) => Err(UnresolvedPatch { wheel }),
+        _ => Ok(()),
+    }
 }
 
 impl Inputs {
@@ -157,6 +179,7 @@ impl Inputs {
 
     /// Adds a coupling spring for this tick. Its force counts against the `MAX_APPLIED` loads.
     pub fn add_spring(&mut self, spring: Spring) -> Result<(), LoadError> {
+        site(spring.point)?;
         let refuse = |reason| BadSpring {
             point: spring.point,
             reason,
@@ -208,8 +231,9 @@ impl Inputs {
         &self.generalized
     }
 
-    /// Adds a load for this tick. Non-finite loads are refused, so a NaN never reaches the dynamics.
+    /// Adds a load for this tick. Non-finite loads and unresolved contact patches are refused, so a NaN never reaches the dynamics.
     pub fn push(&mut self, load: ExternalLoad) -> Result<(), LoadError> {
+        site(load.point)?;
         if !(load.force.is_finite() && load.torque.is_finite()) {
             return Err(NonFiniteLoad {
                 point: load.point,

@@ -5,7 +5,7 @@
 use super::State;
 use super::stage;
 use crate::dynamics::{BodyJacobian, Mat};
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 
 /// The mass matrix `M` at `state`.
 pub fn mass_matrix(model: &Model, state: &State) -> Mat {
@@ -28,15 +28,16 @@ pub fn tick_matrix(model: &Model, state: &State) -> Mat {
     s.scratch.system
 }
 
-/// Where `point` is at `state`, m, world.
-pub fn point_position(model: &Model, state: &State, point: ForcePoint) -> crate::math::DVec3 {
+/// Where `point` (a site: resolve a contact patch first, `runtime::resolve_load_point`) is at
+/// `state`, m, world.
+pub fn point_position(model: &Model, state: &State, point: LoadPoint) -> crate::math::DVec3 {
     let mut s = state.clone();
     stage::assemble(model, &mut s);
     stage::locate(model, &s.scratch.kin, point).1
 }
 
-/// The linear-velocity Jacobian of `point` at `state`.
-pub fn point_jacobian(model: &Model, state: &State, point: ForcePoint) -> BodyJacobian {
+/// The linear-velocity Jacobian of `point` (a site, as for [`point_position`]) at `state`.
+pub fn point_jacobian(model: &Model, state: &State, point: LoadPoint) -> BodyJacobian {
     let mut s = state.clone();
     stage::assemble(model, &mut s);
     let (body, x) = stage::locate(model, &s.scratch.kin, point);

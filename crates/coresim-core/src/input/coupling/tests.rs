@@ -274,7 +274,7 @@ fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
         stiffness_n_per_m: 5.0e6,
         damping_ns_per_m: 5.0,
     };
-    let spring = terms.spring(crate::model::ForcePoint::ToolTip);
+    let spring = terms.spring(crate::model::LoadPoint::ToolTip);
     let (m, h) = (0.5, 1e-3);
     let (mut xe, mut ve) = (DVec3::ZERO, DVec3::ZERO);
     let (mut xi, mut vi) = (DVec3::ZERO, DVec3::ZERO);
@@ -306,7 +306,7 @@ fn the_implicit_split_advances_a_moving_anchor_over_the_tick() {
         stiffness_n_per_m: 4.0e3,
         damping_ns_per_m: 30.0,
     };
-    let spring = terms.spring(crate::model::ForcePoint::ToolTip);
+    let spring = terms.spring(crate::model::LoadPoint::ToolTip);
     let (h, x, v) = (
         1e-3,
         DVec3::new(0.05, -0.1, 0.2),

@@ -19,7 +19,8 @@ pub use compile::{MAX_FORCE_N, MAX_OFFSET_M, MAX_TORQUE_NM};
 pub use spec::{Frame, LoadPointSpec, LoadSpec, ProgramSpec, SegmentSpec};
 
 use crate::math::{DVec3, Wrench};
-use crate::model::{ForcePoint, Model};
+pub use crate::model::LoadPoint;
+use crate::model::Model;
 use crate::scenario::ScenarioError;
 use segment::Timeline;
 use std::path::Path;
@@ -49,41 +50,6 @@ impl<'a> PointNames<'a> {
 /// The body names of `model`, in `Model::bodies` order (for [`PointNames::bodies`]).
 pub fn body_names(model: &Model) -> Vec<String> {
     model.bodies.iter().map(|b| b.name.clone()).collect()
-}
-
-/// Where a compiled load acts (indices into the [`PointNames`] lists it was compiled against).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum LoadPoint {
-    ToolTip,
-    Chassis,
-    /// A wheel's contact patch, by wheel index (the wiring resolves it each tick from the
-    /// snapshot's contact point).
-    ContactPatch(usize),
-    /// A point fixed to body `body`, `offset_m` (m) from its origin in its frame.
-    Body {
-        body: usize,
-        offset_m: DVec3,
-    },
-}
-
-impl LoadPoint {
-    /// The same point as `p`: a `ForcePoint::Wheel` (the wheel's centre, the origin of its body)
-    /// becomes that wheel body's origin (`wheel_bodies[w]`, the model's `layout.wheel_bodies`), not its
-    /// contact patch.
-    pub fn at(p: ForcePoint, wheel_bodies: &[usize]) -> Self {
-        match p {
-            ForcePoint::ToolTip => LoadPoint::ToolTip,
-            ForcePoint::Chassis => LoadPoint::Chassis,
-            ForcePoint::Wheel(w) => LoadPoint::Body {
-                body: wheel_bodies[w],
-                offset_m: DVec3::ZERO,
-            },
-            ForcePoint::Body { body, offset } => LoadPoint::Body {
-                body,
-                offset_m: offset,
-            },
-        }
-    }
 }
 
 /// One compiled load.

@@ -26,7 +26,7 @@ use super::load_ramp;
 use super::plan::{Kind, Phase, Plan};
 use crate::corer::{Corer, ToolParamError, ToolSpec};
 use crate::math::DVec3;
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 use crate::runtime::force_source::ForceSource;
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{ExternalLoad, Inputs, LoadError};
@@ -125,7 +125,7 @@ impl ForceSource for OperationSource {
         let (x, y) = (r * DVec3::X, r * DVec3::Y);
         let z = r * DVec3::Z;
         let at_tip = |force, torque| ExternalLoad {
-            point: ForcePoint::ToolTip,
+            point: LoadPoint::ToolTip,
             force,
             torque,
         };
@@ -188,14 +188,14 @@ impl OperationSource {
     /// `force` and `torque` (N, N·m, world) on the tool at its tip, their opposites on the container.
     fn internal(&self, inputs: &mut Inputs, force: DVec3, torque: DVec3) -> Result<(), LoadError> {
         inputs.push(ExternalLoad {
-            point: ForcePoint::ToolTip,
+            point: LoadPoint::ToolTip,
             force,
             torque,
         })?;
         inputs.push(ExternalLoad {
-            point: ForcePoint::Body {
+            point: LoadPoint::Body {
                 body: crate::model::layout::CHASSIS,
-                offset: self.container,
+                offset_m: self.container,
             },
             force: -force,
             torque: -torque,

@@ -2,38 +2,33 @@
 
 use crate::dynamics::{BodyJacobian, Kinematics};
 use crate::math::{DVec3, Wrench};
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 use crate::sim::State;
 use crate::sim::snapshot::AppliedForce;
 use crate::sim::state::SpringWork;
 
-/// The dynamic body carrying `point` and the point's world position, m.
-pub fn locate(model: &Model, kin: &Kinematics, point: ForcePoint) -> (usize, DVec3) {
+/// The dynamic body carrying `point` (a site: `Inputs` refuses a contact patch) and the point's
+/// world position, m.
+pub fn locate(model: &Model, kin: &Kinematics, point: LoadPoint) -> (usize, DVec3) {
     match point {
-        ForcePoint::ToolTip => (
+        LoadPoint::ToolTip => (
             model.tool_dyn_body,
             kin.pose[model.tool_dyn_body].transform_point(model.tool.tip),
         ),
-        ForcePoint::Chassis => (0, kin.com[0]),
-        ForcePoint::Wheel(w) => {
-            let wheel = &model.wheels[w];
-            (
-                wheel.dyn_body,
-                kin.pose[wheel.dyn_body].transform_point(wheel.center),
-            )
-        }
-        ForcePoint::Body { body, offset } => {
+        LoadPoint::Chassis => (0, kin.com[0]),
+        LoadPoint::Body { body, offset_m } => {
             let b = &model.bodies[body];
             let frame = kin.pose[b.dyn_body].mul(&b.offset);
-            (b.dyn_body, frame.transform_point(offset))
+            (b.dyn_body, frame.transform_point(offset_m))
         }
+        LoadPoint::ContactPatch(_) => unreachable!("`Inputs` refuses an unresolved contact patch"),
     }
 }
 
-fn on_tool(model: &Model, point: ForcePoint) -> bool {
+fn on_tool(model: &Model, point: LoadPoint) -> bool {
     match point {
-        ForcePoint::ToolTip => true,
-        ForcePoint::Body { body, .. } => body == model.layout.tool_body,
+        LoadPoint::ToolTip => true,
+        LoadPoint::Body { body, .. } => body == model.layout.tool_body,
         _ => false,
     }
 }
