@@ -51,11 +51,11 @@ pub struct Scenario {
     pub rock: Option<super::RockSpec>,
     /// Rocker, bogie and arm joint stops and arm rate limits.
     pub limits: super::LimitsSpec,
-    /// A force program: any number of loads at once, each a timeline of segments (hold, step, ramp, sine,
-    /// impulse, chirp) at a point (tool tip, chassis, a wheel's contact patch, any body plus an offset),
-    /// in the world or the body's frame. Same form as a `coresim inject --script` file's `loads`
-    /// (see `input::program`); e.g. `pushes: [Load(point: Chassis, force: [Step(start_s: 1.0, value:
-    /// (-20.0, 0.0, 0.0))])]`.
+    /// A force program: any number of loads at once, each a timeline of segments (hold, step, ramp,
+    /// ramp-and-hold, sine, impulse, chirp) at a point (tool tip, chassis, a wheel's centre or contact
+    /// patch, any body plus an offset), in the world or the body's frame. Same form as a `coresim
+    /// inject --script` file's `loads` (see `input::program`); e.g. `pushes: [Load(point: Chassis,
+    /// force: [Step(start_s: 1.0, value: (-20.0, 0.0, 0.0))])]`.
     pub pushes: Vec<crate::input::program::LoadSpec>,
     /// A whole sampling operation as timed phases, in the paper's order (see
     /// [`super::operation`]): `operation: [Approach((..)), PercussionStart((..)), ..]`. Empty: none
