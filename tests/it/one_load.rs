@@ -204,10 +204,33 @@ fn the_slip_boundarys_push_is_the_program_the_command_line_runs() {
         let t = k as f64 * 1e-3;
         assert_eq!(a.value_at(t), b.value_at(t), "t = {t}");
     }
-    // And the slip force the sweep finds is where `coresim run --push` starts to slip.
+    // The sweep's slip force, in code and from `coresim sweep`, is where `coresim run --push` starts
+    // to slip.
     let found = slip_boundary::point(&s, "flat", 0.5, DVec3::NEG_X, 9).unwrap();
     let f = found.slip_force_n;
     let flat = common::asset("rocky8_flat.ron");
+    let out_dir = common::scratch("one_load_sweep");
+    let out = coresim(&[
+        "sweep",
+        flat.to_str().unwrap(),
+        "--mu",
+        "0.5",
+        "--iterations",
+        "9",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let table = common::json(&out_dir.join("slip_boundary.json"));
+    assert_eq!(
+        table[0]["slip_force_n"].as_f64(),
+        Some(f),
+        "the CLI's sweep"
+    );
     let slips = |force: f64| {
         let dir = common::scratch(&format!("one_load_sweep_{force}"));
         let summary = dir.join("s.json");
