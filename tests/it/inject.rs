@@ -5,9 +5,9 @@
 use crate::common;
 
 use coresim::dynamics::effective_mass;
+use coresim::input::program::{LoadPoint, Program};
 use coresim::math::DVec3;
-use coresim::model::ForcePoint;
-use coresim::runtime::{ForceSource, Push, ScriptedPush, simulate};
+use coresim::runtime::{ForceSource, ProgramSource, simulate};
 use coresim::sim::probe::{point_jacobian, tick_matrix};
 
 use common::coresim;
@@ -17,7 +17,7 @@ use common::json;
 const SEVERAL: &str = r#"Program(loads: [
     Load(name: "chassis", point: Chassis, force: [Ramp(start_s: 0.2, end_s: 0.7, to: (-25.0, 10.0, 0.0)), Hold(start_s: 0.7)]),
     Load(name: "tool", point: ToolTip, force: [Step(start_s: 0.4, value: (12.0, -18.0, -5.0))]),
-    Load(name: "wheel", point: Wheel("rr"), force: [Step(start_s: 0.6, value: (-8.0, -6.0, 0.0))]),
+    Load(name: "wheel", point: ContactPatch("rr"), force: [Step(start_s: 0.6, value: (-8.0, -6.0, 0.0))]),
     Load(name: "elbow", point: Body(name: "arm_elbow", offset_m: (0.1, 0.0, 0.0)), frame: Body, force: [Step(start_s: 0.3, value: (0.0, 0.0, -7.0))]),
 ])"#;
 
@@ -109,18 +109,13 @@ fn a_ramp_program_at_the_tool_tip_slips_at_the_force_the_sweep_finds() {
 #[test]
 fn the_effective_mass_at_the_tool_tip_is_what_one_tick_of_the_dynamics_responds_with() {
     let p = common::prepared("rocky8_flat.ron");
-    let jac = point_jacobian(&p.model, &p.start, ForcePoint::ToolTip);
+    let jac = point_jacobian(&p.model, &p.start, LoadPoint::ToolTip);
     let lambda =
         effective_mass(&tick_matrix(&p.model, &p.start), p.model.tree.nv(), &jac).expect("Λ");
     let tip_velocity = |force: DVec3| {
         let mut state = p.start.clone();
-        let push = Push {
-            point: ForcePoint::ToolTip,
-            force_n: force,
-            start_s: 0.0,
-            ramp_s: 0.0,
-        };
-        let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ScriptedPush(push))];
+        let push = Program::ramp_hold(LoadPoint::ToolTip, force, 0.0, 0.0);
+        let mut sources: Vec<Box<dyn ForceSource>> = vec![Box::new(ProgramSource(push))];
         simulate(&p.model, &mut state, &mut sources, 1, |_| {}).unwrap();
         state.snapshot.tool_tip_velocity
     };
@@ -145,7 +140,7 @@ fn the_chassis_presents_at_most_the_whole_rover_and_at_least_the_chassis_in_free
     let p = common::prepared_from(&s, "free flight");
     let mut state = p.start.clone();
     state.base.position.z += 3.0;
-    let jac = point_jacobian(&p.model, &state, ForcePoint::Chassis);
+    let jac = point_jacobian(&p.model, &state, LoadPoint::Chassis);
     let m = coresim::sim::probe::mass_matrix(&p.model, &state);
     let inv = effective_mass(&m, p.model.tree.nv(), &jac)
         .expect("Λ")

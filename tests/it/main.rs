@@ -43,6 +43,7 @@ mod mechanism_limits;
 mod min_mass;
 mod no_alloc;
 mod one_checker;
+mod one_load;
 mod one_road;
 mod operation;
 mod physics_core;

@@ -5,7 +5,7 @@ use super::force_source::ForceSource;
 use crate::check::FieldError;
 use crate::corer::{Corer, ToolSpec};
 use crate::math::DVec3;
-use crate::model::{ForcePoint, Model};
+use crate::model::{LoadPoint, Model};
 use crate::sim::snapshot::Snapshot;
 use crate::sim::{ExternalLoad, Inputs, LoadError};
 
@@ -92,13 +92,13 @@ impl ForceSource for ToolSource {
             (pressed.min(1.0), load.axial_force_n - self.preload_n)
         } else {
             (
-                ((time_s - self.start_s) / PRESS_ON_S).min(1.0),
+                crate::math::ramp(time_s, self.start_s, PRESS_ON_S),
                 load.axial_force_n,
             )
         };
         let force = (-x * axial + y * load.lateral_force_n[0] + z * load.lateral_force_n[1]) * k;
         inputs.push(ExternalLoad {
-            point: ForcePoint::ToolTip,
+            point: LoadPoint::ToolTip,
             force,
             torque: -x * (load.torque_nm * k),
         })

@@ -274,7 +274,7 @@ fn the_documented_implicit_form_keeps_a_stiff_coupling_stable_at_1_khz() {
         stiffness_n_per_m: 5.0e6,
         damping_ns_per_m: 5.0,
     };
-    let spring = terms.spring(crate::model::ForcePoint::ToolTip);
+    let spring = terms.spring(crate::model::LoadPoint::ToolTip);
     let (m, h) = (0.5, 1e-3);
     let (mut xe, mut ve) = (DVec3::ZERO, DVec3::ZERO);
     let (mut xi, mut vi) = (DVec3::ZERO, DVec3::ZERO);
@@ -306,7 +306,7 @@ fn the_implicit_split_advances_a_moving_anchor_over_the_tick() {
         stiffness_n_per_m: 4.0e3,
         damping_ns_per_m: 30.0,
     };
-    let spring = terms.spring(crate::model::ForcePoint::ToolTip);
+    let spring = terms.spring(crate::model::LoadPoint::ToolTip);
     let (h, x, v) = (
         1e-3,
         DVec3::new(0.05, -0.1, 0.2),
@@ -338,8 +338,8 @@ fn from_file(text: &str) -> Result<(LoadPoint, VirtualCoupling), crate::scenario
 fn a_coupling_file_states_only_what_it_changes_and_bad_values_name_the_field() {
     let (point, _) = from_file("Coupling()").expect("the defaults fit the default device");
     assert_eq!(point, LoadPoint::ToolTip);
-    let (point, _) = from_file("Coupling(point: Wheel(\"rf\"), guidance: Some(Line(point_m: (0, 0, 0), direction: (1, 0, 0))))").unwrap();
-    assert_eq!(point, LoadPoint::Wheel(3));
+    let (point, _) = from_file("Coupling(point: ContactPatch(\"rf\"), guidance: Some(Line(point_m: (0, 0, 0), direction: (1, 0, 0))))").unwrap();
+    assert_eq!(point, LoadPoint::ContactPatch(3));
     // The device frame turned 90° about z: the device's +x moves the proxy along world +y.
     let (_, mut turned) =
         from_file("Coupling(workspace_rotation_deg: (0, 0, 90), homing_s: 0)").unwrap();
