@@ -21,6 +21,25 @@ pub struct Grid {
     pub heights_m: Vec<f64>,
 }
 
+/// A lower bound on the normal z of every triangle of `grid` (spacing `cell_m`, m), whichever diagonal
+/// splits its cells: each triangle's gradient has one x-edge and one y-edge difference of its cell.
+fn least_normal_z(grid: &Grid, cell_m: f64) -> f64 {
+    let h = |ix: usize, iy: usize| grid.heights_m[ix + iy * grid.nx];
+    let mut steepest: f64 = 0.0;
+    for iy in 0..grid.ny - 1 {
+        for ix in 0..grid.nx - 1 {
+            let gx = (h(ix + 1, iy) - h(ix, iy))
+                .abs()
+                .max((h(ix + 1, iy + 1) - h(ix, iy + 1)).abs());
+            let gy = (h(ix, iy + 1) - h(ix, iy))
+                .abs()
+                .max((h(ix + 1, iy + 1) - h(ix + 1, iy)).abs());
+            steepest = steepest.max((gx * gx + gy * gy) / (cell_m * cell_m));
+        }
+    }
+    1.0 / (1.0 + steepest).sqrt()
+}
+
 /// The surface at one place.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SurfacePoint {
@@ -42,6 +61,10 @@ pub struct HeightMap {
     cell_m: f64,
     nx: usize,
     ny: usize,
+    /// The highest sample, m, world z.
+    top_m: f64,
+    /// A lower bound on every triangle's normal's world z component (its cosine of slope), > 0.
+    least_normal_z: f64,
 }
 
 impl HeightMap {
@@ -60,7 +83,21 @@ impl HeightMap {
             cell_m,
             nx: grid.nx,
             ny: grid.ny,
+            top_m: grid
+                .heights_m
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max),
+            least_normal_z: least_normal_z(grid, cell_m),
         }
+    }
+
+    /// Whether a sphere of radius `radius_m` (m) centred at world `p` is clear of the surface
+    /// everywhere: above the highest sample by more than `radius_m` over the least normal z, so that
+    /// [`HeightMap::surface`]'s depth `radius_m − n_z·(p_z − h)` is negative under it.
+    #[inline]
+    pub fn clear_above(&self, p: DVec3, radius_m: f64) -> bool {
+        p.z - self.top_m > radius_m / self.least_normal_z * (1.0 + 1e-9) + 1e-9
     }
 
     /// Samples along world x and y.
@@ -159,6 +196,38 @@ mod tests {
         assert!(map.surface(DVec2::new(3.6, -2.0)).is_none());
         assert!(map.contains(DVec2::new(3.3, -2.0), 0.1));
         assert!(!map.contains(DVec2::new(3.45, -2.0), 0.1));
+    }
+
+    #[test]
+    fn a_sphere_called_clear_above_the_ground_has_no_depth_anywhere_under_it() {
+        // A steep, bumpy grid: slopes up to ≈ 60° between samples 0.1 m apart.
+        let (nx, ny, cell) = (9, 7, 0.1);
+        let heights_m = (0..nx * ny)
+            .map(|k| 0.17 * ((k * 7919) % 13) as f64 / 13.0)
+            .collect();
+        let map = HeightMap::new(&Grid { nx, ny, heights_m }, cell, DVec2::ZERO);
+        let (lo, hi) = map.bounds();
+        let (mut clear, mut touching) = (0, 0);
+        for i in 0..=40 {
+            for j in 0..=30 {
+                let xy = lo + (hi - lo) * DVec2::new(i as f64 / 40.0, j as f64 / 30.0);
+                let s = map.surface(xy).expect("on the grid");
+                for k in 0..60 {
+                    let (p, r) = (xy.extend(0.005 * k as f64), 0.02);
+                    let depth = r - s.normal.z * (p.z - s.height_m);
+                    if map.clear_above(p, r) {
+                        assert!(depth < 0.0, "{p:?}: depth {depth}");
+                        clear += 1;
+                    } else if depth > 0.0 {
+                        touching += 1;
+                    }
+                }
+            }
+        }
+        assert!(
+            clear > 0 && touching > 0,
+            "{clear} clear, {touching} touching"
+        );
     }
 
     #[test]

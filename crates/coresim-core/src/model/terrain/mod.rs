@@ -94,6 +94,8 @@ impl Terrain {
     ) -> Option<(f64, DVec3)> {
         let ground = match &self.surface {
             Surface::Plane => Some((radius_m - self.height(p), self.normal)),
+            // An arm point well above the highest ground touches nothing there: no query.
+            Surface::Height(map) if map.clear_above(p, radius_m) => None,
             Surface::Height(map) => map
                 .surface(p.truncate())
                 .map(|s| (radius_m - s.normal.z * (p.z - s.height_m), s.normal)),
