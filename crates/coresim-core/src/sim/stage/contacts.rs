@@ -59,7 +59,9 @@ pub fn contacts(model: &Model, state: &mut State) -> Result<(), Divergence> {
             (fr.deflection, fr.sliding) = (DVec3::ZERO, false);
             continue;
         };
-        // Refilled in its slot, not copied there.
+        // Refilled in its slot, not copied there; a new slot (≈ 1 kB) is built only when the wheel
+        // first touches, not offered every tick.
+        #[allow(clippy::unnecessary_lazy_evaluations)]
         let work = sc.wheels[w].get_or_insert_with(|| ContactWork {
             jac: BodyJacobian::EMPTY,
             touch,
