@@ -4,41 +4,15 @@
 //! scenario keeps its path, where it used to be re-wrapped as `field `tool` = RotaryFriction: tool
 //! parameter `rotary_friction.rpm` = ..`.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
+
+use crate::common;
 
 use coresim::corer::{Corer, RotaryFrictionParams, ToolSpec};
 use coresim::input::device::{ScriptedDevice, parse_trajectory};
 use coresim::render::{Camera, Frame};
 use coresim::runtime::prepare;
 use coresim::scenario;
-
-/// Every `.rs` file under `dir`, with its text.
-fn sources(dir: &Path, out: &mut Vec<(PathBuf, String)>) {
-    for entry in std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
-        let path = entry.expect("entry").path();
-        if path.is_dir() {
-            sources(&path, out);
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            let text = std::fs::read_to_string(&path).expect("source text");
-            out.push((path, text));
-        }
-    }
-}
-
-/// The core's and the root package's sources, paths relative to the repository.
-fn tree() -> Vec<(String, String)> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut files = Vec::new();
-    sources(&root.join("crates/coresim-core/src"), &mut files);
-    sources(&root.join("src"), &mut files);
-    files
-        .into_iter()
-        .map(|(p, t)| {
-            let rel = p.strip_prefix(root).expect("under the root").display();
-            (rel.to_string(), t)
-        })
-        .collect()
-}
 
 /// The files (and how often) `pattern` appears in.
 fn occurrences(tree: &[(String, String)], pattern: &str) -> Vec<(String, usize)> {
@@ -52,7 +26,7 @@ const CHECK: &str = "crates/coresim-core/src/check.rs";
 
 #[test]
 fn the_tree_holds_one_checker_and_one_field_error() {
-    let tree = tree();
+    let tree = common::library_sources();
     for defined in ["struct Checker", "struct FieldError"] {
         assert_eq!(
             occurrences(&tree, defined),
@@ -68,7 +42,7 @@ fn the_tree_holds_one_checker_and_one_field_error() {
 
 #[test]
 fn the_old_validators_are_gone_not_wrapped() {
-    let tree = tree();
+    let tree = common::library_sources();
     let gone = [
         // model::validate::Checker (its file is gone too, below).
         "validate::Checker",

@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use coresim::cli::ScenarioOverrides;
 use coresim::experiments::slip_boundary;
@@ -13,39 +13,17 @@ use coresim::runtime::prepare;
 
 use common::coresim;
 
-/// Every `.rs` file under `dir`, with its text.
-fn sources(dir: &Path, out: &mut Vec<(PathBuf, String)>) {
-    for entry in std::fs::read_dir(dir).expect("source folder") {
-        let path = entry.expect("entry").path();
-        if path.is_dir() {
-            sources(&path, out);
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            let text = std::fs::read_to_string(&path).expect("source file");
-            out.push((path, text));
-        }
-    }
-}
-
-/// The library sources: the core crate's and the root package's.
-fn tree() -> Vec<(PathBuf, String)> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut out = Vec::new();
-    sources(&root.join("crates/coresim-core/src"), &mut out);
-    sources(&root.join("src"), &mut out);
-    out
-}
-
 /// The files of `tree` whose text contains `needle`.
-fn holding<'a>(tree: &'a [(PathBuf, String)], needle: &str) -> Vec<&'a Path> {
+fn holding<'a>(tree: &'a [(String, String)], needle: &str) -> Vec<&'a str> {
     tree.iter()
         .filter(|(_, text)| text.contains(needle))
-        .map(|(p, _)| p.as_path())
+        .map(|(p, _)| p.as_str())
         .collect()
 }
 
 #[test]
 fn the_tree_holds_one_load_type_one_ramp_and_one_point_type() {
-    let tree = tree();
+    let tree = common::library_sources();
     assert!(tree.len() > 100, "read the sources ({} files)", tree.len());
     for gone in [
         "struct Push ",
@@ -63,7 +41,7 @@ fn the_tree_holds_one_load_type_one_ramp_and_one_point_type() {
     ] {
         assert_eq!(
             holding(&tree, gone),
-            Vec::<&Path>::new(),
+            Vec::<&str>::new(),
             "`{gone}` is deleted"
         );
     }
@@ -94,7 +72,7 @@ fn the_tree_holds_one_load_type_one_ramp_and_one_point_type() {
             .collect();
         assert_eq!(
             found,
-            Vec::<&Path>::new(),
+            Vec::<&str>::new(),
             "no hand-rolled `{hand_rolled}` ramp"
         );
     }
