@@ -87,6 +87,21 @@ pub fn write(out: &Path, meta: &Meta, records: &[Record]) -> Result<Vec<PathBuf>
     Ok(written)
 }
 
+/// The reference a response is read against, drawn across its line plots: the kerf clearance
+/// (`runtime::HOLE_CLEARANCE_M`) for the slip left under the bit and for coring's drift.
+fn reference_lines(column: &str) -> Vec<(f64, String)> {
+    match column {
+        "slip_distance_m" | "slip_peak_m" | "drift_peak_m" | "drift_rms_m" => vec![(
+            crate::runtime::HOLE_CLEARANCE_M,
+            format!(
+                "kerf clearance {} mm: below it the bit keeps its hole",
+                1e3 * crate::runtime::HOLE_CLEARANCE_M
+            ),
+        )],
+        _ => Vec::new(),
+    }
+}
+
 /// Response `column` against factor `k`: a line per combination of the other factors (their mean
 /// past [`MAX_LINES`]); `None` when fewer than two values of the factor have a response.
 fn line_plot(meta: &Meta, records: &[Record], k: usize, column: &str) -> Option<LinePlot> {
@@ -124,6 +139,7 @@ fn line_plot(meta: &Meta, records: &[Record], k: usize, column: &str) -> Option<
     }
     let title = format!("{}: {column} against {name}", meta.study);
     let mut plot = LinePlot::new(&title, name, column);
+    plot.h_lines = reference_lines(column);
     if groups.len() > MAX_LINES {
         let mean = xs
             .iter()
@@ -154,4 +170,25 @@ fn line_plot(meta: &Meta, records: &[Record], k: usize, column: &str) -> Option<
         }
     }
     Some(plot)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slip_and_drift_plots_mark_the_kerf_clearance_and_others_nothing() {
+        for column in [
+            "slip_distance_m",
+            "slip_peak_m",
+            "drift_peak_m",
+            "drift_rms_m",
+        ] {
+            let lines = reference_lines(column);
+            assert_eq!(lines.len(), 1, "{column}");
+            assert_eq!(lines[0].0, 2.0e-3, "{column}");
+            assert!(lines[0].1.contains("kerf clearance 2 mm"), "{}", lines[0].1);
+        }
+        assert!(reference_lines("slip_force_n").is_empty());
+    }
 }
