@@ -31,7 +31,8 @@ pub(super) struct SpringWork {
 pub(super) struct Scratch {
     pub kin: Kinematics,
     pub mass: Mat,
-    /// The left-hand side `M + h·D + h²·K`.
+    /// The left-hand side `M + h·D + h²·K`; only its lower triangle is whole (the wheel contacts add to
+    /// it alone, and the Cholesky reads nothing else: `sim::probe::tick_matrix` mirrors it).
     pub system: Mat,
     pub bias: Vector,
     pub gravity_force: Vector,

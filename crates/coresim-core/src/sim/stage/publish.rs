@@ -19,7 +19,7 @@ pub fn publish(model: &Model, state: &mut State) {
     snap.joint_saturated
         .copy_from_slice(&sc.actuation.saturated[..n]);
     // The tool's Jacobian at its centre of mass serves its sensor and its tip's velocity.
-    let tool = tool_jacobian(model, &sc.kin);
+    let tool = ToolAtCom::of(model, &sc.kin);
     snap.tool_mount_wrench = tool_mount_wrench(
         model,
         &sc.kin,
@@ -32,7 +32,7 @@ pub fn publish(model: &Model, state: &mut State) {
     snap.tick = state.tick;
     snap.time_s = state.tick as f64 * model.dt_s;
     write_configuration(model, &sc.kin, &state.q, snap);
-    write_velocities(model, &sc.kin, &tool, v_new, snap);
+    write_velocities(model, &tool, v_new, snap);
 }
 
 /// The snapshot of a state that has not stepped yet: its configuration, at rest.
@@ -40,15 +40,25 @@ pub fn publish_pose(model: &Model, state: &mut State) {
     let sc = &mut state.scratch;
     forward(&model.tree, &state.base, &state.q, &state.v, &mut sc.kin);
     write_configuration(model, &sc.kin, &state.q, &mut state.snapshot);
-    let tool = tool_jacobian(model, &sc.kin);
-    write_velocities(model, &sc.kin, &tool, &state.v, &mut state.snapshot);
+    let tool = ToolAtCom::of(model, &sc.kin);
+    write_velocities(model, &tool, &state.v, &mut state.snapshot);
 }
 
-/// The Jacobian of the tool's centre of mass (world) on its body.
-fn tool_jacobian(model: &Model, kin: &Kinematics) -> BodyJacobian {
-    let body = model.tool_dyn_body;
-    let com = kin.pose[body].transform_point(model.tool.com);
-    BodyJacobian::at(&model.tree, kin, body, com)
+/// The tool's centre of mass (m, world) and its Jacobian there.
+struct ToolAtCom {
+    com: DVec3,
+    jac: BodyJacobian,
+}
+
+impl ToolAtCom {
+    fn of(model: &Model, kin: &Kinematics) -> Self {
+        let body = model.tool_dyn_body;
+        let com = kin.pose[body].transform_point(model.tool.com);
+        Self {
+            com,
+            jac: BodyJacobian::at(&model.tree, kin, body, com),
+        }
+    }
 }
 
 /// Body poses, joint and suspension angles, the tool tip.
@@ -71,24 +81,18 @@ fn write_configuration(model: &Model, kin: &Kinematics, q: &Coords, snap: &mut S
     snap.tool_axis = tool.rotation * model.tool.axis;
 }
 
-/// Chassis, joint and tool-tip velocities at generalised velocity `v`; `tool` is the Jacobian of the
-/// tool's centre of mass ([`tool_jacobian`]), and the tip is on the same body (written first, by
-/// [`write_configuration`]).
-fn write_velocities(
-    model: &Model,
-    kin: &Kinematics,
-    tool: &BodyJacobian,
-    v: &Vector,
-    snap: &mut Snapshot,
-) {
+/// Chassis, joint and tool-tip velocities at generalised velocity `v`; the tip is on the tool's body
+/// (written first, by [`write_configuration`]), so its velocity follows from the centre of mass's.
+fn write_velocities(model: &Model, tool: &ToolAtCom, v: &Vector, snap: &mut Snapshot) {
     snap.chassis_velocity = DVec3::new(v[0], v[1], v[2]);
     snap.chassis_angular_velocity = DVec3::new(v[3], v[4], v[5]);
     let arm = model.layout.arm;
     snap.suspension_rates.copy_from_slice(&v[6..arm.col(0)]);
     snap.joint_rates
         .copy_from_slice(&v[arm.col(0)..arm.col(arm.count)]);
-    let com = kin.pose[model.tool_dyn_body].transform_point(model.tool.com);
-    snap.tool_tip_velocity = tool.velocity(v) + tool.angular_velocity(v).cross(snap.tool_tip - com);
+    let jac = &tool.jac;
+    snap.tool_tip_velocity =
+        jac.velocity(v) + jac.angular_velocity(v).cross(snap.tool_tip - tool.com);
 }
 
 /// The wrench the tool exerts on the arm at its mount (the 6-axis force–torque sensor), from the tool's
@@ -96,7 +100,7 @@ fn write_velocities(
 fn tool_mount_wrench(
     model: &Model,
     kin: &Kinematics,
-    jac: &BodyJacobian,
+    tool: &ToolAtCom,
     v: &Vector,
     v_new: &Vector,
     mount: DVec3,
@@ -104,7 +108,7 @@ fn tool_mount_wrench(
 ) -> Wrench {
     let body = model.tool_dyn_body;
     let pose = kin.pose[body];
-    let com = pose.transform_point(model.tool.com);
+    let (com, jac) = (tool.com, &tool.jac);
     let accel = (jac.velocity(v_new) - jac.velocity(v)) / model.dt_s;
     let omega = kin.omega[body];
     let alpha = (jac.angular_velocity(v_new) - omega) / model.dt_s;
